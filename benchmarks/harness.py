@@ -1,0 +1,43 @@
+"""Benchmark harness: each ``benchmarks/bench_*.py`` defines ``cases() -> list[Case]``.
+
+Run all with ``python benchmarks/run.py`` (or ``python benchmarks/run.py ride`` for one file).
+Each case is warmed up once (numba compilation excluded), then timed ``repeats`` times; the table shows
+the median and the issue's target. Benchmarks are not tests: nothing fails on a missed target.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+
+@dataclass
+class Case:
+    """One benchmark: ``fn`` is timed; ``target_s`` is the issue's target (None = informational)."""
+
+    name: str
+    fn: Callable[[], object]
+    target_s: float | None = None
+    repeats: int = 7
+    note: str = ""
+
+
+def run_case(case: Case) -> dict:
+    """Warm up once, then time ``repeats`` calls; returns median/min in seconds."""
+    case.fn()
+    times = []
+    for _ in range(case.repeats):
+        t0 = time.perf_counter()
+        case.fn()
+        times.append(time.perf_counter() - t0)
+    med = statistics.median(times)
+    return {
+        "name": case.name,
+        "median_s": med,
+        "min_s": min(times),
+        "target_s": case.target_s,
+        "meets": None if case.target_s is None else med <= case.target_s,
+        "note": case.note,
+    }

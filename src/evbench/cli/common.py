@@ -1,0 +1,55 @@
+"""Shared CLI helpers: vehicle selection, JSON output, rich tables."""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from typing import Any
+
+from ..errors import InputError
+
+
+def select_vehicles(ids: list[str] | None, all_: bool, specs: str | None):
+    """Vehicles named on the command line: built-in ids, YAML paths, or rows of ``--specs``."""
+    from ..params import builtin_vehicles, load_vehicle, read_spec_sheet
+
+    if all_:
+        if ids:
+            raise InputError("give vehicle ids or --all, not both", field="--all")
+        return list((read_spec_sheet(specs) if specs else builtin_vehicles()).values())
+    if not ids:
+        raise InputError("name at least one vehicle (a built-in id, a YAML path, or a --specs row id) or --all")
+    return [load_vehicle(i, specs=specs) for i in ids]
+
+
+def clean_json(obj: Any) -> Any:
+    """Replace non-finite floats by None so JSON output never carries NaN."""
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: clean_json(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [clean_json(v) for v in obj]
+    return obj
+
+
+def print_json(obj: Any) -> None:
+    """Print one JSON object to stdout."""
+    sys.stdout.write(json.dumps(clean_json(obj), indent=2, allow_nan=False) + "\n")
+
+
+def console():
+    """A rich console on stdout."""
+    from rich.console import Console
+
+    return Console()
+
+
+def fmt(value: Any, digits: int = 2) -> str:
+    """Format a number for a table ('-' when missing)."""
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return "-"
+    if isinstance(value, float):
+        return f"{value:.{digits}f}"
+    return str(value)

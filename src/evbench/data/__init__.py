@@ -1,0 +1,1 @@
+"""Shipped data (vehicles, cycles, tyres, charging curves, OCV curves), each with its provenance."""

@@ -1,0 +1,11 @@
+# machine-readable provenance, one entry per shipped data file (path relative to this folder)
+cycles/wltc_class3b.csv: "WLTC class 3b (UN GTR 15); NREL FASTSim repository (fastsim-2 branch, resources/cycles/wltc_3b.csv), BSD-3"
+cycles/wltc_class3a.csv: "WLTC class 3a (UN GTR 15); NREL FASTSim repository (fastsim-2 branch), BSD-3"
+cycles/udds.csv: "EPA UDDS (FTP-72); EPA cycle, public domain; exported from FASTSim 3.1.0"
+cycles/hwfet.csv: "EPA HWFET; EPA cycle, public domain; exported from FASTSim 3.1.0"
+cycles/us06.csv: "EPA US06; NREL FASTSim repository (fastsim-2 branch)"
+cycles/motorway_tail.csv: "motorway segment ~130 km/h appended to WLTC (cut at 1723 s) to imitate the ADAC Ecotest, not the official ADAC cycle; TUM FTM benchmarking tool repository (_02_LDS/Drive_Cycle/ECOTEST.json), licence not stated"
+tires/pac2002_185_80R14.tir: "PAC2002 185/80 R14; Project Chrono data/vehicle/VW_microbus/json/mf_185_80R14.tir, BSD-3"
+tires/pac2002_245_40R18_pure_slip.tir: "PAC2002 245/40 R18 pure slip; Project Chrono data/vehicle/sedan/tire/Sedan_Pac02Tire.tir, BSD-3"
+charging/generic_charging_profiles.csv: "four generic DC charging curves; TUM FTM benchmarking tool repository (_02_LDS/Charging_Profiles/*.json), licence not stated"
+fleet/specs.csv: "spec sheet of real BEVs from public specifications (project shared/data/fleet); table 3 of Rosenberger et al. for motor types/powers and net capacities"

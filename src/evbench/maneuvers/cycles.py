@@ -1,0 +1,135 @@
+"""Drive cycles as data: shipped WLTC/EPA cycles, the Ecotest-like cycle, and user CSV files.
+
+A cycle CSV has columns ``time_s,speed_kmh`` and optionally ``grade_pct`` (road gradient in percent,
+positive uphill). Inside evbench a :class:`Cycle` holds SI arrays.
+"""
+
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass, field
+from functools import cache
+from pathlib import Path
+
+import numpy as np
+
+from ..data.registry import data_path, names, provenance_of
+from ..errors import InputError
+from ..units import KMH_PER_MPS
+
+# seed 004 §2.2.3 / shared data README: the TUM tool cuts the WLTC at 1723 s and appends a motorway tail
+ECOTEST_WLTC_CUT_S = 1723.0
+
+
+@dataclass(frozen=True, eq=False)
+class Cycle:
+    """A speed-time trace (SI): time in s, speed in m/s, grade as rise/run fraction."""
+
+    name: str
+    time_s: np.ndarray
+    speed_mps: np.ndarray
+    grade_frac: np.ndarray
+    provenance: str = ""
+    notes: tuple[str, ...] = field(default=())
+
+    @property
+    def duration_s(self) -> float:
+        """Cycle duration, s."""
+        return float(self.time_s[-1] - self.time_s[0])
+
+    @property
+    def distance_m(self) -> float:
+        """Distance of the trace (trapezoidal integration), m."""
+        return float(np.trapezoid(self.speed_mps, self.time_s))
+
+    @property
+    def max_speed_mps(self) -> float:
+        """Highest speed of the trace, m/s."""
+        return float(self.speed_mps.max())
+
+    def to_dataframe(self):
+        """Cycle as a pandas DataFrame with SI columns."""
+        import pandas as pd
+
+        return pd.DataFrame({"time_s": self.time_s, "speed_mps": self.speed_mps, "grade_frac": self.grade_frac})
+
+
+def _read_csv(path: Path, name: str, provenance: str) -> Cycle:
+    src = str(path)
+    try:
+        with path.open(newline="", encoding="utf-8-sig") as fh:
+            reader = csv.DictReader(fh)
+            cols = [c.strip() for c in (reader.fieldnames or [])]
+            if "time_s" not in cols or "speed_kmh" not in cols:
+                raise InputError(f"columns {cols} lack time_s and speed_kmh; accepted: time_s,speed_kmh[,grade_pct]",
+                                 source=src)  # fmt: skip
+            t, v, g = [], [], []
+            for i, row in enumerate(reader, start=2):
+                row = {k.strip(): val for k, val in row.items() if k}
+                try:
+                    t.append(float(row["time_s"]))
+                    v.append(float(row["speed_kmh"]))
+                    g.append(float(row["grade_pct"]) if row.get("grade_pct") not in (None, "") else 0.0)
+                except (TypeError, ValueError):
+                    raise InputError(f"row {i}: not a number", source=src, field="time_s/speed_kmh/grade_pct") from None
+    except (UnicodeDecodeError, csv.Error) as exc:
+        raise InputError(f"not a readable CSV file ({exc})", source=src) from None
+    time_s, speed = np.asarray(t), np.asarray(v) / KMH_PER_MPS
+    if len(time_s) < 2:
+        raise InputError("needs at least two rows", source=src)
+    if not np.all(np.isfinite(time_s)) or not np.all(np.isfinite(speed)) or not np.all(np.isfinite(g)):
+        raise InputError("non-finite value", source=src)
+    if np.any(np.diff(time_s) <= 0):
+        raise InputError("time_s must increase strictly", source=src, field="time_s")
+    if np.any(speed < 0) or np.any(speed > 400 / KMH_PER_MPS):
+        raise InputError("speed outside 0-400 km/h", source=src, field="speed_kmh")
+    grade = np.asarray(g) / 100.0
+    if np.any(np.abs(grade) > 0.35):
+        raise InputError("grade outside -35..35 %", source=src, field="grade_pct")
+    return Cycle(name, time_s - time_s[0], speed, grade, provenance)
+
+
+def builtin_cycle_names() -> list[str]:
+    """Names of the built-in cycles (shared file stems plus ``ecotest``)."""
+    return [n for n in names("cycles", ".csv") if n != "motorway_tail"] + ["ecotest"]
+
+
+@cache
+def _builtin(name: str) -> Cycle:
+    if name == "ecotest":
+        return ecotest_cycle()
+    rel = f"cycles/{name}.csv"
+    return _read_csv(data_path(rel), name, provenance_of(rel))
+
+
+def ecotest_cycle() -> Cycle:
+    """Ecotest-like cycle: WLTC class 3b cut at 1723 s + motorway tail (NOT the official ADAC cycle)."""
+    wltc = _builtin("wltc_class3b")
+    tail = _read_csv(data_path("cycles/motorway_tail.csv"), "motorway_tail", provenance_of("cycles/motorway_tail.csv"))
+    keep = wltc.time_s <= ECOTEST_WLTC_CUT_S
+    t = np.concatenate([wltc.time_s[keep], ECOTEST_WLTC_CUT_S + 1.0 + tail.time_s])
+    v = np.concatenate([wltc.speed_mps[keep], tail.speed_mps])
+    # end at standstill so the cycle is closed (decelerate at 1.5 m/s^2 from the tail's last speed)
+    n_stop = int(np.ceil(v[-1] / 1.5))
+    t = np.concatenate([t, t[-1] + np.arange(1, n_stop + 2)])
+    v = np.concatenate([v, np.maximum(v[-1] - 1.5 * np.arange(1, n_stop + 2), 0.0)])
+    return Cycle(
+        "ecotest", t, v, np.zeros_like(v),
+        provenance="WLTC 3b (<= 1723 s) + " + tail.provenance,
+        notes=("Ecotest-like: WLTC class 3b cut at 1723 s plus a ~130 km/h motorway tail and a 1.5 m/s2 stop;"
+               " imitates the ADAC Ecotest and is not the official ADAC cycle",),
+    )  # fmt: skip
+
+
+def load_cycle(name_or_path: str | Path) -> Cycle:
+    """A built-in cycle by name (``wltc_class3b``, ``wltc_class3a``, ``udds``, ``hwfet``, ``us06``,
+    ``ecotest``) or any ``time_s,speed_kmh[,grade_pct]`` CSV file."""
+    key = str(name_or_path)
+    if key in builtin_cycle_names():
+        return _builtin(key)
+    p = Path(key)
+    if p.suffix.lower() == ".csv" or p.is_file():
+        if not p.is_file():
+            raise InputError("file not found", source=key)
+        return _read_csv(p, p.stem, f"user file {p}")
+    raise InputError(f"unknown cycle {key!r}; accepted: {', '.join(builtin_cycle_names())} or a CSV path")

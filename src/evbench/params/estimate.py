@@ -1,0 +1,188 @@
+"""Estimation of values missing from a spec sheet: fleet regressions and documented defaults.
+
+Every rule returns the value and a note saying how it was obtained; the note ends up in
+``Vehicle.estimated`` and is shown by ``evbench vehicle show`` and in every JSON output.
+The statistics are fitted on the shipped fleet (``data/fleet/specs.csv``) from the values given there
+(never from estimated ones) and can be refitted on a user's sheet with :func:`fleet_statistics`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+Row = Mapping[str, object]
+
+# --- documented defaults -------------------------------------------------------------------------
+# Seed 004 Table 1 constant reference efficiencies.
+BATTERY_EFFICIENCY = 0.9627
+INVERTER_EFFICIENCY = 0.9748
+GEARBOX_EFFICIENCY = 0.9564
+# AC charging (grid -> battery) efficiency so that grid consumption is comparable with official WLTP
+# figures, which include charging losses (ADAC/WLTP measurements of 2020-22 BEVs: 85-92 %). Assumption.
+AC_CHARGING_EFFICIENCY = 0.88
+# WLTP test mass ~ mass in running order + 25 kg + 15 % of the payload (~500 kg) -> +100 kg. Assumption.
+TEST_MASS_ADDER_KG = 100.0
+ROLLING_RESISTANCE_DEFAULT = 0.0080  # EU tyre label class B/C passenger tyre
+AUX_POWER_DEFAULT_W = 300.0  # 12 V net + pumps + controllers, HVAC off (WLTP)
+FRONT_LOAD_DEFAULT = {"FWD": 0.60, "RWD": 0.47, "AWD": 0.50}
+GROUND_CLEARANCE_DEFAULT_M = {"suv": 0.17, "van": 0.16, "pickup": 0.20}
+GROUND_CLEARANCE_OTHER_M = 0.14
+CG_HEIGHT_PER_HEIGHT = 0.33  # floor battery: h_cg ~ 1/3 of H100 (Model S 0.46 m at 1.445 m)
+MOTOR_MAX_SPEED_DEFAULT_RPM = {"PMSM": 16000.0, "IM": 15000.0, "EESM": 14000.0}
+MOTOR_MAX_SPEED_RANGE_RPM = (6000.0, 22000.0)
+ROTOR_INERTIA_PER_NM = 1.0e-4  # kg m^2 per N m peak torque (typical radial-flux traction machines)
+WHEEL_MASS_AT_R034_KG = 23.0  # wheel + tyre assembly mass for a 0.34 m radius wheel
+WHEEL_GYRATION_FRACTION = 0.45  # J = k m r0^2
+CELL_VOLTAGE_V = {"NMC": 3.65, "NCA": 3.6, "LFP": 3.2}
+CELL_CAPACITY_DEFAULT_AH = {"cylindrical": 4.8, "pouch": 60.0, "prismatic": 78.0}
+PACK_VOLTAGE_DEFAULT_V = 355.0
+DC_MEAN_OVER_MAX_DEFAULT = 0.60
+REGEN_MAX_DECEL_MPS2 = 2.5  # above ~0.25 g the brake blending hands over to friction brakes
+REGEN_FADE_SPEED_MPS = 5.0 / 3.6
+TOP_SPEED_DEFAULT_KMH = 160.0
+TIRE_BY_MASS = ((1500.0, "195/55 R16"), (1900.0, "215/55 R17"), (2300.0, "235/50 R19"), (1e9, "255/45 R20"))
+
+
+@dataclass(frozen=True)
+class Regression:
+    """A least-squares fit y = c0 + sum(c_i x_i) with its statistics."""
+
+    name: str
+    inputs: tuple[str, ...]
+    coefficients: tuple[float, ...]
+    r2: float
+    n: int
+
+    def __call__(self, *x: float) -> float:
+        return float(self.coefficients[0] + sum(c * v for c, v in zip(self.coefficients[1:], x, strict=True)))
+
+    @property
+    def note(self) -> str:
+        return f"regression {self.name} on {' and '.join(self.inputs)} (fleet n={self.n}, R2={self.r2:.2f})"
+
+
+def fit(name: str, inputs: Sequence[str], x: np.ndarray, y: np.ndarray) -> Regression:
+    """Ordinary least squares with intercept; x has shape (n, k)."""
+    a = np.column_stack([np.ones(len(y)), x])
+    coef, *_ = np.linalg.lstsq(a, y, rcond=None)
+    pred = a @ coef
+    ss_res = float(np.sum((y - pred) ** 2))
+    ss_tot = float(np.sum((y - y.mean()) ** 2)) or 1.0
+    return Regression(name, tuple(inputs), tuple(float(c) for c in coef), 1.0 - ss_res / ss_tot, len(y))
+
+
+@dataclass(frozen=True)
+class Ratio:
+    """A fleet-mean ratio y/x with its spread."""
+
+    name: str
+    value: float
+    std: float
+    n: int
+
+    @property
+    def note(self) -> str:
+        return f"fleet mean {self.name} = {self.value:.4g} (n={self.n}, sd={self.std:.2g})"
+
+
+@dataclass(frozen=True)
+class FleetStatistics:
+    """Ratios and regressions fitted on the given (not estimated) values of a fleet."""
+
+    net_over_gross: Ratio
+    track_over_width: Ratio
+    area_over_wh: Ratio
+    drag_coefficient: Ratio
+    torque_per_kw: dict[str, Ratio]
+    dc_mean_over_max: Ratio
+    dc_max_per_kwh: Ratio
+    curb_mass: Regression | None
+    top_speed: Regression | None
+    extra: dict[str, object] = field(default_factory=dict)
+
+
+def _num(row: Row, key: str) -> float | None:
+    v = row.get(key)
+    if v is None or v == "":
+        return None
+    try:
+        f = float(v)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        return None
+    return f if math.isfinite(f) else None
+
+
+def _ratio(name: str, pairs: list[tuple[float, float]], default: float) -> Ratio:
+    vals = np.array([a / b for a, b in pairs if b > 0])
+    if len(vals) == 0:
+        return Ratio(name + " (no fleet data: default)", default, 0.0, 0)
+    return Ratio(name, float(vals.mean()), float(vals.std()), len(vals))
+
+
+def fleet_statistics(rows: Sequence[Row]) -> FleetStatistics:
+    """Fit the estimation statistics on raw spec-sheet rows (column names of ``specs.csv``)."""
+
+    def pairs(a: str, b: str, fa=None, fb=None) -> list[tuple[float, float]]:
+        out = []
+        for r in rows:
+            va, vb = (fa(r) if fa else _num(r, a)), (fb(r) if fb else _num(r, b))
+            if va is not None and vb is not None:
+                out.append((va, vb))
+        return out
+
+    def wh(r: Row) -> float | None:
+        w, h = _num(r, "width_mm"), _num(r, "height_mm")
+        return None if w is None or h is None else w * h * 1e-6
+
+    track = pairs("track_front_mm", "width_mm") + pairs("track_rear_mm", "width_mm")
+    torque: dict[str, Ratio] = {}
+    allt: list[tuple[float, float]] = []
+    for mtype in ("PMSM", "IM", "EESM"):
+        pts = []
+        for r in rows:
+            for ax in ("front", "rear"):
+                if str(r.get(f"motor_{ax}_type") or "").upper() == mtype:
+                    t, p = _num(r, f"motor_{ax}_torque_nm"), _num(r, f"motor_{ax}_power_kw")
+                    if t is not None and p is not None:
+                        pts.append((t, p))
+        allt += pts
+        torque[mtype] = _ratio(f"torque/power {mtype} [Nm/kW]", pts, 2.2) if pts else None  # type: ignore
+    overall = _ratio("torque/power [Nm/kW]", allt, 2.2)
+    torque = {k: (v if v is not None else overall) for k, v in torque.items()}
+
+    # curb mass ~ footprint and gross battery energy
+    xs, ys = [], []
+    for r in rows:
+        m, length, w, e = (_num(r, k) for k in ("curb_mass_kg", "length_mm", "width_mm", "battery_gross_kwh"))
+        if None not in (m, length, w, e):
+            xs.append((length * w * 1e-6, e))
+            ys.append(m)
+    curb = (
+        fit("curb_mass_kg", ("length x width [m2]", "battery_gross_kwh"), np.array(xs), np.array(ys))
+        if len(ys) >= 4
+        else None
+    )
+    xs, ys = [], []
+    for r in rows:
+        v = _num(r, "top_speed_kmh")
+        p = sum(_num(r, f"motor_{ax}_power_kw") or 0.0 for ax in ("front", "rear"))
+        if v is not None and p > 0:
+            xs.append((math.log(p),))
+            ys.append(v)
+    top = fit("top_speed_kmh", ("ln(total power kW)",), np.array(xs), np.array(ys)) if len(ys) >= 4 else None
+
+    return FleetStatistics(
+        net_over_gross=_ratio("net/gross energy", pairs("battery_net_kwh", "battery_gross_kwh"), 0.92),
+        track_over_width=_ratio("track/width", track, 0.86),
+        area_over_wh=_ratio("frontal area/(width x height)", pairs("frontal_area_m2", "", fb=wh), 0.83),
+        drag_coefficient=_ratio("drag coefficient", [(c, 1.0) for c, _ in pairs("drag_coefficient", "drag_coefficient")], 0.28),
+        torque_per_kw=torque,
+        dc_mean_over_max=_ratio("dc mean/max power", pairs("dc_charge_mean_kw", "dc_charge_max_kw"), DC_MEAN_OVER_MAX_DEFAULT),
+        dc_max_per_kwh=_ratio("dc max power/gross energy [kW/kWh]", pairs("dc_charge_max_kw", "battery_gross_kwh"), 1.5),
+        curb_mass=curb,
+        top_speed=top,
+    )

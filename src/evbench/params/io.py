@@ -1,0 +1,137 @@
+"""Vehicle files (YAML) and the registry of built-in vehicles.
+
+A vehicle YAML file has one of two forms:
+
+``vehicle:`` a complete parameter set, nested like :class:`~evbench.params.vehicle.Vehicle`; keys may
+use I/O units (``peak_power_kw``, ``length_mm``, ``max_speed_kmh``) which are converted to SI on load.
+
+``spec:`` one flat spec-sheet row (the columns of ``specs.csv``); empty values are estimated.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import ValidationError
+
+from ..data.registry import data_path, names
+from ..errors import InputError
+from ..units import to_si_key
+from .base import validation_error_to_input_error
+from .spec_sheet import read_spec_sheet, vehicle_from_spec
+from .vehicle import Vehicle
+
+# SI suffix -> I/O suffix used when writing files (the reverse of evbench.units.IO_SUFFIXES)
+_OUT_SUFFIX = {"_j": ("_kwh", 1 / 3.6e6), "_w": ("_kw", 1e-3), "_radps": ("_rpm", 60 / (2 * 3.141592653589793)),
+               "_mps": ("_kmh", 3.6)}  # fmt: skip
+_KEEP = {"regen_max_decel_mps2"}
+# sub-trees kept as written: real-vehicle comparison values are stored in their published units
+_VERBATIM = {"real", "estimated"}
+
+
+def _to_si(obj: Any, source: str, path: str = "") -> Any:
+    if isinstance(obj, dict):
+        out: dict[str, Any] = {}
+        for key, value in obj.items():
+            if key in _VERBATIM:
+                out[key] = value
+                continue
+            si_key, factor = to_si_key(str(key))
+            if si_key in out:
+                raise InputError("given twice (in two units)", source=source, field=f"{path}{si_key}")
+            if factor != 1.0 and value is not None and not isinstance(value, dict | list):
+                if not isinstance(value, int | float) or isinstance(value, bool):
+                    raise InputError(f"not a number: {value!r}", source=source, field=f"{path}{key}")
+                value = value * factor
+            out[si_key] = _to_si(value, source, f"{path}{si_key}.")
+        return out
+    if isinstance(obj, list):
+        return [_to_si(v, source, f"{path}{i}.") for i, v in enumerate(obj)]
+    return obj
+
+
+def _to_io(obj: Any) -> Any:
+    if isinstance(obj, dict):
+        out = {}
+        for key, value in obj.items():
+            if key in _VERBATIM:
+                out[key] = value
+                continue
+            for si, (io, factor) in _OUT_SUFFIX.items():
+                if key.endswith(si) and key not in _KEEP and isinstance(value, int | float):
+                    key, value = key[: -len(si)] + io, value * factor
+                    break
+            out[key] = _to_io(value)
+        return out
+    if isinstance(obj, list | tuple):
+        return [_to_io(v) for v in obj]
+    return obj
+
+
+def vehicle_from_dict(data: dict[str, Any], source: str) -> Vehicle:
+    """Validate a vehicle mapping (``{"vehicle": {...}}`` or ``{"spec": {...}}``)."""
+    if not isinstance(data, dict) or len(data) != 1 or next(iter(data)) not in ("vehicle", "spec"):
+        raise InputError("top level must be a single key 'vehicle' (full parameters) or 'spec' (a spec row)",
+                         source=source)  # fmt: skip
+    kind, body = next(iter(data.items()))
+    if not isinstance(body, dict):
+        raise InputError(f"'{kind}' must be a mapping", source=source)
+    if kind == "spec":
+        return vehicle_from_spec({k: ("" if v is None else v) for k, v in body.items()}, source)
+    try:
+        return Vehicle.model_validate(_to_si(body, source))
+    except ValidationError as exc:
+        raise validation_error_to_input_error(exc, source) from None
+
+
+def read_vehicle_file(path: str | Path) -> Vehicle:
+    """Read a vehicle YAML file."""
+    p = Path(path)
+    if not p.is_file():
+        raise InputError("file not found", source=str(path))
+    try:
+        data = yaml.safe_load(p.read_text(encoding="utf-8"))
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}" if mark else ""
+        raise InputError(f"not valid YAML{where}", source=str(path)) from None
+    return vehicle_from_dict(data, str(path))
+
+
+def vehicle_to_dict(vehicle: Vehicle) -> dict[str, Any]:
+    """Mapping for a ``vehicle:`` YAML file (energies in kWh, powers in kW, speeds in km/h and rpm)."""
+    return {"vehicle": _to_io(vehicle.model_dump(mode="json"))}
+
+
+def write_vehicle_file(vehicle: Vehicle, path: str | Path) -> None:
+    """Write a complete ``vehicle:`` YAML file that reads back to the same vehicle."""
+    Path(path).write_text(yaml.safe_dump(vehicle_to_dict(vehicle), sort_keys=False), encoding="utf-8")
+
+
+@cache
+def builtin_vehicles() -> dict[str, Vehicle]:
+    """Built-in vehicles: the shipped fleet spec sheet plus the YAML files in ``data/vehicles``."""
+    out = dict(read_spec_sheet(data_path("fleet/specs.csv")))
+    for stem in names("vehicles", ".yaml"):
+        v = read_vehicle_file(data_path(f"vehicles/{stem}.yaml"))
+        out[v.id] = v
+    return out
+
+
+def load_vehicle(id_or_path: str | Path, specs: str | Path | None = None) -> Vehicle:
+    """A vehicle by built-in id, by YAML path, or by row id of the spec sheet ``specs``."""
+    key = str(id_or_path)
+    if specs is not None:
+        sheet = read_spec_sheet(specs)
+        if key not in sheet:
+            raise InputError(f"no row with id {key!r}; accepted: {', '.join(sheet)}", source=str(specs), field="id")
+        return sheet[key]
+    if key.endswith((".yaml", ".yml")) or Path(key).is_file():
+        return read_vehicle_file(key)
+    fleet = builtin_vehicles()
+    if key not in fleet:
+        raise InputError(f"unknown vehicle {key!r}; accepted: a YAML path or one of {', '.join(fleet)}")
+    return fleet[key]

@@ -1,0 +1,358 @@
+"""Typed, frozen vehicle parameters (SI units inside, unit suffix in every physical name).
+
+A :class:`Vehicle` is built from subsystem models. Values that were not given but estimated or
+defaulted are listed in ``Vehicle.estimated`` (dotted field path -> how it was obtained), so every
+output can show which numbers are the user's and which are evbench's.
+"""
+
+from __future__ import annotations
+
+import math
+from enum import StrEnum
+from functools import cached_property
+
+from pydantic import Field, field_validator, model_validator
+
+from .base import Efficiency, Fraction, Frozen, NonNegativeFloat, PositiveFloat
+from .chassis import Chassis
+from .tire_size import TireGeometry, parse_tire_size
+
+
+class MotorType(StrEnum):
+    """Electric machine type: permanent-magnet, induction, electrically excited synchronous."""
+
+    PMSM = "PMSM"
+    IM = "IM"
+    EESM = "EESM"
+
+
+class Axle(StrEnum):
+    """Axle a drive unit acts on."""
+
+    FRONT = "front"
+    REAR = "rear"
+
+
+class DriveLayout(StrEnum):
+    """Central machine with single-speed gearbox and differential, or two in-wheel machines on the axle."""
+
+    CENTRAL = "central"
+    IN_WHEEL = "in_wheel"
+
+
+class CellChemistry(StrEnum):
+    """Cathode chemistry of the battery cells."""
+
+    NMC = "NMC"
+    NCA = "NCA"
+    LFP = "LFP"
+
+
+class CellFormat(StrEnum):
+    """Cell format."""
+
+    CYLINDRICAL = "cylindrical"
+    POUCH = "pouch"
+    PRISMATIC = "prismatic"
+
+
+class BodyType(StrEnum):
+    """Body style."""
+
+    SEDAN = "sedan"
+    HATCHBACK = "hatchback"
+    SUV = "suv"
+    WAGON = "wagon"
+    COUPE = "coupe"
+    VAN = "van"
+    CONVERTIBLE = "convertible"
+    PICKUP = "pickup"
+
+
+class Dimensions(Frozen):
+    """Exterior dimensions (SAE J1100: L103 length, W103 width, H100 height, L101 wheelbase), m."""
+
+    length_m: PositiveFloat
+    width_m: PositiveFloat
+    height_m: PositiveFloat
+    wheelbase_m: PositiveFloat
+    track_front_m: PositiveFloat
+    track_rear_m: PositiveFloat
+    ground_clearance_m: PositiveFloat
+
+    @model_validator(mode="after")
+    def _chains(self) -> Dimensions:
+        if self.wheelbase_m >= self.length_m:
+            raise ValueError(
+                f"wheelbase_m {self.wheelbase_m:.3f} must be shorter than length_m {self.length_m:.3f}"
+            )
+        for name in ("track_front_m", "track_rear_m"):
+            if getattr(self, name) >= self.width_m:
+                raise ValueError(f"{name} {getattr(self, name):.3f} must be narrower than width_m")
+        return self
+
+
+class MassProperties(Frozen):
+    """Masses and centre of gravity. ``test_mass_kg`` is the mass simulated on cycles and manoeuvres."""
+
+    curb_mass_kg: PositiveFloat
+    test_mass_kg: PositiveFloat
+    front_axle_load_frac: Fraction = Field(description="static front axle load / total, at test mass")
+    cg_height_m: PositiveFloat
+    wheel_inertia_kgm2: PositiveFloat = Field(description="spin inertia of one wheel with tyre")
+
+    @model_validator(mode="after")
+    def _check(self) -> MassProperties:
+        if not 300.0 <= self.curb_mass_kg <= 6000.0:
+            raise ValueError(f"curb_mass_kg {self.curb_mass_kg} outside 300-6000 kg")
+        if self.test_mass_kg < self.curb_mass_kg * 0.9:
+            raise ValueError("test_mass_kg must not be far below curb_mass_kg")
+        return self
+
+
+class Aerodynamics(Frozen):
+    """Drag coefficient and frontal area."""
+
+    drag_coefficient: PositiveFloat
+    frontal_area_m2: PositiveFloat
+
+    @field_validator("drag_coefficient")
+    @classmethod
+    def _cd(cls, v: float) -> float:
+        if not 0.1 <= v <= 1.2:
+            raise ValueError(f"drag_coefficient {v} outside 0.1-1.2")
+        return v
+
+    @property
+    def cda_m2(self) -> float:
+        """Drag area Cd*A, m^2."""
+        return self.drag_coefficient * self.frontal_area_m2
+
+
+class Tire(Frozen):
+    """A tyre given by its ISO metric size; geometry derived from the code."""
+
+    size: str
+
+    @field_validator("size")
+    @classmethod
+    def _parse(cls, v: str) -> str:
+        return parse_tire_size(v).code
+
+    @cached_property
+    def geometry(self) -> TireGeometry:
+        """Parsed geometry (width, sidewall, radii)."""
+        return parse_tire_size(self.size)
+
+    @property
+    def width_m(self) -> float:
+        """Section width, m."""
+        return self.geometry.width_m
+
+    @property
+    def unloaded_radius_m(self) -> float:
+        """Free radius, m."""
+        return self.geometry.unloaded_radius_m
+
+    @property
+    def dynamic_radius_m(self) -> float:
+        """Dynamic rolling radius, m."""
+        return self.geometry.dynamic_radius_m
+
+
+class Tires(Frozen):
+    """Front and rear tyres and the rolling-resistance coefficient."""
+
+    front: Tire
+    rear: Tire
+    rolling_resistance_coefficient: PositiveFloat
+
+    @field_validator("rolling_resistance_coefficient")
+    @classmethod
+    def _rr(cls, v: float) -> float:
+        if not 0.003 <= v <= 0.03:
+            raise ValueError(f"rolling_resistance_coefficient {v} outside 0.003-0.03")
+        return v
+
+
+class DriveUnit(Frozen):
+    """Machine(s) on one axle with gearbox and inverter.
+
+    ``peak_power_w`` and ``peak_torque_nm`` are the axle totals (for ``in_wheel`` two machines share them);
+    ``gear_ratio`` is motor speed / wheel speed (1 for in-wheel direct drive).
+    """
+
+    axle: Axle
+    motor_type: MotorType
+    layout: DriveLayout = DriveLayout.CENTRAL
+    peak_power_w: PositiveFloat
+    peak_torque_nm: PositiveFloat
+    max_speed_radps: PositiveFloat
+    gear_ratio: PositiveFloat
+    gearbox_efficiency: Efficiency
+    inverter_efficiency: Efficiency
+    rotor_inertia_kgm2: NonNegativeFloat
+
+    @model_validator(mode="after")
+    def _check(self) -> DriveUnit:
+        base = self.peak_power_w / self.peak_torque_nm
+        if base > self.max_speed_radps:
+            raise ValueError(
+                f"base speed P/T = {base * 60 / (2 * math.pi):.0f} rpm exceeds max speed "
+                f"{self.max_speed_radps * 60 / (2 * math.pi):.0f} rpm"
+            )
+        if self.layout == DriveLayout.IN_WHEEL and self.gear_ratio > 1.5:
+            raise ValueError("in_wheel drive units are direct drive: gear_ratio must be <= 1.5")
+        return self
+
+    @property
+    def n_machines(self) -> int:
+        """Number of machines on the axle (1 central, 2 in-wheel)."""
+        return 2 if self.layout == DriveLayout.IN_WHEEL else 1
+
+    @property
+    def base_speed_radps(self) -> float:
+        """Corner speed of the torque envelope P/T, rad/s."""
+        return self.peak_power_w / self.peak_torque_nm
+
+
+class Battery(Frozen):
+    """Traction battery: energy, cells and the simple-mode efficiency (seed 004 Table 1: 96.27 %)."""
+
+    gross_energy_j: PositiveFloat
+    net_energy_j: PositiveFloat
+    chemistry: CellChemistry
+    cell_format: CellFormat
+    cells_series: int = Field(gt=0, le=400)
+    cells_parallel: int = Field(gt=0, le=200)
+    nominal_voltage_v: PositiveFloat
+    efficiency: Efficiency
+
+    @model_validator(mode="after")
+    def _check(self) -> Battery:
+        if self.net_energy_j > self.gross_energy_j:
+            raise ValueError("net_energy must not exceed gross_energy")
+        if not 100.0 <= self.nominal_voltage_v <= 1000.0:
+            raise ValueError(f"nominal_voltage_v {self.nominal_voltage_v} outside 100-1000 V")
+        return self
+
+    @property
+    def cell_capacity_ah(self) -> float:
+        """Capacity of one cell from gross energy and configuration, Ah."""
+        return self.gross_energy_j / 3600.0 / (self.cells_series * self.cells_parallel) / (
+            self.nominal_voltage_v / self.cells_series
+        )
+
+
+class Auxiliaries(Frozen):
+    """Constant auxiliary load (12 V net, pumps, controllers; HVAC off as in WLTP)."""
+
+    power_w: NonNegativeFloat
+
+
+class Charging(Frozen):
+    """DC fast charging and the AC charging efficiency used for grid (WLTP) consumption."""
+
+    dc_max_power_w: PositiveFloat
+    dc_mean_power_w: PositiveFloat
+    ac_charging_efficiency: Efficiency = Field(description="grid -> battery energy on the AC charger")
+
+    @model_validator(mode="after")
+    def _check(self) -> Charging:
+        if self.dc_mean_power_w > self.dc_max_power_w:
+            raise ValueError("dc_mean_power must not exceed dc_max_power")
+        return self
+
+
+class Brakes(Frozen):
+    """Regenerative-braking blending limits (friction brakes take the rest)."""
+
+    regen_max_decel_mps2: PositiveFloat = Field(description="deceleration up to which regen is used")
+    regen_max_power_w: PositiveFloat = Field(description="battery charge power limit while braking")
+    regen_fade_speed_mps: NonNegativeFloat = Field(description="below this speed regen fades to zero")
+
+
+class RealValues(Frozen):
+    """Measured or declared values of the real vehicle (comparison data, not model inputs).
+
+    ``None`` means unknown; these never enter the physics.
+    """
+
+    accel_0_100_s: PositiveFloat | None = None
+    wltp_consumption_kwh_100km: PositiveFloat | None = None
+    wltp_range_km: PositiveFloat | None = None
+    ecotest_consumption_kwh_100km: PositiveFloat | None = None
+    dc_charge_10_80_min: PositiveFloat | None = None
+    trunk_volume_l: PositiveFloat | None = None
+    slalom_18m_kmh: PositiveFloat | None = None
+    top_speed_kmh: PositiveFloat | None = None
+    price_eur: PositiveFloat | None = None
+
+
+class Vehicle(Frozen):
+    """A complete BEV parameter set."""
+
+    id: str = Field(pattern=r"^[A-Za-z0-9_.\-]+$")
+    name: str
+    model_year: int | None = None
+    body_type: BodyType
+    dimensions: Dimensions
+    mass: MassProperties
+    aero: Aerodynamics
+    tires: Tires
+    drive_units: tuple[DriveUnit, ...] = Field(min_length=1, max_length=2)
+    battery: Battery
+    auxiliaries: Auxiliaries
+    charging: Charging
+    brakes: Brakes
+    chassis: Chassis
+    max_speed_mps: PositiveFloat = Field(description="electronically limited top speed")
+    real: RealValues = RealValues()
+    estimated: dict[str, str] = Field(default_factory=dict, description="field path -> how it was estimated")
+    source: str = ""
+
+    @model_validator(mode="after")
+    def _check(self) -> Vehicle:
+        axles = [du.axle for du in self.drive_units]
+        if len(set(axles)) != len(axles):
+            raise ValueError("at most one drive unit per axle")
+        return self
+
+    @property
+    def drive(self) -> str:
+        """FWD, RWD or AWD from the drive units."""
+        axles = {du.axle for du in self.drive_units}
+        if len(axles) == 2:
+            return "AWD"
+        return "FWD" if Axle.FRONT in axles else "RWD"
+
+    def drive_unit(self, axle: Axle) -> DriveUnit | None:
+        """The drive unit on ``axle`` or None when that axle is not driven."""
+        for du in self.drive_units:
+            if du.axle == axle:
+                return du
+        return None
+
+    def with_changes(self, changes: dict[str, object], note: str | None = None) -> Vehicle:
+        """Copy with dotted-path changes (``{"mass.test_mass_kg": 1900}``), re-validated.
+
+        Changed paths are removed from ``estimated`` unless ``note`` is given (then recorded with it).
+        """
+        data = self.model_dump(mode="python")
+        data["drive_units"] = [dict(d) for d in data["drive_units"]]
+        estimated = dict(self.estimated)
+        for path, value in changes.items():
+            node = data
+            keys = path.split(".")
+            for k in keys[:-1]:
+                node = node[int(k)] if isinstance(node, list | tuple) else node[k]
+            if isinstance(node, list | tuple):
+                node[int(keys[-1])] = value
+            else:
+                node[keys[-1]] = value
+            if note is None:
+                estimated.pop(path, None)
+            else:
+                estimated[path] = note
+        data["estimated"] = estimated
+        return Vehicle.model_validate(data)
