@@ -1,0 +1,154 @@
+"""Machine maps: torque envelope and loss map over (speed, torque) on a uniform grid.
+
+The loss map is stored instead of an efficiency map because it interpolates well through zero torque
+(efficiency is undefined there) and gives motoring and generating in one table:
+``P_electrical = T * omega + P_loss(omega, T)``. Lookup is bilinear, vectorised and numba-compatible.
+Any machine model (generic, scaled reference, IPM dq) plugs in by producing a :class:`MachineMap`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+# standard grid used when maps of many variants are stacked for the batch kernels
+STANDARD_SPEED_POINTS = 61
+STANDARD_TORQUE_POINTS = 81
+
+
+@dataclass(frozen=True, eq=False)
+class MachineMap:
+    """Envelope and losses of the machine(s) of one drive unit (axle totals).
+
+    speed_radps: uniform grid 0..max speed, shape (ns,)
+    torque_nm: uniform grid -T..+T, shape (nt,)
+    loss_w: electrical input minus mechanical output, >= 0, shape (ns, nt)
+    max_torque_nm / min_torque_nm: motoring / generating envelope over speed, shape (ns,)
+    """
+
+    speed_radps: np.ndarray
+    torque_nm: np.ndarray
+    loss_w: np.ndarray
+    max_torque_nm: np.ndarray
+    min_torque_nm: np.ndarray
+    source: str = ""
+
+    def __post_init__(self) -> None:
+        ns, nt = len(self.speed_radps), len(self.torque_nm)
+        if self.loss_w.shape != (ns, nt):
+            raise ValueError(f"loss_w shape {self.loss_w.shape} != ({ns}, {nt})")
+        for name, grid in (("speed_radps", self.speed_radps), ("torque_nm", self.torque_nm)):
+            d = np.diff(grid)
+            if not np.allclose(d, d[0], rtol=1e-9, atol=1e-12) or d[0] <= 0:
+                raise ValueError(f"{name} must be a uniform increasing grid")
+        if np.any(self.loss_w < 0) or not np.all(np.isfinite(self.loss_w)):
+            raise ValueError("loss_w must be finite and >= 0")
+
+    @property
+    def max_speed_radps(self) -> float:
+        """Highest speed of the map, rad/s."""
+        return float(self.speed_radps[-1])
+
+    def loss(self, speed_radps, torque_nm) -> np.ndarray:
+        """Loss power at operating points (arrays broadcast), W."""
+        s, t = np.broadcast_arrays(np.asarray(speed_radps, float), np.asarray(torque_nm, float))
+        out = np.empty(s.shape)
+        _loss_many(self.speed_radps[0], self.speed_radps[1] - self.speed_radps[0], self.torque_nm[0],
+                   self.torque_nm[1] - self.torque_nm[0], self.loss_w, s.ravel(), t.ravel(), out.ravel())  # fmt: skip
+        return out
+
+    def envelope(self, speed_radps) -> tuple[np.ndarray, np.ndarray]:
+        """(max, min) torque at speed (linear interpolation), N m."""
+        s = np.asarray(speed_radps, float)
+        return np.interp(s, self.speed_radps, self.max_torque_nm), np.interp(s, self.speed_radps, self.min_torque_nm)
+
+    def efficiency(self, speed_radps, torque_nm) -> np.ndarray:
+        """Efficiency (motoring: P_mech/P_el, generating: P_el/P_mech); NaN where undefined (T*w = 0)."""
+        s, t = np.broadcast_arrays(np.asarray(speed_radps, float), np.asarray(torque_nm, float))
+        p_mech = s * t
+        p_loss = self.loss(s, t)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            eta = np.where(p_mech >= 0, p_mech / (p_mech + p_loss), (-p_mech - p_loss) / -p_mech)
+        eta = np.where(np.abs(p_mech) > 0, eta, np.nan)
+        return eta
+
+    def efficiency_grid(self, n_speed: int = 100, n_torque: int = 100):
+        """(speed grid, torque grid >= 0, motoring efficiency) within the envelope (NaN outside)."""
+        s = np.linspace(self.speed_radps[0], self.speed_radps[-1], n_speed)
+        t = np.linspace(0.0, float(self.max_torque_nm.max()), n_torque)
+        S, T = np.meshgrid(s, t, indexing="ij")
+        eta = self.efficiency(S, T)
+        tmax, _ = self.envelope(s)
+        eta[T > tmax[:, None] + 1e-9] = np.nan
+        return s, t, eta
+
+    def peak_efficiency(self) -> float:
+        """Highest motoring efficiency within the envelope."""
+        _, _, eta = self.efficiency_grid(80, 80)
+        return float(np.nanmax(eta))
+
+    def resample(self, n_speed: int = STANDARD_SPEED_POINTS, n_torque: int = STANDARD_TORQUE_POINTS) -> MachineMap:
+        """The same map on another uniform grid (same ranges)."""
+        s = np.linspace(self.speed_radps[0], self.speed_radps[-1], n_speed)
+        t = np.linspace(self.torque_nm[0], self.torque_nm[-1], n_torque)
+        S, T = np.meshgrid(s, t, indexing="ij")
+        tmax, tmin = self.envelope(s)
+        return MachineMap(s, t, self.loss(S, T), tmax, tmin, self.source)
+
+    def scaled(self, n_machines: int) -> MachineMap:
+        """Map of ``n_machines`` identical machines sharing the torque equally (axle total)."""
+        if n_machines == 1:
+            return self
+        k = float(n_machines)
+        return MachineMap(self.speed_radps, self.torque_nm * k, self.loss_w * k, self.max_torque_nm * k,
+                          self.min_torque_nm * k, f"{n_machines} x {self.source}")  # fmt: skip
+
+    def plot(self, ax=None, title: str = ""):
+        """Efficiency contour with the torque envelope; returns (fig, ax)."""
+        from ..._plotting import plot_machine_map
+
+        return plot_machine_map(self, ax=ax, title=title)
+
+
+@njit(cache=True, inline="always")
+def bilinear(x0: float, dx: float, y0: float, dy: float, table: np.ndarray, x: float, y: float) -> float:
+    """Bilinear lookup on a uniform grid, clamped at the edges."""
+    nx, ny = table.shape
+    fx = (x - x0) / dx
+    fy = (y - y0) / dy
+    if fx < 0.0:
+        fx = 0.0
+    if fy < 0.0:
+        fy = 0.0
+    if fx > nx - 1.000001:
+        fx = nx - 1.000001
+    if fy > ny - 1.000001:
+        fy = ny - 1.000001
+    i = int(fx)
+    j = int(fy)
+    ux = fx - i
+    uy = fy - j
+    return (table[i, j] * (1 - ux) * (1 - uy) + table[i + 1, j] * ux * (1 - uy)
+            + table[i, j + 1] * (1 - ux) * uy + table[i + 1, j + 1] * ux * uy)  # fmt: skip
+
+
+@njit(cache=True, inline="always")
+def interp_uniform(x0: float, dx: float, values: np.ndarray, x: float) -> float:
+    """Linear interpolation on a uniform 1-D grid, clamped."""
+    n = values.shape[0]
+    f = (x - x0) / dx
+    if f <= 0.0:
+        return values[0]
+    if f >= n - 1:
+        return values[n - 1]
+    i = int(f)
+    u = f - i
+    return values[i] * (1 - u) + values[i + 1] * u
+
+
+@njit(cache=True)
+def _loss_many(x0, dx, y0, dy, table, xs, ys, out):
+    for k in range(xs.shape[0]):
+        out[k] = bilinear(x0, dx, y0, dy, table, xs[k], ys[k])
