@@ -1,22 +1,59 @@
-"""Electric machine models behind one interface: each produces a :class:`MachineMap`."""
+"""Electric machine models behind one interface: each produces a :class:`MachineMap`.
+
+- ``scaled``: reference machine per type scaled by lambda = (T/T_ref)^(1/3) (seed 004 §3.2 eq. 1),
+  the default of the simulations;
+- ``generic``: the generic normalised loss models (kept as an option);
+- ``ipm``: interior-PM dq model (seed 001 eqs. 1-4) from electrical parameters (:mod:`.ipm`).
+"""
+
+from __future__ import annotations
 
 from .generic import generic_map
 from .maps import MachineMap
+from .scaled import (
+    ScaledMachine,
+    added_unsprung_mass_kg,
+    scale_reference,
+    scaled_machine_for,
+    unsprung_mass_added_per_wheel,
+)
 
-__all__ = ["MachineMap", "generic_map", "machine_map_for"]
+__all__ = [
+    "MACHINE_MODELS",
+    "MachineMap",
+    "ScaledMachine",
+    "added_unsprung_mass_kg",
+    "generic_map",
+    "machine_map_for",
+    "scale_reference",
+    "scaled_machine_for",
+    "unsprung_mass_added_per_wheel",
+]
+
+MACHINE_MODELS = ("scaled", "generic")
 
 
-def machine_map_for(drive_unit) -> MachineMap:
+def machine_map_for(drive_unit, model: str = "scaled") -> MachineMap:
     """The map the simulations use for a drive unit (axle totals, standard grid).
 
-    Hook for the powertrain models: today the generic type map scaled to the unit's torque, power and
-    max speed; ``n_machines`` in-wheel machines share the axle torque.
+    ``model="scaled"`` (default): the scaled reference machine of the unit's type (seed 004 eq. 1) with
+    the unit's peak torque, power and max speed; ``model="generic"``: the generic type map.
+    ``n_machines`` in-wheel machines share the axle torque.
     """
     n = drive_unit.n_machines
-    single = generic_map(
-        drive_unit.motor_type.value,
-        drive_unit.peak_torque_nm / n,
-        drive_unit.peak_power_w / n,
-        drive_unit.max_speed_radps,
-    )
+    if model == "scaled":
+        single = scaled_machine_for(drive_unit).machine_map()
+    elif model == "generic":
+        single = generic_map(
+            drive_unit.motor_type.value,
+            drive_unit.peak_torque_nm / n,
+            drive_unit.peak_power_w / n,
+            drive_unit.max_speed_radps,
+        )
+    else:
+        from ...errors import InputError
+
+        raise InputError(
+            f"unknown machine model {model!r}; accepted: {', '.join(MACHINE_MODELS)}", field="model"
+        )
     return single.scaled(n)
