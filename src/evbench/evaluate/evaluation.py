@@ -18,6 +18,7 @@ from ..params.vehicle import Vehicle
 # name -> "module:function"; order = order of the keys in the output
 PROVIDERS: dict[str, str] = {
     "longitudinal": "evbench.maneuvers.longitudinal_metrics:longitudinal_metrics",
+    "cost": "evbench.design.cost_metrics:cost_metrics",
 }
 
 
