@@ -66,8 +66,15 @@ SEAT_Y_M = 0.37
 
 
 def estimate_chassis(
-    mass_kg: float, front_frac: float, cg_height_m: float, wheelbase_m: float, track_front_m: float,
-    track_rear_m: float, width_m: float, height_m: float, length_m: float,
+    mass_kg: float,
+    front_frac: float,
+    cg_height_m: float,
+    wheelbase_m: float,
+    track_front_m: float,
+    track_rear_m: float,
+    width_m: float,
+    height_m: float,
+    length_m: float,
 ) -> tuple[Chassis, dict[str, str]]:
     """Simple chassis from mass, load split and dimensions; returns the chassis and estimate notes."""  # fmt: skip
     g = 9.80665

@@ -179,10 +179,16 @@ def fleet_statistics(rows: Sequence[Row]) -> FleetStatistics:
         net_over_gross=_ratio("net/gross energy", pairs("battery_net_kwh", "battery_gross_kwh"), 0.92),
         track_over_width=_ratio("track/width", track, 0.86),
         area_over_wh=_ratio("frontal area/(width x height)", pairs("frontal_area_m2", "", fb=wh), 0.83),
-        drag_coefficient=_ratio("drag coefficient", [(c, 1.0) for c, _ in pairs("drag_coefficient", "drag_coefficient")], 0.28),
+        drag_coefficient=_ratio(
+            "drag coefficient", [(c, 1.0) for c, _ in pairs("drag_coefficient", "drag_coefficient")], 0.28
+        ),
         torque_per_kw=torque,
-        dc_mean_over_max=_ratio("dc mean/max power", pairs("dc_charge_mean_kw", "dc_charge_max_kw"), DC_MEAN_OVER_MAX_DEFAULT),
-        dc_max_per_kwh=_ratio("dc max power/gross energy [kW/kWh]", pairs("dc_charge_max_kw", "battery_gross_kwh"), 1.5),
+        dc_mean_over_max=_ratio(
+            "dc mean/max power", pairs("dc_charge_mean_kw", "dc_charge_max_kw"), DC_MEAN_OVER_MAX_DEFAULT
+        ),
+        dc_max_per_kwh=_ratio(
+            "dc max power/gross energy [kW/kWh]", pairs("dc_charge_max_kw", "battery_gross_kwh"), 1.5
+        ),
         curb_mass=curb,
         top_speed=top,
     )

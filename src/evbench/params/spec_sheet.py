@@ -92,9 +92,7 @@ class _Row:
         raise InputError(f"unknown value {v!r}; accepted: {_choices(enum)}", source=self.source, field=col)
 
 
-def vehicle_from_spec(
-    raw: Mapping[str, object], source: str, stats: est.FleetStatistics | None = None
-) -> Vehicle:
+def vehicle_from_spec(raw: Mapping[str, object], source: str, stats: est.FleetStatistics | None = None) -> Vehicle:
     """Build a :class:`Vehicle` from one spec-sheet row, estimating empty cells."""
     stats = stats or shipped_fleet_statistics()
     r = _Row(raw, source)
@@ -247,7 +245,9 @@ def vehicle_from_spec(
             raise InputError(f"required for a {drive} vehicle (peak power of the {ax} machine, kW > 0)",
                              source=source, field=f"motor_{ax}_power_kw")  # fmt: skip
         ratio = stats.torque_per_kw[mtype.value]
-        torque = get(f"motor_{ax}_torque_nm", f"{prefix}.peak_torque_nm", lambda: (power * ratio.value, ratio.note + " x power"))  # noqa: B023
+        torque = get(
+            f"motor_{ax}_torque_nm", f"{prefix}.peak_torque_nm", lambda: (power * ratio.value, ratio.note + " x power")
+        )  # noqa: B023
         gear = r.num(f"gear_ratio_{ax}")
         v_top = top_kmh / KMH_PER_MPS
         lo, hi = est.MOTOR_MAX_SPEED_RANGE_RPM

@@ -83,9 +83,7 @@ class Dimensions(Frozen):
     @model_validator(mode="after")
     def _chains(self) -> Dimensions:
         if self.wheelbase_m >= self.length_m:
-            raise ValueError(
-                f"wheelbase_m {self.wheelbase_m:.3f} must be shorter than length_m {self.length_m:.3f}"
-            )
+            raise ValueError(f"wheelbase_m {self.wheelbase_m:.3f} must be shorter than length_m {self.length_m:.3f}")
         for name in ("track_front_m", "track_rear_m"):
             if getattr(self, name) >= self.width_m:
                 raise ValueError(f"{name} {getattr(self, name):.3f} must be narrower than width_m")
@@ -239,8 +237,11 @@ class Battery(Frozen):
     @property
     def cell_capacity_ah(self) -> float:
         """Capacity of one cell from gross energy and configuration, Ah."""
-        return self.gross_energy_j / 3600.0 / (self.cells_series * self.cells_parallel) / (
-            self.nominal_voltage_v / self.cells_series
+        return (
+            self.gross_energy_j
+            / 3600.0
+            / (self.cells_series * self.cells_parallel)
+            / (self.nominal_voltage_v / self.cells_series)
         )
 
 

@@ -107,7 +107,7 @@ class MachineMap:
 
     def plot(self, ax=None, title: str = ""):
         """Efficiency contour with the torque envelope; returns (fig, ax)."""
-        from ..._plotting import plot_machine_map
+        from ...report.plots import plot_machine_map
 
         return plot_machine_map(self, ax=ax, title=title)
 

@@ -1,0 +1,5 @@
+"""``python -m evbench`` runs the CLI."""
+
+from .cli import main
+
+main()

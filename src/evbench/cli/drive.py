@@ -1,0 +1,74 @@
+"""``evbench drive VEHICLE --cycle NAME|FILE [--specs FILE] [--json] [--plot FILE]``."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+
+from .common import console, fmt, print_json, select_vehicles
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``drive`` and ``cycles`` to ``app``."""
+
+    @app.command("drive")
+    def drive_cmd(
+        vehicle: Annotated[list[str] | None, typer.Argument(help="built-in id, YAML path or --specs row id")] = None,
+        cycle: Annotated[str, typer.Option(help="wltc_class3b, wltc_class3a, udds, hwfet, us06, ecotest or a CSV")] = "wltc_class3b",
+        specs: Annotated[str | None, typer.Option(help="spec sheet (CSV/xlsx) the ids refer to")] = None,
+        all_: Annotated[bool, typer.Option("--all", help="every built-in vehicle (or every --specs row)")] = False,
+        battery: Annotated[str, typer.Option(help="battery model: simple | ecm")] = "simple",
+        json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
+        plot: Annotated[str | None, typer.Option(help="write a plot of the (first) run to this PNG/SVG file")] = None,
+    ) -> None:  # fmt: skip
+        """Drive a cycle: distance, battery and grid consumption, whether the trace was followed."""
+        from rich.table import Table
+
+        from ..errors import InputError
+        from ..maneuvers.cycles import load_cycle
+        from ..maneuvers.drive import drive
+        from ..models.longitudinal import BatteryMode, LongitudinalSettings
+
+        if battery not in [m.value for m in BatteryMode]:
+            raise InputError(f"unknown battery model {battery!r}; accepted: simple, ecm", field="--battery")
+        vehicles = select_vehicles(vehicle, all_, specs)
+        cyc = load_cycle(cycle)
+        settings = LongitudinalSettings(battery_mode=BatteryMode(battery))
+        results = [drive(v, cyc, settings) for v in vehicles]
+        if plot:
+            fig, _ = results[0].plot()
+            fig.savefig(plot, dpi=120)
+        if json_:
+            if len(results) == 1:
+                print_json(results[0].to_json())
+            else:
+                print_json({"results": [{"id": v.id, **r.to_json()} for v, r in zip(vehicles, results, strict=True)]})
+            return
+        t = Table(title=f"{cyc.name}: {cyc.distance_m / 1e3:.3f} km, {cyc.duration_s:.0f} s")
+        for c in ("vehicle", "distance km", "battery kWh", "battery kWh/100km", "grid kWh/100km", "trace"):
+            t.add_column(c)
+        for v, r in zip(vehicles, results, strict=True):
+            trace = f"MISSED by {r.max_speed_shortfall_kmh:.1f} km/h" if r.trace_missed else "followed"
+            t.add_row(v.id, fmt(r.distance_km, 3), fmt(r.battery_energy_kwh, 3), fmt(r.consumption_battery_kwh_100km),
+                      fmt(r.consumption_grid_kwh_100km), trace)  # fmt: skip
+        console().print(t)
+        for note in cyc.notes:
+            console().print(f"note: {note}")
+
+    @app.command("cycles")
+    def cycles_cmd() -> None:
+        """List the built-in drive cycles with distance, duration and provenance."""
+        from rich.table import Table
+
+        from ..maneuvers.cycles import builtin_cycle_names, load_cycle
+
+        t = Table(title="built-in cycles")
+        for c in ("name", "distance km", "duration s", "max km/h", "provenance"):
+            t.add_column(c)
+        for name in builtin_cycle_names():
+            c = load_cycle(name)
+            t.add_row(
+                name, fmt(c.distance_m / 1e3, 3), fmt(c.duration_s, 0), fmt(c.max_speed_mps * 3.6, 1), c.provenance
+            )
+        console().print(t)

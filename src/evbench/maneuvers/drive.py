@@ -1,0 +1,353 @@
+"""Drive cycles and acceleration runs: ``drive``, ``drive_batch``, ``accelerate``, ``accel_batch``.
+
+Results are objects with named channels (``to_dataframe()``), ``metrics`` and ``plot()``.
+"""
+
+from __future__ import annotations
+
+from collections import OrderedDict
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+
+from ..errors import InputError
+from ..models import longitudinal as lm
+from ..models.longitudinal_params import LongitudinalArrays, pack_vehicles
+from ..params.vehicle import Vehicle
+from ..units import J_PER_KWH, KMH_PER_MPS
+from .cycles import Cycle, load_cycle
+
+DEFAULT_SETTINGS = lm.LongitudinalSettings()
+_PACK_CACHE: OrderedDict = OrderedDict()
+
+
+def _packed(vehicles: list[Vehicle], with_ecm: bool) -> LongitudinalArrays:
+    if len(vehicles) == 1:
+        key = (id(vehicles[0]), with_ecm)
+        hit = _PACK_CACHE.get(key)
+        if hit is not None and hit[0] is vehicles[0]:
+            return hit[1]
+        arr = pack_vehicles(vehicles, with_ecm)
+        _PACK_CACHE[key] = (vehicles[0], arr)
+        if len(_PACK_CACHE) > 256:
+            _PACK_CACHE.popitem(last=False)
+        return arr
+    return pack_vehicles(vehicles, with_ecm)
+
+
+def _as_cycle(cycle: Cycle | str) -> Cycle:
+    return cycle if isinstance(cycle, Cycle) else load_cycle(cycle)
+
+
+def _run_cycle(arr: LongitudinalArrays, cyc: Cycle, settings: lm.LongitudinalSettings, record: bool):
+    n = arr.mass.shape[0]
+    sums = np.zeros((n, lm.N_SUMS))
+    nt = len(cyc.time_s)
+    hist = np.zeros((n, nt, lm.N_CH)) if record else np.zeros((1, 1, lm.N_CH))
+    ecm = settings.battery_mode == lm.BatteryMode.ECM
+    lm.cycle_kernel(
+        cyc.time_s, cyc.speed_mps, cyc.grade_frac, arr.mass, arr.m_eff, arr.cda, arr.crr, arr.front_frac,
+        arr.cg_h, arr.wheelbase, arr.has_axle, arr.gear, arr.eta_gb, arr.r, arr.eta_inv, arr.w_max, arr.w_dx,
+        arr.t_y0, arr.t_dy, arr.mi, arr.loss_tabs, arr.tmax_tabs, arr.p_aux, arr.eta_batt, arr.regen_decel,
+        arr.regen_p_max, arr.regen_fade, 1 if ecm else 0, arr.e_gross, settings.initial_soc, arr.ecm_soc,
+        arr.ecm_ocv, arr.ecm_r0, arr.ecm_scal, arr.v_nom, settings.air_density_kgpm3, settings.road_friction,
+        settings.split_points, settings.split_refine, settings.trace_tolerance_mps, sums, hist, record,
+    )  # fmt: skip
+    return sums, hist
+
+
+@dataclass
+class DriveResult:
+    """Result of one vehicle on one cycle (SI channels; kWh and km only in the summary properties)."""
+
+    vehicle_id: str
+    cycle: Cycle
+    sums: np.ndarray
+    channels: dict[str, np.ndarray]
+    net_energy_j: float
+    ac_charging_efficiency: float
+    trace_tolerance_mps: float
+    battery_mode: str
+    notes: list[str] = field(default_factory=list)
+
+    @property
+    def distance_km(self) -> float:
+        """Distance actually driven, km."""
+        return float(self.sums[lm.DISTANCE_M] / 1e3)
+
+    @property
+    def battery_energy_kwh(self) -> float:
+        """Net internal battery energy used (discharge minus regen), kWh."""
+        return float(self.sums[lm.E_BATTERY_NET] / J_PER_KWH)
+
+    @property
+    def consumption_battery_kwh_100km(self) -> float:
+        """Battery (DC, internal) energy per 100 km."""
+        return self.battery_energy_kwh / self.distance_km * 100.0
+
+    @property
+    def consumption_grid_kwh_100km(self) -> float:
+        """Grid energy per 100 km incl. AC charging losses (comparable to official WLTP figures)."""
+        return self.consumption_battery_kwh_100km / self.ac_charging_efficiency
+
+    @property
+    def max_speed_shortfall_kmh(self) -> float:
+        """Largest amount by which the vehicle fell below the cycle speed, km/h."""
+        return float(self.sums[lm.MAX_SHORTFALL_MPS] * KMH_PER_MPS)
+
+    @property
+    def trace_missed(self) -> bool:
+        """True if the vehicle fell more than the tolerance (2 km/h) below the trace."""
+        return bool(self.sums[lm.MAX_SHORTFALL_MPS] > self.trace_tolerance_mps)
+
+    @property
+    def range_km(self) -> float:
+        """Range on this cycle from the net (usable) battery energy, km."""
+        return float(self.net_energy_j / (self.sums[lm.E_BATTERY_NET] / (self.sums[lm.DISTANCE_M] / 1e3)))
+
+    @property
+    def energy_breakdown_kwh(self) -> dict[str, float]:
+        """Where the energy went: road loads at the wheels, losses in each component, kWh."""
+        s = self.sums
+        return {name: float(s[i] / J_PER_KWH) for i, name in enumerate(lm.SUM_NAMES[: lm.DISTANCE_M])}
+
+    @property
+    def mean_drivetrain_efficiency(self) -> float:
+        """Traction energy at the wheels / DC energy drawn while discharging (excl. auxiliaries)."""
+        s = self.sums
+        dc_drive = s[lm.E_DC_OUT] - s[lm.E_AUX]
+        return float(s[lm.E_WHEEL_TRACTION] / dc_drive) if dc_drive > 0 else float("nan")
+
+    @property
+    def metrics(self) -> dict[str, float]:
+        """Summary metrics (finite floats)."""
+        return {
+            "distance_km": self.distance_km,
+            "battery_energy_kwh": self.battery_energy_kwh,
+            "consumption_battery_kwh_100km": self.consumption_battery_kwh_100km,
+            "consumption_grid_kwh_100km": self.consumption_grid_kwh_100km,
+            "max_speed_shortfall_kmh": self.max_speed_shortfall_kmh,
+            "range_km": self.range_km,
+        }
+
+    def to_json(self) -> dict:
+        """The JSON object of ``evbench drive --json``."""
+        return {
+            "cycle": self.cycle.name,
+            "distance_km": self.distance_km,
+            "battery_energy_kwh": self.battery_energy_kwh,
+            "consumption_battery_kwh_100km": self.consumption_battery_kwh_100km,
+            "consumption_grid_kwh_100km": self.consumption_grid_kwh_100km,
+            "trace_missed": self.trace_missed,
+            "max_speed_shortfall_kmh": self.max_speed_shortfall_kmh,
+        }
+
+    def to_dataframe(self):
+        """Time series (SI columns) as a pandas DataFrame."""
+        import pandas as pd
+
+        return pd.DataFrame({"time_s": self.cycle.time_s, **self.channels})
+
+    to_pandas = to_dataframe
+
+    def plot(self, axes=None):
+        """Speed trace, battery power and SOC; returns (fig, axes)."""
+        from ..report.plots import plot_drive
+
+        return plot_drive(self, axes=axes)
+
+
+@dataclass
+class BatchDriveResult:
+    """A batch of variants on one cycle: 1-D arrays over the variant axis."""
+
+    cycle: Cycle
+    sums: np.ndarray
+    net_energy_j: np.ndarray
+    ac_charging_efficiency: np.ndarray
+    trace_tolerance_mps: float
+
+    @cached_property
+    def distance_km(self) -> np.ndarray:
+        """Distance driven, km."""
+        return self.sums[:, lm.DISTANCE_M] / 1e3
+
+    @cached_property
+    def consumption_battery_kwh_100km(self) -> np.ndarray:
+        """Battery energy per 100 km."""
+        return self.sums[:, lm.E_BATTERY_NET] / J_PER_KWH / self.distance_km * 100.0
+
+    @cached_property
+    def consumption_grid_kwh_100km(self) -> np.ndarray:
+        """Grid energy per 100 km incl. charging losses."""
+        return self.consumption_battery_kwh_100km / self.ac_charging_efficiency
+
+    @cached_property
+    def range_km(self) -> np.ndarray:
+        """Range from usable energy, km."""
+        return self.net_energy_j / J_PER_KWH / self.consumption_battery_kwh_100km * 100.0
+
+    @cached_property
+    def max_speed_shortfall_kmh(self) -> np.ndarray:
+        """Largest shortfall below the trace, km/h."""
+        return self.sums[:, lm.MAX_SHORTFALL_MPS] * KMH_PER_MPS
+
+    @cached_property
+    def trace_missed(self) -> np.ndarray:
+        """Shortfall above the tolerance."""
+        return self.sums[:, lm.MAX_SHORTFALL_MPS] > self.trace_tolerance_mps
+
+    def __len__(self) -> int:
+        return self.sums.shape[0]
+
+
+def _check_cycle(vehicles: list[Vehicle], cyc: Cycle) -> None:
+    if not vehicles:
+        raise InputError("no vehicles given")
+
+
+def drive(
+    vehicle: Vehicle, cycle: Cycle | str = "wltc_class3b", settings: lm.LongitudinalSettings | None = None
+) -> DriveResult:
+    """Drive ``vehicle`` over ``cycle`` (a :class:`Cycle` or a built-in name / CSV path)."""
+    settings = settings or DEFAULT_SETTINGS
+    cyc = _as_cycle(cycle)
+    ecm = settings.battery_mode == lm.BatteryMode.ECM
+    arr = _packed([vehicle], ecm)
+    sums, hist = _run_cycle(arr, cyc, settings, settings.record)
+    channels = {name: hist[0, :, i] for i, name in enumerate(lm.CHANNEL_NAMES)} if settings.record else {}
+    res = DriveResult(
+        vehicle.id, cyc, sums[0], channels, vehicle.battery.net_energy_j,
+        vehicle.charging.ac_charging_efficiency, settings.trace_tolerance_mps, settings.battery_mode.value,
+    )  # fmt: skip
+    if res.distance_km <= 0:
+        raise InputError("the cycle has no distance", source=cyc.name)
+    if res.trace_missed:
+        res.notes.append(
+            f"trace missed: up to {res.max_speed_shortfall_kmh:.1f} km/h below the cycle for "
+            f"{res.sums[lm.TIME_BEHIND_S]:.0f} s"
+        )
+    return res
+
+
+def drive_batch(
+    vehicles: list[Vehicle], cycle: Cycle | str = "wltc_class3b", settings: lm.LongitudinalSettings | None = None
+) -> BatchDriveResult:
+    """Drive a batch of variants (arrays over the variant axis; no time series recorded)."""
+    settings = settings or DEFAULT_SETTINGS
+    cyc = _as_cycle(cycle)
+    _check_cycle(vehicles, cyc)
+    arr = pack_vehicles(list(vehicles), settings.battery_mode == lm.BatteryMode.ECM)
+    sums, _ = _run_cycle(arr, cyc, settings, False)
+    return BatchDriveResult(
+        cyc, sums, arr.e_net.copy(), np.array([v.charging.ac_charging_efficiency for v in vehicles]),
+        settings.trace_tolerance_mps,
+    )  # fmt: skip
+
+
+# --- acceleration and top speed ---------------------------------------------------------------------
+
+
+@dataclass
+class AccelResult:
+    """Full-power acceleration from standstill and the top speed."""
+
+    vehicle_id: str
+    accel_0_100_s: float
+    top_speed_kmh: float
+    top_speed_limited_by: str
+    time_s: np.ndarray
+    speed_mps: np.ndarray
+
+    @property
+    def metrics(self) -> dict[str, float]:
+        """0-100 km/h time (s) and top speed (km/h)."""
+        return {"accel_0_100_s": self.accel_0_100_s, "top_speed_kmh": self.top_speed_kmh}
+
+    def to_dataframe(self):
+        """Speed over time as a DataFrame."""
+        import pandas as pd
+
+        return pd.DataFrame({"time_s": self.time_s, "speed_mps": self.speed_mps})
+
+    def plot(self, ax=None):
+        """Speed over time; returns (fig, ax)."""
+        from ..report.plots import plot_accel
+
+        return plot_accel(self, ax=ax)
+
+
+def _top_speeds(arr: LongitudinalArrays, settings: lm.LongitudinalSettings) -> tuple[np.ndarray, list[str]]:
+    """Top speed: the lowest of electronic limit, max motor speed and the power/resistance balance."""
+    n = arr.mass.shape[0]
+    v = np.linspace(1.0, 120.0, 2381)  # m/s, 0.05 m/s steps
+    f_res = 0.5 * settings.air_density_kgpm3 * arr.cda[:, None] * v**2 + (arr.mass * 9.80665 * arr.crr)[:, None]
+    f_cap = np.zeros((n, v.size))
+    w_cap = np.full(n, np.inf)
+    for ax in range(2):
+        w = v[None, :] / arr.r[:, ax : ax + 1] * arr.gear[:, ax : ax + 1]
+        tmax = np.stack([np.interp(w[i], np.arange(arr.tmax_tabs.shape[1]) * arr.w_dx[i, ax],
+                                   arr.tmax_tabs[arr.mi[i, ax]]) for i in range(n)])  # fmt: skip
+        f = tmax * (arr.gear[:, ax] * arr.eta_gb[:, ax] / arr.r[:, ax])[:, None]
+        f[w > arr.w_max[:, ax : ax + 1] * 1.0001] = 0.0
+        f_cap += np.where(arr.has_axle[:, ax : ax + 1], f, 0.0)
+        v_w = np.where(arr.has_axle[:, ax], arr.w_max[:, ax] * arr.r[:, ax] / arr.gear[:, ax], np.inf)
+        w_cap = np.minimum(w_cap, v_w)
+    ok = f_cap >= f_res
+    # highest speed reachable continuously from low speed
+    first_bad = np.where((~ok).any(axis=1), (~ok).argmax(axis=1), v.size)
+    v_power = np.where(first_bad > 0, v[np.maximum(first_bad - 1, 0)], 0.0)
+    v_other = np.minimum(w_cap, arr.v_max_limit)
+    # within one grid step of the motor-speed or electronic limit: that limit binds
+    top = np.where(v_power >= v_other - 0.1, v_other, v_power)
+    reasons = []
+    for i in range(n):
+        if top[i] < v_other[i]:
+            reasons.append("power vs road load")
+        elif arr.v_max_limit[i] <= w_cap[i] + 1e-6:
+            reasons.append("electronic limit")
+        else:
+            reasons.append("max motor speed")
+    return top, reasons
+
+
+def accel_batch(
+    vehicles: list[Vehicle],
+    settings: lm.LongitudinalSettings | None = None,
+    v_target_kmh: float = 100.0,
+    record: bool = False,
+    voltage_ratio: np.ndarray | None = None,
+) -> dict[str, np.ndarray]:
+    """0-100 km/h times (s) and top speeds (km/h) of a batch; inf time = not reached within 60 s."""  # fmt: skip
+    settings = settings or DEFAULT_SETTINGS
+    arr = _packed(list(vehicles), False)
+    n = len(vehicles)
+    out = np.zeros(n)
+    t_end = 60.0
+    nsteps = int(t_end / settings.accel_dt_s)
+    hist = np.zeros((n, nsteps)) if record else np.zeros((1, 1))
+    vr = np.ones(n) if voltage_ratio is None else np.asarray(voltage_ratio, float)
+    lm.accel_kernel(
+        arr.mass, arr.m_eff, arr.cda, arr.crr, arr.front_frac, arr.cg_h, arr.wheelbase, arr.has_axle, arr.gear,
+        arr.eta_gb, arr.r, arr.w_max, arr.w_dx, arr.mi, arr.tmax_tabs, arr.v_max_limit,
+        settings.air_density_kgpm3, settings.road_friction, settings.accel_dt_s, t_end, v_target_kmh / KMH_PER_MPS,
+        vr, out, hist, record,
+    )  # fmt: skip
+    top, reasons = _top_speeds(arr, settings)
+    res = {"accel_0_100_s": out, "top_speed_kmh": top * KMH_PER_MPS, "top_speed_limited_by": np.array(reasons)}
+    if record:
+        res["speed_mps"] = hist
+        res["time_s"] = np.arange(nsteps) * settings.accel_dt_s
+    return res
+
+
+def accelerate(vehicle: Vehicle, settings: lm.LongitudinalSettings | None = None) -> AccelResult:
+    """Full-power run from standstill: 0-100 km/h time and top speed of ``vehicle``."""
+    r = accel_batch([vehicle], settings, record=True)
+    t100 = float(r["accel_0_100_s"][0])
+    speed = r["speed_mps"][0]
+    t = r["time_s"]
+    keep = t <= (min(t100, 55.0) + 5.0 if np.isfinite(t100) else 60.0)
+    return AccelResult(vehicle.id, t100, float(r["top_speed_kmh"][0]), str(r["top_speed_limited_by"][0]), t[keep],
+                       speed[keep])  # fmt: skip
