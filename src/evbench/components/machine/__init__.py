@@ -30,18 +30,28 @@ __all__ = [
     "unsprung_mass_added_per_wheel",
 ]
 
-MACHINE_MODELS = ("scaled", "generic")
+MACHINE_MODELS = ("scaled", "generic", "ipm")
 
 
-def machine_map_for(drive_unit, model: str = "scaled") -> MachineMap:
+def machine_map_for(drive_unit, model: str = "scaled", dc_voltage_v: float | None = None) -> MachineMap:
     """The map the simulations use for a drive unit (axle totals, standard grid).
 
     ``model="scaled"`` (default): the scaled reference machine of the unit's type (seed 004 eq. 1) with
-    the unit's peak torque, power and max speed; ``model="generic"``: the generic type map.
-    ``n_machines`` in-wheel machines share the axle torque.
+    the unit's peak torque, power and max speed; ``model="generic"``: the generic type map;
+    ``model="ipm"``: IPM dq model with parameters derived from the rating at ``dc_voltage_v`` (V, needed),
+    envelope capped at the rated power. ``n_machines`` in-wheel machines share the axle torque.
     """
     n = drive_unit.n_machines
-    if model == "scaled":
+    if model == "ipm":
+        from ...errors import InputError
+        from .ipm import ipm_from_rating, ipm_map
+
+        if dc_voltage_v is None:
+            raise InputError("model 'ipm' needs dc_voltage_v (the pack voltage, V)", field="dc_voltage_v")
+        t, p, w = drive_unit.peak_torque_nm / n, drive_unit.peak_power_w / n, drive_unit.max_speed_radps
+        params = ipm_from_rating(t, p, w, dc_voltage_v)
+        single = ipm_map(params, w, power_limit_w=p)
+    elif model == "scaled":
         single = scaled_machine_for(drive_unit).machine_map()
     elif model == "generic":
         single = generic_map(
@@ -53,7 +63,5 @@ def machine_map_for(drive_unit, model: str = "scaled") -> MachineMap:
     else:
         from ...errors import InputError
 
-        raise InputError(
-            f"unknown machine model {model!r}; accepted: {', '.join(MACHINE_MODELS)}", field="model"
-        )
+        raise InputError(f"unknown machine model {model!r}; accepted: {', '.join(MACHINE_MODELS)}", field="model")
     return single.scaled(n)
