@@ -1,0 +1,51 @@
+"""One numba entry point for every tyre model, used by the vehicle models' time-step loops.
+
+``kind``: :data:`MAGIC_FORMULA` (coefficients tuple ``c``), :data:`LINEAR` or :data:`QUADRATIC` (parameters
+tuple ``s`` = :class:`SimpleTireParams`). All return (Fx, Fy, Mz) in N, N m, ISO W-axis (see
+``magic_formula``), for forward rolling.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+from numba import njit
+
+from .magic_formula import mf_forces
+
+MAGIC_FORMULA = 0
+LINEAR = 1
+QUADRATIC = 2
+
+
+class SimpleTireParams(NamedTuple):
+    """Parameters of the linear and quadratic tyres (SI; ``mu`` only limits the quadratic tyre)."""
+
+    cornering_stiffness_per_load_per_rad: float  # linear: C_alpha = k Fz
+    slip_stiffness_per_load: float  # both: C_kappa = k Fz
+    quad_a1_per_rad: float  # seed 003 eq. 5 coefficient a1 (1/rad)
+    quad_a2_per_n_rad: float  # seed 003 eq. 5 coefficient a2 (1/(N rad))
+    mu: float
+    pneumatic_trail_m: float
+    relaxation_length_m: float
+
+
+@njit(cache=True)
+def tire_forces(kind, c, s, fz, kappa, alpha, gamma, vx, mirror, with_mz):
+    """(Fx, Fy, Mz) of a tyre of model ``kind``; MF uses coefficients ``c``, the others ``s``."""
+    if fz <= 0.0:
+        return 0.0, 0.0, 0.0
+    if kind == MAGIC_FORMULA:
+        fx, fy, mz, _mx, _my = mf_forces(c, fz, kappa, alpha, gamma, vx, mirror, with_mz)
+        return fx, fy, mz
+    fx = s.slip_stiffness_per_load * fz * kappa
+    if kind == LINEAR:
+        fy = -s.cornering_stiffness_per_load_per_rad * fz * alpha
+    else:
+        # seed 003 eq. 5 as printed: F_y = (-a1 Fz + a2 Fz^2) alpha in the seed's convention (F_y with the
+        # sign of alpha); ISO: F_y = -(...) alpha. Limited to mu Fz (our addition, documented).
+        fy = -(-s.quad_a1_per_rad * fz + s.quad_a2_per_n_rad * fz * fz) * alpha
+        lim = s.mu * fz
+        fy = min(max(fy, -lim), lim)
+        fx = min(max(fx, -lim), lim)
+    return fx, fy, -s.pneumatic_trail_m * fy
