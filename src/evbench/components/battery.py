@@ -1,19 +1,93 @@
 """Battery cell equivalent circuit (R0 + two RC pairs, seed 001 Fig. 1) and the series x parallel pack.
 
-PLACEHOLDER parameters (to be replaced by the powertrain issue with shipped OCV curves per chemistry
-and SOC-dependent resistances). The contract used by the longitudinal kernel is
-:class:`PackEcm` and the numba function :func:`pack_power_step`.
+Cell model (seed 001 Fig. 1, "double-polarisation" model; discharge current positive):
+
+    v_t = OCV(soc) - R0(soc) i - v1 - v2
+    dv_k/dt = -v_k / tau_k + i R_k / tau_k          (k = 1, 2;  tau_k = R_k C_k)
+    dsoc/dt = -i / Q
+
+The RC states are advanced exactly for a current held over the step (zero-order hold):
+v_k <- v_k e^(-dt/tau_k) + R_k i (1 - e^(-dt/tau_k)). Losses are i^2 R0 + v1^2/R1 + v2^2/R2 (the
+current through each RC resistor is v_k/R_k); the heat released in the pack equals these Joule losses
+(assumption: reversible/entropic heat neglected).
+
+Per-chemistry data: OCV(soc) and the SOC dependence of R0 are shipped as ``data/ocv/<chem>.csv``
+(representative curves, see provenance). Resistances scale inversely with cell capacity through a
+specific resistance in ohm*Ah (CHEMISTRIES; assumption from typical automotive cells: a 60 Ah NMC
+pouch cell has R0 ~ 0.8 mOhm, a 5 Ah NCA 21700 cell ~ 12 mOhm). R1 and R2 are constant over SOC
+(the kernel contract passes them as scalars); R0 varies with SOC.
+
+Pack = cells_series x cells_parallel identical cells (seed 001 Fig. 1 right), no cell-to-cell spread.
+Net/gross: the usable (displayed) SOC window 0..1 is a gross-SOC window of width net/gross with
+NET_BOTTOM_SHARE of the reserve at the bottom (assumption).
+
+The contract used by the longitudinal kernel is :class:`PackEcm` + :func:`pack_ecm` and the numba
+function :func:`pack_power_step` (signature and return tuple fixed).
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
+from functools import cache
 from typing import NamedTuple
 
 import numpy as np
 from numba import njit
 
+from ..data.registry import data_path
+from ..errors import InputError
 from ..params.vehicle import Battery
+
+# share of the gross-net reserve kept below the usable window (the rest above), assumption
+NET_BOTTOM_SHARE = 0.6
+
+
+@dataclass(frozen=True)
+class Chemistry:
+    """Cell parameters of one chemistry (per unit capacity where capacity matters).
+
+    specific_r0_ohm_ah: R0 at mid SOC x capacity; r1_frac, r2_frac: R1, R2 as fractions of R0 (mid SOC);
+    tau1_s, tau2_s: RC time constants; v_min_v / v_max_v: cell voltage limits; max_discharge_c /
+    max_charge_c: continuous current limits in C (1/h); source: where the numbers come from.
+    """
+
+    name: str
+    specific_r0_ohm_ah: float
+    r1_frac: float
+    tau1_s: float
+    r2_frac: float
+    tau2_s: float
+    v_min_v: float
+    v_max_v: float
+    max_discharge_c: float
+    max_charge_c: float
+    source: str
+
+
+CHEMISTRIES: dict[str, Chemistry] = {
+    "NMC": Chemistry("NMC", 0.050, 0.35, 15.0, 0.45, 400.0, 2.8, 4.2, 5.0, 3.0,
+                     "typical graphite/NMC automotive cell values (assumption)"),
+    "NCA": Chemistry("NCA", 0.060, 0.35, 15.0, 0.50, 400.0, 2.7, 4.2, 5.0, 2.5,
+                     "typical graphite/NCA cylindrical cell values (assumption)"),
+    "LFP": Chemistry("LFP", 0.055, 0.30, 20.0, 0.40, 500.0, 2.5, 3.65, 4.0, 3.0,
+                     "typical graphite/LFP prismatic cell values (assumption)"),
+}  # fmt: skip
+
+
+@cache
+def ocv_table(chemistry: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(soc grid, OCV V, R0 factor) of a chemistry from ``data/ocv/<chem>.csv``."""
+    chem = str(getattr(chemistry, "value", chemistry))
+    if chem not in CHEMISTRIES:
+        raise InputError(f"unknown cell chemistry {chem!r}; accepted: {', '.join(CHEMISTRIES)}", field="chemistry")
+    arr = np.loadtxt(data_path(f"ocv/{chem.lower()}.csv"), delimiter=",", comments="#", skiprows=3)
+    soc, ocv, r0f = arr[:, 0], arr[:, 1], arr[:, 2]
+    if not (np.allclose(np.diff(soc), soc[1] - soc[0]) and soc[0] == 0.0 and soc[-1] == 1.0):
+        raise InputError("soc column must be a uniform grid 0..1", source=f"ocv/{chem.lower()}.csv", field="soc")
+    for a in (soc, ocv, r0f):
+        a.setflags(write=False)
+    return soc, ocv, r0f
 
 
 class PackEcm(NamedTuple):
@@ -35,27 +109,25 @@ class PackEcm(NamedTuple):
     i_cell_max_charge_a: float
 
 
-def _placeholder_ocv(chemistry: str, soc: np.ndarray) -> np.ndarray:
-    if chemistry == "LFP":
-        return 3.0 + 0.25 * soc + 0.08 * np.tanh((soc - 0.05) * 20) + 0.1 * np.maximum(soc - 0.95, 0) * 20
-    return 3.3 + 0.85 * soc - 0.1 * np.exp(-soc * 15) + 0.05 * np.maximum(soc - 0.9, 0) * 10
+def cell_ecm(chemistry: str, capacity_ah: float, cells_series: int = 1, cells_parallel: int = 1) -> PackEcm:
+    """ECM of a cell of ``chemistry`` and ``capacity_ah`` (Ah) in an n_s x n_p pack."""
+    if not (math.isfinite(capacity_ah) and 0.1 <= capacity_ah <= 2000.0):
+        raise InputError(f"cell capacity {capacity_ah} Ah outside 0.1-2000 Ah", field="cell_capacity_ah")
+    soc, ocv, r0f = ocv_table(chemistry)  # validates the chemistry name
+    chem = CHEMISTRIES[str(getattr(chemistry, "value", chemistry))]
+    r0_mid = chem.specific_r0_ohm_ah / capacity_ah
+    return PackEcm(
+        soc_grid=soc, ocv_cell_v=ocv, r0_cell_ohm=r0_mid * r0f,
+        r1_cell_ohm=chem.r1_frac * r0_mid, tau1_s=chem.tau1_s, r2_cell_ohm=chem.r2_frac * r0_mid,
+        tau2_s=chem.tau2_s, cells_series=int(cells_series), cells_parallel=int(cells_parallel),
+        capacity_cell_c=capacity_ah * 3600.0, v_cell_min=chem.v_min_v, v_cell_max=chem.v_max_v,
+        i_cell_max_discharge_a=chem.max_discharge_c * capacity_ah, i_cell_max_charge_a=chem.max_charge_c * capacity_ah,
+    )  # fmt: skip
 
 
 def pack_ecm(battery: Battery) -> PackEcm:
-    """ECM of ``battery`` (placeholder values: R0 such that the pack loses ~2 % at 1C)."""
-    soc = np.linspace(0.0, 1.0, 21)
-    ocv = _placeholder_ocv(battery.chemistry.value, soc)
-    q_ah = battery.cell_capacity_ah
-    v_nom = battery.nominal_voltage_v / battery.cells_series
-    r0 = 0.012 * v_nom / q_ah * np.ones_like(soc) * (1.0 + 0.5 * np.exp(-soc * 8.0))
-    return PackEcm(
-        soc_grid=soc, ocv_cell_v=ocv, r0_cell_ohm=r0,
-        r1_cell_ohm=0.006 * v_nom / q_ah, tau1_s=20.0, r2_cell_ohm=0.004 * v_nom / q_ah, tau2_s=400.0,
-        cells_series=battery.cells_series, cells_parallel=battery.cells_parallel,
-        capacity_cell_c=q_ah * 3600.0, v_cell_min=2.5 if battery.chemistry.value == "LFP" else 3.0,
-        v_cell_max=3.65 if battery.chemistry.value == "LFP" else 4.2,
-        i_cell_max_discharge_a=5.0 * q_ah, i_cell_max_charge_a=3.0 * q_ah,
-    )  # fmt: skip
+    """ECM of ``battery``: cell of its chemistry and capacity (gross energy / cells / nominal voltage)."""
+    return cell_ecm(battery.chemistry.value, battery.cell_capacity_ah, battery.cells_series, battery.cells_parallel)
 
 
 @njit(cache=True)
@@ -72,14 +144,22 @@ def _interp_soc(soc_grid, values, soc):
 
 
 @njit(cache=True)
-def pack_power_step(
-    power_w, soc, v1, v2, dt_s, soc_grid, ocv_cell_v, r0_cell_ohm, r1, tau1, r2, tau2, n_s, n_p, q_c
-):
+def _rc_loss(v1, r1, v2, r2):
+    out = 0.0
+    if r1 > 0.0:
+        out += v1 * v1 / r1
+    if r2 > 0.0:
+        out += v2 * v2 / r2
+    return out
+
+
+@njit(cache=True)
+def pack_power_step(power_w, soc, v1, v2, dt_s, soc_grid, ocv_cell_v, r0_cell_ohm, r1, tau1, r2, tau2, n_s, n_p, q_c):
     """Advance the pack ECM by dt under terminal power ``power_w`` (+ discharge).
 
     Returns (pack current A, terminal voltage V, new soc, new v1, new v2, loss W, delivered power W).
-    The cell current solves p = i (E - i R0) with E = OCV - v1 - v2; if p exceeds E^2/(4 R0), the
-    deliverable maximum is taken (the caller sees delivered < requested).
+    The cell current solves p = i (E - i R0) with E = OCV - v1 - v2 (the smaller root); if p exceeds
+    E^2/(4 R0), the deliverable maximum is taken (the caller sees delivered < requested).
     """
     ocv = _interp_soc(soc_grid, ocv_cell_v, soc)
     r0 = _interp_soc(soc_grid, r0_cell_ohm, soc)
@@ -93,8 +173,207 @@ def pack_power_step(
     v_t = e - i_cell * r0
     a1 = math.exp(-dt_s / tau1)
     a2 = math.exp(-dt_s / tau2)
+    loss_cell = i_cell * i_cell * r0 + _rc_loss(v1, r1, v2, r2)
     v1_new = v1 * a1 + r1 * (1.0 - a1) * i_cell
     v2_new = v2 * a2 + r2 * (1.0 - a2) * i_cell
-    loss_cell = i_cell * i_cell * r0 + v1 * v1 / r1 + v2 * v2 / r2
     soc_new = soc - i_cell * dt_s / q_c
     return (i_cell * n_p, v_t * n_s, soc_new, v1_new, v2_new, loss_cell * n_s * n_p, p_cell * n_s * n_p)
+
+
+@njit(cache=True)
+def _simulate(mode, t, u, soc0, soc_grid, ocv, r0_tab, r1, tau1, r2, tau2, n_s, n_p, q_c, out):
+    """mode 0: u = pack current (A, + discharge); mode 1: u = terminal power (W, + discharge).
+
+    out columns: current A, terminal V, soc, v1, v2, loss W, ocv V (pack).
+    """
+    soc = soc0
+    v1 = 0.0
+    v2 = 0.0
+    n = t.shape[0]
+    for k in range(n):
+        dt = t[k + 1] - t[k] if k + 1 < n else (t[k] - t[k - 1] if k > 0 else 0.0)
+        o = _interp_soc(soc_grid, ocv, soc)
+        r0 = _interp_soc(soc_grid, r0_tab, soc)
+        if mode == 0:
+            i_cell = u[k] / n_p
+            v_t = o - v1 - v2 - r0 * i_cell
+            loss = i_cell * i_cell * r0 + _rc_loss(v1, r1, v2, r2)
+            out[k, 0] = i_cell * n_p
+            out[k, 1] = v_t * n_s
+            out[k, 2] = soc
+            out[k, 3] = v1
+            out[k, 4] = v2
+            out[k, 5] = loss * n_s * n_p
+            out[k, 6] = o * n_s
+            if dt > 0.0:
+                a1 = math.exp(-dt / tau1)
+                a2 = math.exp(-dt / tau2)
+                v1 = v1 * a1 + r1 * (1.0 - a1) * i_cell
+                v2 = v2 * a2 + r2 * (1.0 - a2) * i_cell
+                soc -= i_cell * dt / q_c
+        else:
+            cur, v_pack, soc_n, v1_n, v2_n, loss_w, _ = pack_power_step(
+                u[k], soc, v1, v2, dt if dt > 0 else 1e-9, soc_grid, ocv, r0_tab, r1, tau1, r2, tau2, n_s, n_p, q_c
+            )
+            out[k, 0] = cur
+            out[k, 1] = v_pack
+            out[k, 2] = soc
+            out[k, 3] = v1
+            out[k, 4] = v2
+            out[k, 5] = loss_w
+            out[k, 6] = o * n_s
+            if dt > 0.0:
+                soc, v1, v2 = soc_n, v1_n, v2_n
+
+
+PACK_CHANNELS = ("current_a", "terminal_voltage_v", "soc", "v1_cell_v", "v2_cell_v", "loss_w", "ocv_v")
+
+
+@dataclass
+class PackResult:
+    """Time history of a pack simulation (named channels, SI) with metrics and plot."""
+
+    time_s: np.ndarray
+    channels: dict[str, np.ndarray]
+
+    def to_dataframe(self):
+        """Channels as a pandas DataFrame indexed by time_s."""
+        import pandas as pd
+
+        return pd.DataFrame(self.channels, index=pd.Index(self.time_s, name="time_s"))
+
+    @property
+    def metrics(self) -> dict[str, float]:
+        """Charge/energy throughput and losses (finite floats): Ah, kWh, W."""
+        t = self.time_s
+        c = self.channels
+        p = c["current_a"] * c["terminal_voltage_v"]
+        e_out = float(np.trapezoid(np.maximum(p, 0.0), t)) / 3.6e6
+        e_in = float(np.trapezoid(np.maximum(-p, 0.0), t)) / 3.6e6
+        return {
+            "energy_out_kwh": e_out,
+            "energy_in_kwh": e_in,
+            "loss_kwh": float(np.trapezoid(c["loss_w"], t)) / 3.6e6,
+            "peak_loss_w": float(np.max(c["loss_w"])) if len(t) else 0.0,
+            "min_voltage_v": float(np.min(c["terminal_voltage_v"])) if len(t) else 0.0,
+            "max_voltage_v": float(np.max(c["terminal_voltage_v"])) if len(t) else 0.0,
+            "final_soc": float(c["soc"][-1]) if len(t) else 0.0,
+        }
+
+    def plot(self, axes=None):
+        """Current, terminal voltage and SOC over time; returns (fig, axes)."""
+        import matplotlib
+
+        matplotlib.use("Agg", force=False)
+        import matplotlib.pyplot as plt
+
+        if axes is None:
+            fig, axes = plt.subplots(3, 1, sharex=True, figsize=(7, 6))
+        else:
+            fig = axes[0].figure
+        for ax, key, label in zip(axes, ("current_a", "terminal_voltage_v", "soc"),
+                                  ("current [A]", "terminal voltage [V]", "SOC [-]"), strict=True):  # fmt: skip
+            ax.plot(self.time_s, self.channels[key])
+            ax.set_ylabel(label)
+            ax.grid(True, alpha=0.3)
+        axes[-1].set_xlabel("time [s]")
+        return fig, axes
+
+
+@dataclass(frozen=True)
+class BatteryPack:
+    """A pack of ``cells_series`` x ``cells_parallel`` ECM cells with limits and its usable window.
+
+    ``soc_min``/``soc_max``: gross-SOC window that is usable (net energy); voltages in V, currents in A.
+    """
+
+    ecm: PackEcm
+    chemistry: str
+    soc_min: float
+    soc_max: float
+    nominal_voltage_v: float
+
+    @classmethod
+    def from_battery(cls, battery: Battery) -> BatteryPack:
+        """Pack of a vehicle battery; usable window from net/gross with NET_BOTTOM_SHARE at the bottom."""
+        reserve = 1.0 - battery.net_energy_j / battery.gross_energy_j
+        lo = NET_BOTTOM_SHARE * reserve
+        return cls(pack_ecm(battery), battery.chemistry.value, lo, lo + (1.0 - reserve), battery.nominal_voltage_v)
+
+    @property
+    def cells_series(self) -> int:
+        """Cells in series."""
+        return self.ecm.cells_series
+
+    @property
+    def cells_parallel(self) -> int:
+        """Cells in parallel."""
+        return self.ecm.cells_parallel
+
+    @property
+    def capacity_ah(self) -> float:
+        """Pack capacity, Ah."""
+        return self.ecm.capacity_cell_c / 3600.0 * self.cells_parallel
+
+    @property
+    def voltage_range_v(self) -> tuple[float, float]:
+        """(min, max) pack voltage from the cell limits, V."""
+        return self.ecm.v_cell_min * self.cells_series, self.ecm.v_cell_max * self.cells_series
+
+    @property
+    def max_discharge_current_a(self) -> float:
+        """Pack discharge current limit, A."""
+        return self.ecm.i_cell_max_discharge_a * self.cells_parallel
+
+    @property
+    def max_charge_current_a(self) -> float:
+        """Pack charge current limit, A."""
+        return self.ecm.i_cell_max_charge_a * self.cells_parallel
+
+    def gross_soc(self, net_soc):
+        """Gross SOC of a displayed (net) SOC, both 0..1."""
+        return self.soc_min + np.asarray(net_soc, float) * (self.soc_max - self.soc_min)
+
+    def ocv_v(self, soc) -> np.ndarray:
+        """Pack open-circuit voltage at gross SOC, V."""
+        return np.interp(soc, self.ecm.soc_grid, self.ecm.ocv_cell_v) * self.cells_series
+
+    def r0_ohm(self, soc) -> np.ndarray:
+        """Pack ohmic resistance at gross SOC, ohm."""
+        return np.interp(soc, self.ecm.soc_grid, self.ecm.r0_cell_ohm) * self.cells_series / self.cells_parallel
+
+    def dc_resistance_ohm(self, soc: float = 0.5) -> float:
+        """Long-pulse resistance R0 + R1 + R2 of the pack at ``soc``, ohm."""
+        e = self.ecm
+        return float(self.r0_ohm(soc) + (e.r1_cell_ohm + e.r2_cell_ohm) * self.cells_series / self.cells_parallel)
+
+    def energy_j(self, soc_from: float, soc_to: float) -> float:
+        """Open-circuit energy between two gross SOCs (integral of OCV dQ), J (positive if soc_to > soc_from)."""
+        s = np.linspace(soc_from, soc_to, 201)
+        return float(np.trapezoid(self.ocv_v(s), s)) * self.capacity_ah * 3600.0
+
+    def _run(self, mode: int, time_s, u, soc0: float) -> PackResult:
+        t = np.ascontiguousarray(np.asarray(time_s, float))
+        uu = np.ascontiguousarray(np.broadcast_to(np.asarray(u, float), t.shape))
+        if t.ndim != 1 or len(t) < 2 or np.any(np.diff(t) <= 0):
+            raise InputError("time_s must be an increasing 1-D array with >= 2 points", field="time_s")
+        if not 0.0 <= soc0 <= 1.0:
+            raise InputError(f"soc0 = {soc0} outside 0-1", field="soc0")
+        e = self.ecm
+        out = np.zeros((len(t), len(PACK_CHANNELS)))
+        _simulate(mode, t, uu, float(soc0), e.soc_grid, e.ocv_cell_v, e.r0_cell_ohm, e.r1_cell_ohm, e.tau1_s,
+                  e.r2_cell_ohm, e.tau2_s, float(e.cells_series), float(e.cells_parallel), e.capacity_cell_c, out)  # fmt: skip
+        return PackResult(t, {name: out[:, i].copy() for i, name in enumerate(PACK_CHANNELS)})
+
+    def simulate_current(self, time_s, current_a, soc0: float = 0.9) -> PackResult:
+        """Pack response to a current profile (A, + discharge; held over each step) from gross ``soc0``."""
+        return self._run(0, time_s, current_a, soc0)
+
+    def simulate_power(self, time_s, power_w, soc0: float = 0.9) -> PackResult:
+        """Pack response to a terminal-power profile (W, + discharge) from gross ``soc0``."""
+        return self._run(1, time_s, power_w, soc0)
+
+
+def battery_pack(battery: Battery) -> BatteryPack:
+    """The :class:`BatteryPack` of a vehicle battery."""
+    return BatteryPack.from_battery(battery)
