@@ -1,0 +1,133 @@
+"""Three-phase voltage-source inverter losses (seed 001: DC/DC + three-phase VSI; here the VSI only).
+
+Conduction losses of a two-level bridge under sinusoidal PWM (average over a fundamental period, per
+switch/diode pair; standard closed forms for a sine-triangle modulated leg with modulation index m and
+power factor cos(phi), I the phase-current amplitude):
+
+    P_cond,T = u_T0 I (1/(2 pi) + m cos(phi)/8) + r_T I^2 (1/8 + m cos(phi)/(3 pi))
+    P_cond,D = u_D0 I (1/(2 pi) - m cos(phi)/8) + r_D I^2 (1/8 - m cos(phi)/(3 pi))
+
+Switching losses: the switched energy per pulse scales linearly with current and DC voltage,
+    P_sw = f_sw (E_on + E_off + E_rr)_ref (I/pi) / I_ref (V_dc/V_ref)^k_v      (per switch/diode pair)
+with I/pi the mean of a half-wave. Six pairs per inverter. For a SiC MOSFET module u_T0 = 0 and
+the body diode carries only the dead time (approximated with the same diode parameters).
+
+Simple mode: a constant efficiency (DriveUnit.inverter_efficiency; SIMPLE_MODE_EFFICIENCY is the
+documented default, seed 004 Table 1 uses one average power-electronics efficiency).
+Parameter sets: representative automotive modules (assumption, orders of magnitude of 2020
+datasheets), not a specific product.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import InputError
+
+SIMPLE_MODE_EFFICIENCY = 0.97  # average inverter efficiency on a cycle (assumption, typical 2020 Si IGBT)
+
+
+@dataclass(frozen=True)
+class InverterParameters:
+    """Semiconductor parameters of one inverter (SI). Voltage range: accepted DC-link voltage."""
+
+    name: str
+    u_t0_v: float  # switch threshold voltage
+    r_t_ohm: float  # switch on-state slope resistance
+    u_d0_v: float  # diode threshold voltage
+    r_d_ohm: float  # diode slope resistance
+    e_sw_ref_j: float  # E_on + E_off + E_rr at (i_ref, v_ref)
+    i_ref_a: float
+    v_ref_v: float
+    k_v: float  # voltage exponent of switching energy
+    switching_frequency_hz: float
+    v_dc_min_v: float
+    v_dc_max_v: float
+    i_max_a: float  # phase current amplitude limit
+    fixed_loss_w: float = 30.0  # gate drives, control board, DC-link capacitor (assumption)
+
+    def __post_init__(self) -> None:
+        for name in ("u_t0_v", "r_t_ohm", "u_d0_v", "r_d_ohm", "e_sw_ref_j"):
+            if not getattr(self, name) >= 0:
+                raise InputError(f"{name} = {getattr(self, name)} must be >= 0", field=name)
+        for name in ("i_ref_a", "v_ref_v", "switching_frequency_hz", "v_dc_max_v", "i_max_a"):
+            if not getattr(self, name) > 0:
+                raise InputError(f"{name} = {getattr(self, name)} must be > 0", field=name)
+        if not 0 < self.v_dc_min_v < self.v_dc_max_v:
+            raise InputError(f"DC range {self.v_dc_min_v}-{self.v_dc_max_v} V invalid", field="v_dc_min_v")
+
+
+SI_IGBT_400V = InverterParameters(
+    name="Si IGBT 650 V class (400 V systems)", u_t0_v=0.8, r_t_ohm=1.3e-3, u_d0_v=0.9, r_d_ohm=1.0e-3,
+    e_sw_ref_j=0.040, i_ref_a=600.0, v_ref_v=400.0, k_v=1.3, switching_frequency_hz=10e3,
+    v_dc_min_v=200.0, v_dc_max_v=480.0, i_max_a=900.0,
+)  # fmt: skip
+SIC_MOSFET_800V = InverterParameters(
+    name="SiC MOSFET 1200 V class (800 V systems)", u_t0_v=0.0, r_t_ohm=2.6e-3, u_d0_v=1.2, r_d_ohm=2.0e-3,
+    e_sw_ref_j=0.012, i_ref_a=400.0, v_ref_v=800.0, k_v=1.2, switching_frequency_hz=12e3,
+    v_dc_min_v=450.0, v_dc_max_v=920.0, i_max_a=700.0,
+)  # fmt: skip
+INVERTERS = {"si_igbt_400v": SI_IGBT_400V, "sic_mosfet_800v": SIC_MOSFET_800V}
+
+
+def inverter_for_voltage(nominal_voltage_v: float) -> InverterParameters:
+    """The representative inverter of a voltage class: SiC 800 V above 500 V nominal, else Si IGBT 400 V."""
+    return SIC_MOSFET_800V if nominal_voltage_v > 500.0 else SI_IGBT_400V
+
+
+def inverter_loss_w(
+    params: InverterParameters,
+    current_amplitude_a,
+    dc_voltage_v,
+    modulation_index=0.9,
+    power_factor=0.9,
+    switching_frequency_hz: float | None = None,
+) -> np.ndarray:
+    """Conduction + switching + fixed loss of the whole inverter (6 switch/diode pairs), W; arrays broadcast.
+
+    current_amplitude_a: phase-current amplitude I; modulation_index m in 0..1.15 (SVPWM);
+    power_factor cos(phi) in -1..1 (negative: generating).
+    """
+    i = np.abs(np.asarray(current_amplitude_a, float))
+    v = np.asarray(dc_voltage_v, float)
+    m = np.clip(np.asarray(modulation_index, float), 0.0, 1.155)
+    pf = np.clip(np.asarray(power_factor, float), -1.0, 1.0)
+    f_sw = params.switching_frequency_hz if switching_frequency_hz is None else float(switching_frequency_hz)
+    mc = m * pf
+    p_t = params.u_t0_v * i * (1 / (2 * math.pi) + mc / 8) + params.r_t_ohm * i**2 * (1 / 8 + mc / (3 * math.pi))
+    p_d = params.u_d0_v * i * (1 / (2 * math.pi) - mc / 8) + params.r_d_ohm * i**2 * (1 / 8 - mc / (3 * math.pi))
+    p_sw = (
+        f_sw * params.e_sw_ref_j * (i / math.pi) / params.i_ref_a * (np.maximum(v, 0.0) / params.v_ref_v) ** params.k_v
+    )
+    return 6.0 * (np.maximum(p_t, 0.0) + np.maximum(p_d, 0.0) + p_sw) + params.fixed_loss_w
+
+
+def inverter_efficiency(
+    params: InverterParameters, ac_power_w, dc_voltage_v, power_factor: float = 0.9, modulation_index: float = 0.9
+) -> np.ndarray:
+    """Efficiency at an AC power (motoring) from the phase current I = 2 P / (3 V_ph cos phi), V_ph = m V_dc/2."""
+    p = np.abs(np.asarray(ac_power_w, float))
+    v_ph = modulation_index * np.asarray(dc_voltage_v, float) / 2.0
+    i = 2.0 * p / (3.0 * v_ph * abs(power_factor))
+    loss = inverter_loss_w(params, i, dc_voltage_v, modulation_index, power_factor)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(p > 0, p / (p + loss), np.nan)
+
+
+def check_pack_voltage(
+    cells_series: int, v_cell_min_v: float, v_cell_max_v: float, params: InverterParameters, source: str = ""
+) -> None:
+    """Raise :class:`InputError` if the pack voltage range n_s x [v_min, v_max] leaves the inverter's range."""
+    lo, hi = cells_series * v_cell_min_v, cells_series * v_cell_max_v
+    if lo < params.v_dc_min_v or hi > params.v_dc_max_v:
+        n_lo = math.ceil(params.v_dc_min_v / v_cell_min_v)
+        n_hi = math.floor(params.v_dc_max_v / v_cell_max_v)
+        raise InputError(
+            f"{cells_series} cells in series give {lo:.0f}-{hi:.0f} V, outside the inverter range "
+            f"{params.v_dc_min_v:.0f}-{params.v_dc_max_v:.0f} V ({params.name}); accepted: {n_lo}-{n_hi} cells",
+            source=source or None,
+            field="battery.cells_series",
+        )
