@@ -1,0 +1,35 @@
+"""Design studies at scale: design spaces, sweeps, sensitivity, multi-objective optimisation, executors
+(serial, local processes, Dask distributed) and a resumable SQLite result store. See ``docs/studies.md``.
+
+Python API::
+
+    from evbench.studies import load_study, run_study
+    result = run_study(load_study("examples/powertrain_study.yaml"), executor="local", db="id3.db")
+    result.to_dataframe(); result.metrics; result.plot("pareto")
+"""
+
+from __future__ import annotations
+
+from importlib import import_module
+from typing import Any
+
+_LAZY = {
+    "Study": "evbench.studies.space",
+    "load_study": "evbench.studies.space",
+    "study_from_dict": "evbench.studies.space",
+    "run_study": "evbench.studies.runner",
+    "open_session": "evbench.studies.runner",
+    "StudyResult": "evbench.studies.results",
+    "ResultStore": "evbench.studies.store",
+    "make_executor": "evbench.studies.executors",
+    "derive_vehicle": "evbench.studies.derive",
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        return getattr(import_module(_LAZY[name]), name)
+    raise AttributeError(f"module 'evbench.studies' has no attribute {name!r}")
+
+
+__all__ = list(_LAZY)

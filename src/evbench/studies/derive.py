@@ -1,0 +1,293 @@
+"""Design point -> vehicle: apply the design variables to the base and re-derive dependent parameters.
+
+Seed 000 (Angerer et al. 2019, Fig. 1): the design variables (machine torques and speeds per axle, gear
+ratios, battery size, topology) go through a *parameter adaption* before the manoeuvre simulation so that
+every concept is parameterised by the same rules and concepts stay comparable. The rule set here:
+
+1. **Topology** (``FWD``, ``RWD``, ``AWD``, ``in_wheel_FWD``, ``in_wheel_RWD``, ``in_wheel_AWD``; ``in_wheel``
+   = four in-wheel machines as in seed 001): a newly driven axle copies the drive unit of the base's other
+   axle unless its own variables are given. A central unit turned in-wheel keeps its wheel torque and
+   wheel speed (torque x ratio, max speed / ratio), gear ratio 1, no gearbox loss.
+2. **Machines**: power/torque/ratio/type per axle; the maximum machine speed is a machine property and is
+   kept (a longer ratio lowers the motor-limited top speed) but raised to 1.2 x base speed P/T when the
+   envelope needs it; rotor inertia scales with torque (``params.estimate.ROTOR_INERTIA_PER_NM``).
+3. **Battery**: ``battery_net_kwh`` keeps the base's net/gross ratio, cells in series and pack voltage (the
+   cell capacity follows the energy); DC charging and regen power keep the base's C-rate.
+4. **Masses** (changes relative to the base, so the base car is reproduced exactly):
+   pack mass = gross energy / pack specific energy by chemistry (``PACK_SPECIFIC_ENERGY_KWH_PER_KG``);
+   machine mass from the torque-scaled reference machines (``components.machine.scaled``, seed 004 eq. 1);
+   inverter and gearbox masses from the linear rules below. Curb and test mass change by the sum;
+   the front axle load moves with the masses (battery at mid-wheelbase, units on their axles).
+5. **Chassis**: re-estimated for the new mass and load split with ``params.chassis.estimate_chassis``
+   (or a ``derive.chassis`` hook ``"module:function"``, ``f(vehicle) -> Vehicle``, e.g. the chassis
+   adaption of the concept-variation issue), plus the in-wheel machines' unsprung mass per wheel.
+   ``evbench.design.mass_model`` can replace rule 4 later through the same kind of hook.
+
+Assumptions (stated, not from the seeds): the constants below; CG height kept; tyres kept.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from functools import lru_cache
+from importlib import import_module
+from typing import Any
+
+from pydantic import ValidationError
+
+from ..errors import InputError
+from ..params import estimate as est
+from ..params.base import validation_error_to_input_error
+from ..params.chassis import estimate_chassis
+from ..params.vehicle import CellChemistry, CellFormat, DriveLayout, MotorType, Vehicle
+from ..units import J_PER_KWH, RADPS_PER_RPM
+
+TOPOLOGIES: dict[str, tuple[tuple[str, ...], str]] = {
+    "FWD": (("front",), "central"),
+    "RWD": (("rear",), "central"),
+    "AWD": (("front", "rear"), "central"),
+    "in_wheel_FWD": (("front",), "in_wheel"),
+    "in_wheel_RWD": (("rear",), "in_wheel"),
+    "in_wheel_AWD": (("front", "rear"), "in_wheel"),
+}
+TOPOLOGY_ALIASES = {"in_wheel": "in_wheel_AWD", "in-wheel": "in_wheel_AWD", "inwheel": "in_wheel_AWD"}
+
+# pack-level gravimetric energy density (gross kWh per kg pack), assumption of 2020-24 series packs
+PACK_SPECIFIC_ENERGY_KWH_PER_KG = {"NMC": 0.165, "NCA": 0.175, "LFP": 0.135}
+INVERTER_MASS_FIXED_KG, INVERTER_MASS_PER_KW = 3.0, 0.04  # per machine; ~9 kg for 150 kW (assumption)
+GEARBOX_MASS_FIXED_KG, GEARBOX_MASS_PER_KNM_WHEEL = 12.0, 3.0  # ~24 kg for 4 kN m wheel torque (assumption)
+BATTERY_X_FROM_REAR_FRAC = 0.5  # floor pack centred between the axles
+MIN_MAX_SPEED_OVER_BASE = 1.2
+
+AXLE_KEYS = ("power_kw", "torque_nm", "gear_ratio", "motor_type", "max_speed_rpm")
+GLOBAL_KEYS = ("topology", "gear_ratio", "battery_net_kwh", "battery_chemistry", "cell_format")
+DESIGN_KEYS = GLOBAL_KEYS + tuple(f"{ax}_{k}" for ax in ("front", "rear") for k in AXLE_KEYS)
+
+
+def _vehicle_paths() -> set[str]:
+    """Top-level dotted leaf paths a variable may set directly (``aero.drag_coefficient``, ...)."""
+    out: set[str] = set()
+
+    def walk(model, prefix: str) -> None:
+        for name, f in model.model_fields.items():
+            ann = f.annotation
+            if isinstance(ann, type) and hasattr(ann, "model_fields"):
+                walk(ann, f"{prefix}{name}.")
+            else:
+                out.add(f"{prefix}{name}")
+
+    walk(Vehicle, "")
+    return out - {"id", "name", "drive_units", "estimated", "source"}
+
+
+def check_variable_names(study, source: str) -> None:
+    """Raise :class:`InputError` for a variable that is neither a design key nor a vehicle field path."""
+    paths = _vehicle_paths()
+    for i, var in enumerate(study.variables):
+        if var.name not in DESIGN_KEYS and var.name not in paths:
+            raise InputError(
+                f"unknown variable {var.name!r}; accepted: {', '.join(DESIGN_KEYS)} or a vehicle field path "
+                "such as aero.drag_coefficient",
+                source=source,
+                field=f"variables.{i}.name",
+            )
+        if var.name in ("topology", "battery_chemistry", "cell_format") or var.name.endswith("_motor_type"):
+            if var.kind != "categorical":
+                raise InputError(f"{var.name} must be categorical", source=source, field=f"variables.{i}.kind")
+        if var.name == "topology":
+            for c in var.choices:
+                normalise_topology(str(c), source=source, field=f"variables.{i}.choices")
+
+
+def normalise_topology(name: str, source: str | None = None, field: str | None = None) -> str:
+    """Canonical topology name (case-insensitive, ``in-wheel`` -> ``in_wheel_AWD``)."""
+    if name in TOPOLOGIES:
+        return name
+    low = name.lower()
+    if low in TOPOLOGY_ALIASES:
+        return TOPOLOGY_ALIASES[low]
+    for key in TOPOLOGIES:
+        if key.lower() == low.replace("-", "_"):
+            return key
+    raise InputError(f"unknown topology {name!r}; accepted: {', '.join(TOPOLOGIES)}, in_wheel",
+                     source=source, field=field)  # fmt: skip
+
+
+def base_topology(vehicle: Vehicle) -> str:
+    """Topology name of a vehicle."""
+    axles = tuple(sorted((du.axle.value for du in vehicle.drive_units), key=("front", "rear").index))
+    layout = vehicle.drive_units[0].layout.value
+    for name, (ax, lay) in TOPOLOGIES.items():
+        if ax == axles and lay == layout:
+            return name
+    return vehicle.drive
+
+
+def pack_mass_kg(gross_energy_j: float, chemistry: str) -> float:
+    """Battery pack mass from gross energy and chemistry, kg (rule 4)."""
+    return gross_energy_j / J_PER_KWH / PACK_SPECIFIC_ENERGY_KWH_PER_KG[chemistry]
+
+
+def drive_unit_mass_kg(du) -> float:
+    """Machines + inverters + gearbox of a drive unit, kg (rule 4)."""
+    from ..components.machine.scaled import scaled_machine_for
+
+    n = du.n_machines
+    m = n * scaled_machine_for(du).mass_kg
+    m += n * (INVERTER_MASS_FIXED_KG + INVERTER_MASS_PER_KW * du.peak_power_w / 1e3 / n)
+    if du.layout == DriveLayout.CENTRAL:
+        m += GEARBOX_MASS_FIXED_KG + GEARBOX_MASS_PER_KNM_WHEEL * du.peak_torque_nm * du.gear_ratio / 1e3
+    return m
+
+
+@lru_cache(maxsize=64)
+def _hook(spec: str):
+    module, func = spec.split(":")
+    return getattr(import_module(module), func)
+
+
+def _unit_dict(du) -> dict[str, Any]:
+    d = du.model_dump(mode="python")
+    for k in ("axle", "motor_type", "layout"):
+        d[k] = d[k].value if hasattr(d[k], "value") else d[k]
+    return d
+
+
+def derive_vehicle(base: Vehicle, point: Mapping[str, Any], chassis_hook: str = "simple") -> Vehicle:
+    """The vehicle of one design point: variables applied to ``base``, dependent parameters re-derived.
+
+    ``point`` maps design keys (see :data:`DESIGN_KEYS`; kW, N m, rpm, kWh) or vehicle field paths (SI)
+    to values. Raises :class:`InputError` when the combination is not a valid vehicle.
+    """
+    note = "study design variable"
+    notes: dict[str, str] = {}
+    source = f"design point {dict(point)}"
+    topo = normalise_topology(str(point["topology"])) if "topology" in point else base_topology(base)
+    axles, layout = TOPOLOGIES[topo]
+    base_units = {du.axle.value: du for du in base.drive_units}
+
+    units: list[dict[str, Any]] = []
+    for ax in axles:
+        tmpl = base_units.get(ax) or next(iter(base_units.values()))
+        d = _unit_dict(tmpl)
+        d["axle"] = ax
+        if tmpl.layout.value != layout:
+            if layout == "in_wheel":  # keep wheel torque and wheel speed, direct drive
+                d["peak_torque_nm"] = tmpl.peak_torque_nm * tmpl.gear_ratio
+                d["max_speed_radps"] = tmpl.max_speed_radps / tmpl.gear_ratio
+                d["gear_ratio"], d["gearbox_efficiency"] = 1.0, 1.0
+            else:
+                d["gear_ratio"] = (
+                    est.MOTOR_MAX_SPEED_DEFAULT_RPM[d["motor_type"]] * RADPS_PER_RPM / (tmpl.max_speed_radps)
+                )
+                d["peak_torque_nm"] = tmpl.peak_torque_nm / d["gear_ratio"]
+                d["max_speed_radps"] = tmpl.max_speed_radps * d["gear_ratio"]
+                d["gearbox_efficiency"] = est.GEARBOX_EFFICIENCY
+            d["layout"] = layout
+        if "gear_ratio" in point and layout == "central":
+            d["gear_ratio"] = float(point["gear_ratio"])
+        for key in AXLE_KEYS:
+            name = f"{ax}_{key}"
+            if name not in point:
+                continue
+            v = point[name]
+            if key == "power_kw":
+                d["peak_power_w"] = float(v) * 1e3
+            elif key == "torque_nm":
+                d["peak_torque_nm"] = float(v)
+            elif key == "gear_ratio":
+                d["gear_ratio"] = float(v)
+            elif key == "max_speed_rpm":
+                d["max_speed_radps"] = float(v) * RADPS_PER_RPM
+            elif key == "motor_type":
+                try:
+                    d["motor_type"] = MotorType(str(v).upper()).value
+                except ValueError:
+                    raise InputError(f"unknown motor type {v!r}; accepted: PMSM, IM, EESM", source=source,
+                                     field=name) from None  # fmt: skip
+        base_speed = d["peak_power_w"] / d["peak_torque_nm"]
+        if d["max_speed_radps"] < MIN_MAX_SPEED_OVER_BASE * base_speed:
+            d["max_speed_radps"] = MIN_MAX_SPEED_OVER_BASE * base_speed
+            notes[f"drive_units.{ax}.max_speed_radps"] = "raised to 1.2 x base speed P/T (study derive rule)"
+        d["rotor_inertia_kgm2"] = est.ROTOR_INERTIA_PER_NM * d["peak_torque_nm"] / (2 if layout == "in_wheel" else 1)
+        units.append(d)
+
+    data = base.model_dump(mode="python")
+    data["drive_units"] = units
+
+    # battery (rule 3)
+    bat = dict(data["battery"])
+    chem = str(point.get("battery_chemistry", base.battery.chemistry.value)).upper()
+    fmt = str(point.get("cell_format", base.battery.cell_format.value)).lower()
+    try:
+        bat["chemistry"], bat["cell_format"] = CellChemistry(chem).value, CellFormat(fmt).value
+    except ValueError:
+        raise InputError(f"unknown chemistry {chem!r} or cell format {fmt!r}", source=source) from None
+    if "battery_net_kwh" in point:
+        ratio = base.battery.gross_energy_j / base.battery.net_energy_j
+        bat["net_energy_j"] = float(point["battery_net_kwh"]) * J_PER_KWH
+        bat["gross_energy_j"] = bat["net_energy_j"] * ratio
+    if bat["chemistry"] != base.battery.chemistry.value:
+        bat["cells_series"] = max(1, round(base.battery.nominal_voltage_v / est.CELL_VOLTAGE_V[bat["chemistry"]]))
+    data["battery"] = bat
+    c_rate = bat["gross_energy_j"] / base.battery.gross_energy_j
+    data["charging"] = {**data["charging"], "dc_max_power_w": base.charging.dc_max_power_w * c_rate,
+                        "dc_mean_power_w": base.charging.dc_mean_power_w * c_rate}  # fmt: skip
+    data["brakes"] = {**data["brakes"], "regen_max_power_w": base.brakes.regen_max_power_w * c_rate}
+
+    # vehicle field paths set directly (SI)
+    direct = {k: v for k, v in point.items() if k not in DESIGN_KEYS}
+    try:
+        probe = Vehicle.model_validate({**data, "chassis": base.chassis.model_dump()})
+        if direct:
+            probe = probe.with_changes(direct)
+    except ValidationError as exc:
+        raise validation_error_to_input_error(exc, source) from None
+
+    # masses (rule 4), relative to the base
+    try:
+        dm_batt = pack_mass_kg(probe.battery.gross_energy_j, probe.battery.chemistry.value) - pack_mass_kg(
+            base.battery.gross_energy_j, base.battery.chemistry.value
+        )
+        dm_units = {ax: 0.0 for ax in ("front", "rear")}
+        for du in base.drive_units:
+            dm_units[du.axle.value] -= drive_unit_mass_kg(du)
+        for du in probe.drive_units:
+            dm_units[du.axle.value] += drive_unit_mass_kg(du)
+    except (ValueError, KeyError) as exc:
+        raise InputError(f"mass rule failed: {exc}", source=source) from None
+    dm = dm_batt + dm_units["front"] + dm_units["rear"]
+    m_base = base.mass.test_mass_kg
+    m_new = m_base + dm
+    if m_new <= 0.5 * m_base:
+        raise InputError(f"derived test mass {m_new:.0f} kg is implausible", source=source)
+    front = (m_base * base.mass.front_axle_load_frac + dm_units["front"] + BATTERY_X_FROM_REAR_FRAC * dm_batt) / m_new
+    mass_changes: dict[str, Any] = {}
+    if "mass.test_mass_kg" not in direct:
+        mass_changes["mass.test_mass_kg"] = m_new
+        mass_changes["mass.curb_mass_kg"] = base.mass.curb_mass_kg + dm
+    if "mass.front_axle_load_frac" not in direct:
+        mass_changes["mass.front_axle_load_frac"] = front
+
+    try:
+        v = probe.with_changes(mass_changes, note="study derive rule (mass change of battery and drive units)")
+        if chassis_hook == "simple":
+            dims = v.dimensions
+            chassis, _ = estimate_chassis(
+                v.mass.test_mass_kg, v.mass.front_axle_load_frac, v.mass.cg_height_m, dims.wheelbase_m,
+                dims.track_front_m, dims.track_rear_m, dims.width_m, dims.height_m, dims.length_m,
+            )  # fmt: skip
+            ch = chassis.model_dump()
+            from ..components.machine.scaled import unsprung_mass_added_per_wheel
+
+            for ax, m_add in unsprung_mass_added_per_wheel(v).items():
+                ch[ax]["unsprung_mass_kg"] += m_add
+            v = v.with_changes({"chassis": ch}, note="study derive rule: estimate_chassis + in-wheel unsprung mass")
+        else:
+            v = _hook(chassis_hook)(v)
+        changes = {k: val for k, val in point.items() if k in direct}
+        est_notes = {**v.estimated, **notes, **{k: note for k in changes}}
+        v = v.model_copy(update={"estimated": est_notes, "id": f"{base.id}.design"})
+    except ValidationError as exc:
+        raise validation_error_to_input_error(exc, source) from None
+    return v

@@ -1,0 +1,182 @@
+"""Worker side of a study: evaluate chunks of design points (module level, picklable for processes/Dask).
+
+``run_chunk(job, items)`` derives each point's vehicle (:func:`evbench.studies.derive.derive_vehicle`),
+calls the study's evaluator and returns one result dict per point. Nothing raised by a point escapes:
+an exception, a missing required metric or a non-finite value marks that point ``failed`` with its message,
+the other points of the chunk are unaffected. When the evaluator has a vectorised ``batch`` attribute
+(``f.batch(vehicles, options) -> list[dict | Exception]``), a chunk is evaluated in one call.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import socket
+import time
+import traceback
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from functools import lru_cache
+from importlib import import_module
+from typing import Any
+
+from ..params.vehicle import Vehicle
+
+
+@dataclass(frozen=True)
+class EvalJob:
+    """Everything a worker needs besides the points (sent with every chunk; small)."""
+
+    base: Vehicle
+    evaluator: str
+    options: Mapping[str, Any] = field(default_factory=dict)
+    required: tuple[str, ...] = ()
+    chassis_hook: str = "simple"
+    vectorise: bool = True
+
+
+@lru_cache(maxsize=32)
+def resolve(spec: str):
+    """Import ``"module:function"``."""
+    module, func = spec.split(":")
+    return getattr(import_module(module), func)
+
+
+def _worker_name() -> str:
+    return f"{socket.gethostname()}:{os.getpid()}"
+
+
+def _check(metrics: Any, required: Sequence[str]) -> tuple[dict[str, float] | None, str | None]:
+    if not isinstance(metrics, Mapping):
+        return None, f"evaluator returned {type(metrics).__name__}, not a dict of metrics"
+    out: dict[str, float] = {}
+    for k, v in metrics.items():
+        try:
+            f = float(v)
+        except (TypeError, ValueError):
+            return None, f"metric {k} is not a number ({v!r})"
+        if not math.isfinite(f):
+            return None, f"metric {k} is not finite ({f})"
+        out[str(k)] = f
+    missing = [k for k in required if k not in out]
+    if missing:
+        note = metrics.get("_failures") if isinstance(metrics, dict) else None
+        return None, f"metric(s) not produced: {', '.join(missing)}" + (f" ({note})" if note else "")
+    return out, None
+
+
+def _error_text(exc: BaseException) -> str:
+    from ..errors import EvbenchError
+
+    if isinstance(exc, EvbenchError):
+        return f"{type(exc).__name__}: {exc}"
+    tb = traceback.extract_tb(exc.__traceback__)
+    where = f" at {tb[-1].filename.rsplit('/', 1)[-1]}:{tb[-1].lineno}" if tb else ""
+    return f"{type(exc).__name__}: {' '.join(str(exc).split())}{where}"
+
+
+def run_chunk(job: EvalJob, items: Sequence[tuple[str, Mapping[str, Any]]]) -> list[dict[str, Any]]:
+    """Evaluate ``items`` = [(point_id, point), ...]; one result dict per point, never raises for a point."""
+    from .derive import derive_vehicle
+
+    worker = _worker_name()
+    fn = resolve(job.evaluator)
+    results: list[dict[str, Any]] = []
+    vehicles: list[tuple[int, Vehicle]] = []
+    for pid, point in items:
+        t0 = time.time()
+        res = {"point_id": pid, "inputs": dict(point), "started_at": t0, "worker": worker}
+        try:
+            vehicles.append((len(results), derive_vehicle(job.base, point, job.chassis_hook)))
+            res["status"] = "pending"
+        except Exception as exc:  # noqa: BLE001 - every failure is recorded, never raised
+            res.update(status="failed", error="derive: " + _error_text(exc), metrics=None)
+        res["elapsed_s"] = time.time() - t0
+        results.append(res)
+
+    options = {**job.options, "_required": tuple(job.required)}
+    batch = getattr(fn, "batch", None) if job.vectorise else None
+    if batch is not None and len(vehicles) > 1:
+        t0 = time.time()
+        try:
+            outs = list(batch([v for _, v in vehicles], options))
+            if len(outs) != len(vehicles):
+                raise RuntimeError(f"batch evaluator returned {len(outs)} results for {len(vehicles)} vehicles")
+        except Exception as exc:  # noqa: BLE001 - fall back to one-by-one
+            outs = None
+            batch_error = _error_text(exc)
+        share = (time.time() - t0) / max(len(vehicles), 1)
+        if outs is not None:
+            for (i, _), out in zip(vehicles, outs, strict=True):
+                _finish(results[i], out, job.required, share)
+            return results
+        for i, _ in vehicles:
+            results[i]["batch_error"] = batch_error
+    for i, v in vehicles:
+        t0 = time.time()
+        try:
+            out: Any = fn(v, options)
+        except Exception as exc:  # noqa: BLE001
+            out = exc
+        _finish(results[i], out, job.required, time.time() - t0)
+    return results
+
+
+def _finish(res: dict[str, Any], out: Any, required: Sequence[str], elapsed_s: float) -> None:
+    res["elapsed_s"] = res.get("elapsed_s", 0.0) + elapsed_s
+    res.pop("batch_error", None)
+    if isinstance(out, BaseException):
+        res.update(status="failed", error=_error_text(out), metrics=None)
+        return
+    metrics, err = _check(out, required)
+    if err:
+        res.update(status="failed", error=err, metrics=None)
+    else:
+        res.update(status="completed", error=None, metrics=metrics)
+    res["finished_at"] = time.time()
+
+
+# --- the default evaluator ----------------------------------------------------------------------------
+
+
+def evaluate_metrics(vehicle: Vehicle, options: Mapping[str, Any]) -> dict[str, float]:
+    """Default study evaluator: ``evbench.evaluate`` with ``options["providers"]`` (None = all).
+
+    ``options["cost"]`` (overrides of the cost model) replaces the cost provider's default rates.
+    Providers that fail are listed under ``_failures`` (dropped before storing) so a missing required
+    metric is reported with the reason.
+    """
+    from ..evaluate.evaluation import EvaluationSettings, evaluate
+
+    providers = options.get("providers")
+    cost = options.get("cost") or {}
+    names = tuple(providers) if providers else None
+    use_own_cost = bool(cost) and (names is None or "cost" in names)
+    if use_own_cost:
+        from ..evaluate.evaluation import PROVIDERS
+
+        names = tuple(n for n in (names or tuple(PROVIDERS)) if n != "cost")
+    settings = EvaluationSettings(
+        battery_mode=options.get("battery_mode", "simple"), providers=names if names else None
+    )
+    ev = evaluate(vehicle, settings) if names != () else None
+    metrics: dict[str, Any] = dict(ev.metrics) if ev else {}
+    if use_own_cost:
+        from ..design.cost import DEFAULT_COST_MODEL
+        from ..design.cost_metrics import cost_metrics
+
+        metrics.update(cost_metrics(vehicle, None, DEFAULT_COST_MODEL.with_overrides(cost)))
+    if ev and ev.failures:
+        failures = "; ".join(f"{k}: {v}" for k, v in ev.failures.items())
+        required = options.get("_required", ())
+        if any(k not in metrics for k in required):
+            raise_missing(required, metrics, failures)
+    return metrics
+
+
+def raise_missing(required: Sequence[str], metrics: Mapping[str, Any], failures: str) -> None:
+    """Raise a :class:`SimulationError` naming the missing metrics and the provider failures."""
+    from ..errors import SimulationError
+
+    missing = [k for k in required if k not in metrics]
+    raise SimulationError(f"metric(s) not produced: {', '.join(missing)} ({failures})")

@@ -1,0 +1,234 @@
+"""Executors behind one interface: serial, local processes (default, all cores), Dask distributed.
+
+An executor maps a module-level function over tasks and yields the results *as they complete*
+(``imap_unordered``); the caller (the study runner, in the parent process) writes each result to the
+store at once. At most ``window`` tasks are in flight, so memory stays bounded and a kill loses at most
+those. Failures of a task (a worker died, ``KilledWorker``) are yielded as :class:`TaskFailure` so the
+runner records the points as failed and goes on.
+
+* ``serial``: in this process (debugging, profiling, tiny studies).
+* ``local``: ``concurrent.futures.ProcessPoolExecutor`` with the ``forkserver`` start method (workers
+  forked from a clean server that has evbench preloaded: fast start, no fork-with-threads hazards).
+* ``dask``: ``distributed.Client`` on ``scheduler`` (``tcp://host:port``) or, without an address, a
+  ``LocalCluster`` of ``workers`` single-threaded worker processes bound to 127.0.0.1. Dask re-runs the
+  tasks of a worker that dies. The ``studies`` extra installs dask[distributed].
+"""
+
+from __future__ import annotations
+
+import os
+from abc import ABC, abstractmethod
+from collections.abc import Callable, Iterable, Iterator
+from dataclasses import dataclass
+from typing import Any
+
+from ..errors import InputError
+
+EXECUTORS = ("serial", "local", "dask")
+
+
+@dataclass(frozen=True)
+class TaskFailure:
+    """A task that did not return (the worker died or the task raised): ``task`` and the message."""
+
+    task: Any
+    error: str
+
+
+def default_workers() -> int:
+    """Number of usable cores."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not Linux
+        return max(1, os.cpu_count() or 1)
+
+
+class Executor(ABC):
+    """Maps ``fn`` over tasks; results come back as they complete."""
+
+    name = "base"
+
+    def __init__(self, workers: int | None = None) -> None:
+        if workers is not None and workers < 1:
+            raise InputError(f"workers {workers}; accepted: >= 1", field="--workers")
+        self.workers = workers or default_workers()
+
+    @abstractmethod
+    def imap_unordered(self, fn: Callable[[Any], Any], tasks: Iterable[Any]) -> Iterator[Any]:
+        """Yield ``fn(task)`` (or a :class:`TaskFailure`) for every task, in completion order."""
+
+    def close(self) -> None:
+        """Release workers and connections."""
+
+    def describe(self) -> str:
+        """One line for the progress display."""
+        return f"{self.name} x{self.workers}"
+
+    def __enter__(self) -> Executor:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+class SerialExecutor(Executor):
+    """Everything in the calling process."""
+
+    name = "serial"
+
+    def __init__(self, workers: int | None = None) -> None:
+        super().__init__(1)
+
+    def imap_unordered(self, fn, tasks):
+        for t in tasks:
+            try:
+                yield fn(t)
+            except Exception as exc:  # noqa: BLE001 - report, do not stop the study
+                yield TaskFailure(t, f"{type(exc).__name__}: {exc}")
+
+
+def _call(fn_task):
+    fn, task = fn_task
+    return fn(task)
+
+
+class LocalExecutor(Executor):
+    """Local worker processes (forkserver start method, evbench preloaded)."""
+
+    name = "local"
+
+    def __init__(self, workers: int | None = None, window_per_worker: int = 4) -> None:
+        super().__init__(workers)
+        import multiprocessing as mp
+        from concurrent.futures import ProcessPoolExecutor
+
+        try:
+            ctx = mp.get_context("forkserver")
+            ctx.set_forkserver_preload(["evbench.studies.evaluation", "evbench.studies.derive"])
+        except ValueError:  # pragma: no cover - platforms without forkserver
+            ctx = mp.get_context("spawn")
+        self.window = self.workers * window_per_worker
+        self.ctx = ctx
+        self.pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=ctx)
+
+    def imap_unordered(self, fn, tasks):
+        from concurrent.futures import FIRST_COMPLETED, wait
+        from concurrent.futures.process import BrokenProcessPool
+
+        it = iter(tasks)
+        running: dict[Any, Any] = {}
+
+        def fill() -> None:
+            while len(running) < self.window:
+                try:
+                    t = next(it)
+                except StopIteration:
+                    return
+                running[self.pool.submit(fn, t)] = t
+
+        fill()
+        while running:
+            done, _ = wait(list(running), return_when=FIRST_COMPLETED)
+            for fut in done:
+                t = running.pop(fut)
+                try:
+                    yield fut.result()
+                except BrokenProcessPool:
+                    yield TaskFailure(t, "worker process died (BrokenProcessPool)")
+                    self._restart()
+                except Exception as exc:  # noqa: BLE001
+                    yield TaskFailure(t, f"{type(exc).__name__}: {exc}")
+            fill()
+
+    def _restart(self) -> None:
+        from concurrent.futures import ProcessPoolExecutor
+
+        self.pool.shutdown(wait=False, cancel_futures=True)
+        self.pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=self.ctx)
+
+    def close(self) -> None:
+        self.pool.shutdown(wait=True, cancel_futures=True)
+
+
+class DaskExecutor(Executor):
+    """Dask distributed: an existing scheduler (``tcp://host:port``) or a LocalCluster on 127.0.0.1."""
+
+    name = "dask"
+
+    def __init__(self, workers: int | None = None, scheduler: str | None = None, window_per_worker: int = 4) -> None:
+        try:
+            from distributed import Client, LocalCluster
+        except ImportError:
+            raise InputError("the dask executor needs dask[distributed] (pip install 'evbench[studies]')",
+                             field="--executor") from None  # fmt: skip
+        self.cluster = None
+        if scheduler:
+            if "://" not in scheduler:
+                raise InputError(f"scheduler address {scheduler!r}; accepted: tcp://host:port", field="--scheduler")
+            try:
+                self.client = Client(scheduler, timeout="20s")
+            except (OSError, TimeoutError) as exc:
+                raise InputError(f"cannot connect to Dask scheduler {scheduler} ({exc})", field="--scheduler") from None
+            n = len(self.client.scheduler_info().get("workers", {}))
+            super().__init__(workers or max(n, 1))
+        else:
+            super().__init__(workers)
+            self.cluster = LocalCluster(
+                n_workers=self.workers, threads_per_worker=1, processes=True, host="127.0.0.1",
+                dashboard_address=None, silence_logs=40,
+            )  # fmt: skip
+            self.client = Client(self.cluster)
+        self.scheduler = self.client.scheduler.address
+        self.window = self.workers * window_per_worker
+
+    def describe(self) -> str:
+        return f"dask {self.scheduler} x{self.workers}"
+
+    def imap_unordered(self, fn, tasks):
+        from distributed import as_completed
+
+        it = iter(tasks)
+        pending: dict[str, Any] = {}
+        ac = as_completed()
+
+        def submit_next() -> bool:
+            try:
+                t = next(it)
+            except StopIteration:
+                return False
+            fut = self.client.submit(fn, t, pure=False)
+            pending[fut.key] = t
+            ac.add(fut)
+            return True
+
+        for _ in range(self.window):
+            if not submit_next():
+                break
+        for fut in ac:
+            t = pending.pop(fut.key)
+            try:
+                yield fut.result()
+            except Exception as exc:  # noqa: BLE001 - KilledWorker after retries, task errors
+                yield TaskFailure(t, f"{type(exc).__name__}: {' '.join(str(exc).split())[:300]}")
+            fut.release()
+            submit_next()
+
+    def close(self) -> None:
+        self.client.close()
+        if self.cluster is not None:
+            self.cluster.close()
+
+
+def make_executor(name: str = "local", workers: int | None = None, scheduler: str | None = None) -> Executor:
+    """The executor named ``serial``, ``local`` or ``dask`` (``scheduler`` implies ``dask``)."""
+    if scheduler and name != "dask":
+        if name not in ("local", "dask"):
+            raise InputError("--scheduler needs --executor dask", field="--scheduler")
+        name = "dask"
+    if name == "serial":
+        return SerialExecutor()
+    if name == "local":
+        return LocalExecutor(workers)
+    if name == "dask":
+        return DaskExecutor(workers, scheduler)
+    raise InputError(f"unknown executor {name!r}; accepted: {', '.join(EXECUTORS)}", field="--executor")

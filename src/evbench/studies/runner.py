@@ -1,0 +1,264 @@
+"""Running a study: plan the design points, skip the ones the store has, evaluate the rest on an executor.
+
+``point_id`` = SHA-256 of (design point, study context, model version), where the context is everything
+else that changes a result: the base vehicle, evaluator, options, providers, derive hooks and cost
+overrides. Re-running the same study therefore resumes (completed points are not re-evaluated), while
+a changed base vehicle or a new evbench version gives new ids instead of stale results.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import time
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from functools import partial
+from pathlib import Path
+from typing import Any
+
+from .. import __version__
+from ..errors import InputError
+from .evaluation import EvalJob, run_chunk
+from .executors import Executor, TaskFailure, make_executor
+from .space import OptimizeMethod, SensitivityMethod, Study
+from .store import ResultStore, dumps
+
+# bump when a change of the study layer (derive rules) changes results
+STUDIES_MODEL_REVISION = "1"
+MODEL_VERSION = f"evbench-{__version__}/studies-{STUDIES_MODEL_REVISION}"
+
+Progress = Callable[[int, int, int], None]  # (done, total, failed)
+
+
+def model_version() -> str:
+    """The model version that enters every point id."""
+    return MODEL_VERSION
+
+
+def load_base(study: Study):
+    """The base vehicle of a study (built-in id or vehicle YAML path)."""
+    from ..params import load_vehicle
+
+    try:
+        return load_vehicle(study.base)
+    except InputError as exc:
+        raise InputError(f"base vehicle: {exc}", source=study.source or None, field="base") from None
+
+
+def make_job(study: Study, base=None) -> EvalJob:
+    """The worker job of a study."""
+    options = dict(study.evaluation.options)
+    if study.evaluation.providers is not None:
+        options["providers"] = list(study.evaluation.providers)
+    if study.cost:
+        options["cost"] = dict(study.cost)
+    return EvalJob(
+        base=base if base is not None else load_base(study),
+        evaluator=study.evaluation.evaluator,
+        options=options,
+        required=tuple(study.metric_keys),
+        chassis_hook=study.derive.chassis,
+    )
+
+
+def context_hash(job: EvalJob) -> str:
+    """Hash of everything besides the point that determines a result."""
+    ctx = {
+        "base": job.base.model_dump(mode="json"),
+        "evaluator": job.evaluator,
+        "options": job.options,
+        "chassis": job.chassis_hook,
+        "model_version": MODEL_VERSION,
+    }
+    return hashlib.sha256(dumps(ctx).encode()).hexdigest()
+
+
+def point_id(point: Mapping[str, Any], ctx_hash: str) -> str:
+    """Id of a design point in a study context (first 20 hex digits of a SHA-256)."""
+    return hashlib.sha256((ctx_hash + dumps(dict(point))).encode()).hexdigest()[:20]
+
+
+def default_db_path(study: Study) -> Path:
+    """``<study name>.db`` in the working directory."""
+    return Path(f"{study.name}.db")
+
+
+@dataclass
+class RunStats:
+    """Counts and timing of one run."""
+
+    total: int = 0
+    skipped: int = 0
+    evaluated: int = 0
+    failed: int = 0
+    wall_s: float = 0.0
+    executor: str = ""
+
+    @property
+    def rate_per_s(self) -> float:
+        """Evaluations per second of wall time in this run."""
+        return self.evaluated / self.wall_s if self.wall_s > 0 else 0.0
+
+
+@dataclass
+class StudySession:
+    """An open study: definition, job, store and executor (``evaluate`` points with caching)."""
+
+    study: Study
+    store: ResultStore
+    executor: Executor
+    job: EvalJob
+    progress: Progress | None = None
+    retry_failed: bool = False
+    chunk_size: int | None = None
+    stats: RunStats = field(default_factory=RunStats)
+
+    def __post_init__(self) -> None:
+        self.ctx = context_hash(self.job)
+        self.stats.executor = self.executor.describe()
+        name = self.store.get_meta("study_name")
+        if name is not None and name != self.study.name:
+            raise InputError(f"database belongs to study {name!r}, not {self.study.name!r}", field="--db")
+        self.store.set_meta("study_name", self.study.name)
+        self.store.set_meta("study", self.study.model_dump(mode="json"))
+        self.store.set_meta("model_version", MODEL_VERSION)
+
+    def ids(self, points: Sequence[Mapping[str, Any]]) -> list[str]:
+        """Point ids of ``points``."""
+        return [point_id(p, self.ctx) for p in points]
+
+    def _chunk(self, n: int) -> int:
+        if self.chunk_size:
+            return self.chunk_size
+        if self.study.evaluation.chunk_size:
+            return self.study.evaluation.chunk_size
+        # enough tasks for load balance (~8 per worker), at most 64 points per task
+        return max(1, min(64, math.ceil(n / (8 * self.executor.workers))))
+
+    def evaluate(self, points: Sequence[Mapping[str, Any]]) -> dict[str, dict[str, Any]]:
+        """Evaluate ``points`` (skipping stored ones); returns ``point_id -> row`` for all of them."""
+        ids = self.ids(points)
+        self.store.add_plan(zip(ids, points, strict=True))
+        have = self.store.status_of(ids)
+        todo: list[tuple[str, Mapping[str, Any]]] = []
+        seen: set[str] = set()
+        for pid, p in zip(ids, points, strict=True):
+            if pid in seen:
+                continue
+            seen.add(pid)
+            st = have.get(pid)
+            if st == "completed" or (st == "failed" and not self.retry_failed):
+                continue
+            todo.append((pid, p))
+        total = len(seen)
+        done = total - len(todo)
+        self.stats.total += total
+        self.stats.skipped += done
+        failed = sum(1 for pid in seen if have.get(pid) == "failed" and not self.retry_failed)
+        if self.progress:
+            self.progress(done, total, failed)
+        t0 = time.perf_counter()
+        size = self._chunk(len(todo))
+        chunks = [todo[i : i + size] for i in range(0, len(todo), size)]
+        fn = partial(run_chunk, self.job)
+        for res in self.executor.imap_unordered(fn, chunks):
+            if isinstance(res, TaskFailure):
+                res = [
+                    {"point_id": pid, "inputs": dict(p), "status": "failed", "error": f"task: {res.error}",
+                     "metrics": None, "elapsed_s": None, "started_at": None, "worker": None}
+                    for pid, p in res.task
+                ]  # fmt: skip
+            self.store.record_many(res, MODEL_VERSION)
+            n_failed = sum(1 for r in res if r["status"] == "failed")
+            done += len(res)
+            failed += n_failed
+            self.stats.evaluated += len(res)
+            self.stats.failed += n_failed
+            if self.progress:
+                self.progress(done, total, failed)
+        self.stats.wall_s += time.perf_counter() - t0
+        rows = {r["point_id"]: r for r in self._rows(ids)}
+        return rows
+
+    def _rows(self, ids: Iterable[str]):
+        wanted = set(ids)
+        for r in self.store.rows():
+            if r["point_id"] in wanted:
+                yield r
+
+
+def open_session(
+    study: Study,
+    *,
+    executor: str | Executor = "local",
+    workers: int | None = None,
+    scheduler: str | None = None,
+    db: str | Path | None = None,
+    progress: Progress | None = None,
+    retry_failed: bool = False,
+    chunk_size: int | None = None,
+) -> StudySession:
+    """Open the store and the executor of a study (close with :func:`close_session`)."""
+    job = make_job(study)
+    store = ResultStore(db or default_db_path(study))
+    try:
+        ex = executor if isinstance(executor, Executor) else make_executor(executor, workers, scheduler)
+    except BaseException:
+        store.close()
+        raise
+    return StudySession(study, store, ex, job, progress, retry_failed, chunk_size)
+
+
+def close_session(session: StudySession, close_executor: bool = True) -> None:
+    """Close executor and store."""
+    try:
+        if close_executor:
+            session.executor.close()
+    finally:
+        session.store.close()
+
+
+def run_study(
+    study: Study,
+    *,
+    executor: str | Executor = "local",
+    workers: int | None = None,
+    scheduler: str | None = None,
+    db: str | Path | None = None,
+    progress: Progress | None = None,
+    retry_failed: bool = False,
+    chunk_size: int | None = None,
+):
+    """Run (or resume) a study; returns a :class:`~evbench.studies.results.StudyResult`.
+
+    ``executor`` is ``serial``, ``local`` (default, all cores) or ``dask`` (``scheduler`` =
+    ``tcp://host:port`` or a LocalCluster on 127.0.0.1), or an :class:`Executor` instance (kept open).
+    """
+    from .results import StudyResult
+
+    s = open_session(study, executor=executor, workers=workers, scheduler=scheduler, db=db,
+                     progress=progress, retry_failed=retry_failed, chunk_size=chunk_size)  # fmt: skip
+    try:
+        m = study.method
+        if isinstance(m, OptimizeMethod):
+            from .optimize import run_optimization
+
+            run_optimization(s)
+        elif isinstance(m, SensitivityMethod):
+            from .sensitivity import run_sensitivity
+
+            run_sensitivity(s)
+        else:
+            from .sampling import sweep_points
+
+            s.evaluate(sweep_points(study))
+        if study.objectives:
+            from .results import pareto_rows
+
+            front = pareto_rows(list(s.store.rows("completed")), study)
+            s.store.set_analysis("pareto", [r["point_id"] for r in front])
+        stats = s.stats
+    finally:
+        close_session(s, close_executor=not isinstance(executor, Executor))
+    return StudyResult.from_db(db or default_db_path(study), study=study, stats=stats)

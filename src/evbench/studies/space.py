@@ -1,0 +1,280 @@
+"""Design space and study definition (YAML -> typed, frozen models).
+
+A study file has the keys ``name``, ``base`` (built-in vehicle id or vehicle YAML path), ``variables``,
+``objectives``, ``constraints``, ``method`` (``sweep``/``sensitivity``/``optimize`` with its settings),
+``evaluation`` (providers or a custom evaluator), ``derive`` (hooks of the parameter re-derivation) and
+``cost`` (overrides of :class:`evbench.design.cost.CostModel`). See ``docs/studies.md`` and
+``examples/powertrain_study.yaml``.
+
+A variable is named either by a design key of :mod:`evbench.studies.derive` (``topology``,
+``rear_power_kw``, ``battery_net_kwh``, ...) or by a dotted vehicle field path (``aero.drag_coefficient``).
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+from pydantic import Field, ValidationError, field_validator, model_validator
+
+from ..errors import InputError
+from ..params.base import Frozen, validation_error_to_input_error
+
+
+class ContinuousVariable(Frozen):
+    """A real variable in ``[low, high]`` (units of the design key, e.g. kW, N m, kWh)."""
+
+    kind: Literal["continuous"] = "continuous"
+    name: str
+    low: float = Field(allow_inf_nan=False)
+    high: float = Field(allow_inf_nan=False)
+    levels: int = Field(3, ge=2, le=1000, description="grid levels in a full-factorial sweep")
+
+    @model_validator(mode="after")
+    def _bounds(self) -> ContinuousVariable:
+        if not self.high > self.low:
+            raise ValueError(f"variable {self.name}: high {self.high} must exceed low {self.low}")
+        return self
+
+    def from_unit(self, u: float) -> float:
+        """Map ``u`` in [0, 1] to the variable range."""
+        return self.low + min(max(u, 0.0), 1.0) * (self.high - self.low)
+
+    def to_unit(self, value: Any) -> float:
+        """Inverse of :meth:`from_unit`."""
+        return (float(value) - self.low) / (self.high - self.low)
+
+    def grid(self) -> list[float]:
+        """``levels`` equally spaced values from low to high."""
+        return [self.low + i * (self.high - self.low) / (self.levels - 1) for i in range(self.levels)]
+
+
+class IntegerVariable(Frozen):
+    """An integer variable in ``[low, high]`` (both included)."""
+
+    kind: Literal["integer"] = "integer"
+    name: str
+    low: int
+    high: int
+    step: int = Field(1, ge=1)
+
+    @model_validator(mode="after")
+    def _bounds(self) -> IntegerVariable:
+        if not self.high > self.low:
+            raise ValueError(f"variable {self.name}: high {self.high} must exceed low {self.low}")
+        return self
+
+    def grid(self) -> list[int]:
+        """All admissible values."""
+        return list(range(self.low, self.high + 1, self.step))
+
+    def from_unit(self, u: float) -> int:
+        """Map ``u`` in [0, 1] to one of the grid values (equal-probability bins)."""
+        g = self.grid()
+        return g[min(int(min(max(u, 0.0), 1.0) * len(g)), len(g) - 1)]
+
+    def to_unit(self, value: Any) -> float:
+        """Centre of the bin of ``value``."""
+        g = self.grid()
+        return (g.index(int(value)) + 0.5) / len(g)
+
+
+class CategoricalVariable(Frozen):
+    """A choice among ``choices`` (strings or numbers), e.g. topology FWD/RWD/AWD/in-wheel."""
+
+    kind: Literal["categorical"] = "categorical"
+    name: str
+    choices: tuple[str | int | float, ...] = Field(min_length=1)
+
+    @field_validator("choices")
+    @classmethod
+    def _unique(cls, v: tuple) -> tuple:
+        if len(set(v)) != len(v):
+            raise ValueError("choices must be unique")
+        return v
+
+    def grid(self) -> list:
+        """All choices."""
+        return list(self.choices)
+
+    def from_unit(self, u: float) -> Any:
+        """Map ``u`` in [0, 1] to a choice (equal-probability bins)."""
+        n = len(self.choices)
+        return self.choices[min(int(min(max(u, 0.0), 1.0) * n), n - 1)]
+
+    def to_unit(self, value: Any) -> float:
+        """Centre of the bin of ``value``."""
+        return (self.choices.index(value) + 0.5) / len(self.choices)
+
+
+Variable = Annotated[ContinuousVariable | IntegerVariable | CategoricalVariable, Field(discriminator="kind")]
+
+
+class Objective(Frozen):
+    """Minimise or maximise one metric key of ``evaluate`` (e.g. ``consumption_wltp_battery_kwh_100km``)."""
+
+    metric: str
+    sense: Literal["min", "max"] = "min"
+
+    def minimised(self, value: float) -> float:
+        """The value in minimisation form."""
+        return value if self.sense == "min" else -value
+
+
+class Constraint(Frozen):
+    """``metric >= min`` and/or ``metric <= max`` (e.g. ``range_wltp_km >= 400``)."""
+
+    metric: str
+    min: float | None = Field(None, allow_inf_nan=False)
+    max: float | None = Field(None, allow_inf_nan=False)
+
+    @model_validator(mode="after")
+    def _some(self) -> Constraint:
+        if self.min is None and self.max is None:
+            raise ValueError(f"constraint on {self.metric}: give min and/or max")
+        return self
+
+    def violation(self, value: float) -> float:
+        """Amount by which ``value`` violates the constraint (0 when satisfied), metric units."""
+        v = 0.0
+        if self.min is not None:
+            v = max(v, self.min - value)
+        if self.max is not None:
+            v = max(v, value - self.max)
+        return v
+
+
+class SweepMethod(Frozen):
+    """Full-factorial grid, Latin hypercube or scrambled Sobol sequence."""
+
+    type: Literal["sweep"] = "sweep"
+    sampler: Literal["full_factorial", "lhs", "sobol"] = "full_factorial"
+    n_samples: int = Field(64, ge=1, le=10_000_000, description="points of LHS/Sobol (ignored for grids)")
+    seed: int = 0
+
+
+class SensitivityMethod(Frozen):
+    """Global sensitivity with SALib: Sobol indices (Saltelli sampling) or Morris elementary effects."""
+
+    type: Literal["sensitivity"] = "sensitivity"
+    analysis: Literal["sobol", "morris"] = "sobol"
+    n_base: int = Field(64, ge=4, le=1_000_000, description="Sobol: N (points = N(2D+2)); Morris: trajectories")
+    morris_levels: int = Field(4, ge=2, le=20)
+    seed: int = 0
+
+
+class OptimizeMethod(Frozen):
+    """Multi-objective optimisation with pymoo (NSGA-II)."""
+
+    type: Literal["optimize"] = "optimize"
+    algorithm: Literal["nsga2"] = "nsga2"
+    population: int = Field(40, ge=4, le=100_000)
+    generations: int = Field(20, ge=1, le=100_000)
+    seed: int = 0
+
+
+Method = Annotated[SweepMethod | SensitivityMethod | OptimizeMethod, Field(discriminator="type")]
+
+
+class EvaluationSpec(Frozen):
+    """What one evaluation computes.
+
+    ``evaluator`` is ``"module:function"`` with signature ``f(vehicle, options) -> dict[str, float]``
+    (module level, importable on the workers). The default runs ``evbench.evaluate`` with ``providers``
+    (and the study's cost model for ``powertrain_cost_eur``). ``options`` are passed to the evaluator.
+    """
+
+    providers: tuple[str, ...] | None = None
+    evaluator: str = "evbench.studies.evaluation:evaluate_metrics"
+    options: dict[str, Any] = Field(default_factory=dict)
+    chunk_size: int | None = Field(None, ge=1, le=100_000, description="points per task; None = automatic")
+
+    @field_validator("evaluator")
+    @classmethod
+    def _spec(cls, v: str) -> str:
+        if v.count(":") != 1:
+            raise ValueError("evaluator must be 'module:function'")
+        return v
+
+
+class DeriveSpec(Frozen):
+    """Hooks of the re-derivation of dependent parameters (``"simple"`` or ``"module:function"``).
+
+    ``chassis``: ``f(vehicle) -> Vehicle`` re-parameterising the chassis (default: ``estimate_chassis``);
+    the concept-variation issue's chassis adaption plugs in here.
+    """
+
+    chassis: str = "simple"
+
+
+class Study(Frozen):
+    """A complete study definition."""
+
+    name: str = Field(pattern=r"^[A-Za-z0-9_.\-]+$")
+    description: str = ""
+    base: str
+    variables: tuple[Variable, ...] = Field(min_length=1)
+    objectives: tuple[Objective, ...] = ()
+    constraints: tuple[Constraint, ...] = ()
+    method: Method = Field(default_factory=SweepMethod)
+    evaluation: EvaluationSpec = Field(default_factory=EvaluationSpec)
+    derive: DeriveSpec = Field(default_factory=DeriveSpec)
+    cost: dict[str, Any] = Field(default_factory=dict, description="overrides of the cost model")
+    source: str = ""
+
+    @model_validator(mode="after")
+    def _check(self) -> Study:
+        names = [v.name for v in self.variables]
+        dup = {n for n in names if names.count(n) > 1}
+        if dup:
+            raise ValueError(f"duplicate variable name(s): {', '.join(sorted(dup))}")
+        if isinstance(self.method, OptimizeMethod) and not self.objectives:
+            raise ValueError("an optimize study needs at least one objective")
+        if isinstance(self.method, SensitivityMethod) and not self.objectives:
+            raise ValueError("a sensitivity study needs at least one objective (the analysed output)")
+        return self
+
+    @property
+    def metric_keys(self) -> list[str]:
+        """Metric keys every evaluation must produce (objectives and constraints)."""
+        keys = [o.metric for o in self.objectives] + [c.metric for c in self.constraints]
+        return list(dict.fromkeys(keys))
+
+    def grid_size(self) -> int:
+        """Number of points of the full-factorial grid."""
+        return math.prod(len(v.grid()) for v in self.variables)
+
+
+def study_from_dict(data: dict, source: str = "<study>") -> Study:
+    """Validate a study mapping; bad input -> one-line :class:`InputError` naming source and field."""
+    if not isinstance(data, dict):
+        raise InputError("a study file must be a mapping with name, base, variables, ...", source=source)
+    data = dict(data)
+    data.setdefault("source", source)
+    try:
+        study = Study.model_validate(data)
+    except ValidationError as exc:
+        raise validation_error_to_input_error(exc, source) from None
+    from .derive import check_variable_names
+
+    check_variable_names(study, source)
+    return study
+
+
+def load_study(path: str | Path) -> Study:
+    """Read a study YAML file (see ``examples/powertrain_study.yaml``)."""
+    import yaml
+
+    p = Path(path)
+    if not p.is_file():
+        raise InputError("file not found", source=str(path))
+    try:
+        data = yaml.safe_load(p.read_text(encoding="utf-8"))
+    except yaml.YAMLError as exc:
+        raise InputError(f"not valid YAML ({' '.join(str(exc).split())})", source=str(path)) from None
+    study = study_from_dict(data, str(path))
+    base = study.base
+    if (base.endswith((".yaml", ".yml"))) and not Path(base).is_absolute():
+        study = study.model_copy(update={"base": str((p.parent / base).resolve())})
+    return study

@@ -1,0 +1,231 @@
+"""Result store of a study: one embedded SQLite database (WAL journal) per study.
+
+Tables:
+
+* ``evaluations``: one row per design point, keyed by ``point_id`` = hash(design point, study context,
+  model version) with the inputs (JSON), status ``completed``/``failed``, metrics (JSON), error text and
+  timing. A completed row is never overwritten, so a point has at most one completed row; a failed row
+  may be replaced by a later attempt (``retry_failed``).
+* ``plan``: the points a run wants, in order (so ``status`` can report pending points after a kill).
+* ``meta``: study name, definition and model version; ``analysis``: sensitivity indices, Pareto fronts.
+
+Only the parent process of a run writes; each finished evaluation is committed at once, so a killed
+run loses at most the evaluations in flight. WAL lets ``evbench study status`` read while a run writes.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sqlite3
+import time
+from collections.abc import Iterable, Iterator, Mapping
+from pathlib import Path
+from typing import Any
+
+from ..errors import InputError
+
+SCHEMA_VERSION = "1"
+
+_SCHEMA = """
+CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS evaluations (
+    point_id TEXT PRIMARY KEY,
+    inputs TEXT NOT NULL,
+    status TEXT NOT NULL CHECK (status IN ('completed', 'failed')),
+    metrics TEXT,
+    error TEXT,
+    elapsed_s REAL,
+    started_at REAL,
+    finished_at REAL,
+    worker TEXT,
+    model_version TEXT
+);
+CREATE TABLE IF NOT EXISTS plan (point_id TEXT PRIMARY KEY, seq INTEGER NOT NULL, inputs TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS analysis (name TEXT PRIMARY KEY, value TEXT NOT NULL);
+"""
+
+
+def _json_default(obj: Any) -> Any:
+    if hasattr(obj, "item"):
+        return obj.item()
+    raise TypeError(f"not JSON serialisable: {type(obj).__name__}")
+
+
+def dumps(obj: Any) -> str:
+    """Stable JSON (sorted keys, no NaN)."""
+    return json.dumps(obj, sort_keys=True, allow_nan=False, default=_json_default)
+
+
+class ResultStore:
+    """The SQLite result store of one study (``with ResultStore(path) as store: ...``)."""
+
+    def __init__(self, path: str | Path, *, readonly: bool = False) -> None:
+        self.path = Path(path)
+        if readonly and not self.path.is_file():
+            raise InputError("result database not found", source=str(path), field="--db")
+        try:
+            self.con = sqlite3.connect(str(self.path), timeout=30.0, isolation_level=None)
+            self.con.execute("PRAGMA journal_mode=WAL")
+            self.con.execute("PRAGMA synchronous=NORMAL")
+            if not readonly:
+                self.con.executescript(_SCHEMA)
+                self.con.execute("INSERT OR IGNORE INTO meta VALUES ('schema_version', ?)", (SCHEMA_VERSION,))
+            else:
+                self.con.execute("SELECT count(*) FROM evaluations").fetchone()
+        except sqlite3.DatabaseError as exc:
+            raise InputError(f"not a study result database ({exc})", source=str(path), field="--db") from None
+
+    # --- lifecycle ---
+    def close(self) -> None:
+        """Close the connection."""
+        self.con.close()
+
+    def __enter__(self) -> ResultStore:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    # --- meta ---
+    def set_meta(self, key: str, value: Any) -> None:
+        """Store a JSON value under ``key``."""
+        self.con.execute("INSERT OR REPLACE INTO meta VALUES (?, ?)", (key, dumps(value)))
+
+    def get_meta(self, key: str, default: Any = None) -> Any:
+        """The JSON value under ``key`` or ``default``."""
+        row = self.con.execute("SELECT value FROM meta WHERE key = ?", (key,)).fetchone()
+        return default if row is None else json.loads(row[0])
+
+    def set_analysis(self, name: str, value: Any) -> None:
+        """Store an analysis result (sensitivity indices, Pareto front, ...)."""
+        self.con.execute("INSERT OR REPLACE INTO analysis VALUES (?, ?)", (name, dumps(value)))
+
+    def get_analysis(self, name: str) -> Any:
+        """An analysis result or None."""
+        row = self.con.execute("SELECT value FROM analysis WHERE name = ?", (name,)).fetchone()
+        return None if row is None else json.loads(row[0])
+
+    # --- plan ---
+    def add_plan(self, items: Iterable[tuple[str, Mapping[str, Any]]]) -> None:
+        """Record the points a run wants (idempotent; existing entries keep their order)."""
+        start = self.con.execute("SELECT coalesce(max(seq), -1) + 1 FROM plan").fetchone()[0]
+        with self.con:
+            self.con.execute("BEGIN")
+            self.con.executemany(
+                "INSERT OR IGNORE INTO plan VALUES (?, ?, ?)",
+                ((pid, start + i, dumps(dict(p))) for i, (pid, p) in enumerate(items)),
+            )
+
+    # --- evaluations ---
+    def status_of(self, point_ids: Iterable[str]) -> dict[str, str]:
+        """``point_id -> status`` of the given points that have a row."""
+        ids = list(point_ids)
+        out: dict[str, str] = {}
+        for i in range(0, len(ids), 900):
+            chunk = ids[i : i + 900]
+            q = f"SELECT point_id, status FROM evaluations WHERE point_id IN ({','.join('?' * len(chunk))})"
+            out.update(dict(self.con.execute(q, chunk).fetchall()))
+        return out
+
+    def record(self, result: Mapping[str, Any], model_version: str) -> None:
+        """Write one evaluation result; a completed row is never replaced."""
+        self.record_many([result], model_version)
+
+    def record_many(self, results: Iterable[Mapping[str, Any]], model_version: str) -> None:
+        """Write several results in one transaction (a completed row is never replaced)."""
+        rows = []
+        for r in results:
+            metrics = r.get("metrics")
+            if metrics is not None and any(not math.isfinite(float(v)) for v in metrics.values()):
+                raise ValueError("non-finite metric reached the store")  # evaluation guards this
+            rows.append((
+                r["point_id"], dumps(r["inputs"]), r["status"], None if metrics is None else dumps(metrics),
+                r.get("error"), r.get("elapsed_s"), r.get("started_at"), r.get("finished_at", time.time()),
+                r.get("worker"), model_version,
+            ))  # fmt: skip
+        with self.con:
+            self.con.execute("BEGIN IMMEDIATE")
+            self.con.executemany(
+                """INSERT INTO evaluations VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)
+                   ON CONFLICT(point_id) DO UPDATE SET
+                     inputs=excluded.inputs, status=excluded.status, metrics=excluded.metrics,
+                     error=excluded.error, elapsed_s=excluded.elapsed_s, started_at=excluded.started_at,
+                     finished_at=excluded.finished_at, worker=excluded.worker, model_version=excluded.model_version
+                   WHERE evaluations.status != 'completed'""",
+                rows,
+            )
+
+    def rows(self, status: str | None = None) -> Iterator[dict[str, Any]]:
+        """All evaluation rows (inputs and metrics decoded), in plan order when planned."""
+        q = """SELECT e.point_id, e.inputs, e.status, e.metrics, e.error, e.elapsed_s, e.started_at,
+                      e.finished_at, e.worker, e.model_version
+               FROM evaluations e LEFT JOIN plan p ON p.point_id = e.point_id"""
+        args: tuple = ()
+        if status:
+            q += " WHERE e.status = ?"
+            args = (status,)
+        q += " ORDER BY coalesce(p.seq, 1e18), e.finished_at"
+        for row in self.con.execute(q, args):
+            pid, inputs, st, metrics, err, el, t0, t1, worker, mv = row
+            yield {
+                "point_id": pid, "status": st, "inputs": json.loads(inputs),
+                "metrics": json.loads(metrics) if metrics else {}, "error": err, "elapsed_s": el,
+                "started_at": t0, "finished_at": t1, "worker": worker, "model_version": mv,
+            }  # fmt: skip
+
+    def get(self, point_id: str) -> dict[str, Any] | None:
+        """One row by id or None."""
+        for r in self.rows():
+            if r["point_id"] == point_id:
+                return r
+        return None
+
+    def counts(self) -> dict[str, int]:
+        """Number of planned, completed, failed and pending points."""
+        c = dict(self.con.execute("SELECT status, count(*) FROM evaluations GROUP BY status").fetchall())
+        planned = self.con.execute("SELECT count(*) FROM plan").fetchone()[0]
+        done_planned = self.con.execute(
+            "SELECT count(*) FROM plan p JOIN evaluations e ON e.point_id = p.point_id"
+        ).fetchone()[0]
+        return {
+            "planned": planned,
+            "completed": c.get("completed", 0),
+            "failed": c.get("failed", 0),
+            "pending": planned - done_planned,
+        }
+
+    def errors(self, limit: int = 10) -> list[tuple[str, str]]:
+        """Most frequent error messages of failed evaluations with their counts."""
+        q = "SELECT error, count(*) n FROM evaluations WHERE status='failed' GROUP BY error ORDER BY n DESC LIMIT ?"
+        return [(e or "", n) for e, n in self.con.execute(q, (limit,)).fetchall()]
+
+    def to_dataframe(self, status: str | None = None):
+        """One row per evaluation: ``point_id``, ``status``, inputs, metrics, ``error``, ``elapsed_s``."""
+        import pandas as pd
+
+        recs = []
+        for r in self.rows(status):
+            rec = {"point_id": r["point_id"], "status": r["status"]}
+            rec.update({f"{k}": v for k, v in r["inputs"].items()})
+            rec.update(r["metrics"])
+            rec.update({"error": r["error"], "elapsed_s": r["elapsed_s"], "worker": r["worker"],
+                        "model_version": r["model_version"]})  # fmt: skip
+            recs.append(rec)
+        return pd.DataFrame.from_records(recs)
+
+    def export(self, out: str | Path, fmt: str = "csv") -> int:
+        """Write all rows to CSV or Parquet (pyarrow); returns the number of rows."""
+        df = self.to_dataframe()
+        if fmt == "csv":
+            df.to_csv(out, index=False)
+        elif fmt == "parquet":
+            try:
+                import pyarrow  # noqa: F401
+            except ImportError:
+                raise InputError("Parquet export needs pyarrow (pip install 'evbench[studies]')",
+                                 field="--format") from None  # fmt: skip
+            df.to_parquet(out, index=False)
+        else:
+            raise InputError(f"unknown format {fmt!r}; accepted: csv, parquet", field="--format")
+        return len(df)
