@@ -57,7 +57,7 @@ class Executor(ABC):
     def imap_unordered(self, fn: Callable[[Any], Any], tasks: Iterable[Any]) -> Iterator[Any]:
         """Yield ``fn(task)`` (or a :class:`TaskFailure`) for every task, in completion order."""
 
-    def close(self) -> None:
+    def close(self) -> None:  # noqa: B027 - optional hook
         """Release workers and connections."""
 
     def describe(self) -> str:

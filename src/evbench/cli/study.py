@@ -1,0 +1,189 @@
+"""``evbench study run|status|export|plot``: design studies (sweeps, sensitivity, optimisation).
+
+``study_app`` is importable so other modules can add subcommands (``study parameter-adaption`` ...).
+"""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+
+from .common import console, fmt, print_json
+
+study_app = typer.Typer(
+    help="Design studies: sweeps, sensitivity, multi-objective optimisation; resumable, local or on Dask.",
+    no_args_is_help=True,
+)
+
+DbOpt = Annotated[str, typer.Option("--db", help="result database of the study (SQLite)")]
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``evbench study`` to ``app``."""
+    app.add_typer(study_app, name="study")
+
+
+def _progress_bar():
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
+
+    return Progress(
+        TextColumn("[bold]{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("{task.fields[rate]:>8} eval/s"),
+        TextColumn("failed {task.fields[failed]}"),
+        TimeElapsedColumn(),
+        TextColumn("ETA"),
+        TimeRemainingColumn(),
+        console=console(),
+        transient=False,
+    )
+
+
+@study_app.command("run")
+def run_cmd(
+    file: Annotated[str, typer.Argument(help="study YAML file (see examples/powertrain_study.yaml)")],
+    executor: Annotated[str, typer.Option(help="serial | local | dask")] = "local",
+    workers: Annotated[int | None, typer.Option(help="worker processes (default: all cores)")] = None,
+    scheduler: Annotated[str | None, typer.Option(help="Dask scheduler tcp://host:port (implies dask)")] = None,
+    db: Annotated[str | None, typer.Option("--db", help="result database (default: <study name>.db)")] = None,
+    retry_failed: Annotated[bool, typer.Option(help="re-evaluate points stored as failed")] = False,
+    json_: Annotated[bool, typer.Option("--json", help="print the summary as JSON, no progress bar")] = False,
+) -> None:
+    """Run or resume a study: completed points in the database are not evaluated again."""
+    import time
+
+    from ..studies.runner import default_db_path, run_study
+    from ..studies.space import load_study
+
+    study = load_study(file)
+    db_path = db or str(default_db_path(study))
+    if json_:
+        res = run_study(study, executor=executor, workers=workers, scheduler=scheduler, db=db_path,
+                        retry_failed=retry_failed)  # fmt: skip
+    else:
+        bar = _progress_bar()
+        state = {"task": None, "t0": time.perf_counter(), "start": 0}
+
+        def progress(done: int, total: int, failed: int) -> None:
+            if state["task"] is None:
+                state["task"] = bar.add_task(study.name, total=total, completed=done, rate="-", failed=failed)
+                state["start"], state["t0"] = done, time.perf_counter()
+                return
+            dt = time.perf_counter() - state["t0"]
+            rate = (done - state["start"]) / dt if dt > 0 else 0.0
+            bar.update(state["task"], total=total, completed=done, rate=f"{rate:.1f}", failed=failed)
+
+        with bar:
+            res = run_study(study, executor=executor, workers=workers, scheduler=scheduler, db=db_path,
+                            progress=_batched(progress), retry_failed=retry_failed)  # fmt: skip
+    out = {"study": study.name, "db": db_path, "metrics": res.metrics}
+    if res.stats is not None:
+        out["run"] = {"evaluated": res.stats.evaluated, "skipped": res.stats.skipped, "failed": res.stats.failed,
+                      "wall_s": res.stats.wall_s, "executor": res.stats.executor}  # fmt: skip
+    if json_:
+        print_json(out)
+    else:
+        c = console()
+        m = res.metrics
+        c.print(f"[bold]{study.name}[/]: {int(m['n_completed'])} completed, {int(m['n_failed'])} failed, "
+                f"{int(m.get('n_pareto', 0))} on the Pareto front -> {db_path}")  # fmt: skip
+        if res.stats is not None:
+            c.print(f"this run: {res.stats.evaluated} evaluated, {res.stats.skipped} already stored, "
+                    f"{fmt(res.stats.rate_per_s, 1)} eval/s on {res.stats.executor}")  # fmt: skip
+
+
+def _batched(progress):
+    """Progress across several evaluate() batches (optimisation generations) as one running count."""
+    state = {"base_done": 0, "base_total": 0, "last_total": None, "last_done": 0}
+
+    def cb(done: int, total: int, failed: int) -> None:
+        if state["last_total"] is not None and (total != state["last_total"] or done < state["last_done"]):
+            state["base_done"] += state["last_done"]
+            state["base_total"] += state["last_total"]
+        state["last_total"], state["last_done"] = total, done
+        progress(state["base_done"] + done, state["base_total"] + total, failed)
+
+    return cb
+
+
+@study_app.command("status")
+def status_cmd(
+    db: DbOpt,
+    json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
+) -> None:
+    """Counts of planned/completed/failed/pending evaluations, frequent errors and the best points."""
+    from ..studies.results import StudyResult
+    from ..studies.store import ResultStore
+
+    with ResultStore(db, readonly=True) as s:
+        counts = s.counts()
+        errors = s.errors()
+        name = s.get_meta("study_name")
+        mv = s.get_meta("model_version")
+    res = StudyResult.from_db(db)
+    if json_:
+        print_json({"study": name, "model_version": mv, "counts": counts, "metrics": res.metrics,
+                    "errors": [{"error": e, "count": n} for e, n in errors]})  # fmt: skip
+        return
+    from rich.table import Table
+
+    c = console()
+    c.print(f"[bold]{name}[/] ({mv}): " + ", ".join(f"{k} {v}" for k, v in counts.items()))
+    for k, v in res.metrics.items():
+        c.print(f"  {k}: {fmt(v, 3)}")
+    if errors:
+        t = Table(title="failures")
+        t.add_column("count")
+        t.add_column("error")
+        for e, n in errors:
+            t.add_row(str(n), e)
+        c.print(t)
+    front = res.pareto()
+    if front and res.study:
+        t = Table(title=f"Pareto front ({len(front)} points)")
+        keys = [v.name for v in res.study.variables]
+        objs = [o.metric for o in res.study.objectives]
+        for k in ["point_id", *keys, *objs]:
+            t.add_column(k)
+        key0 = objs[0]
+        for r in sorted(front, key=lambda r: r["metrics"][key0])[:20]:
+            t.add_row(r["point_id"][:10], *[fmt(r["inputs"].get(k)) for k in keys],
+                      *[fmt(r["metrics"].get(k)) for k in objs])  # fmt: skip
+        c.print(t)
+
+
+@study_app.command("export")
+def export_cmd(
+    db: DbOpt,
+    out: Annotated[str, typer.Option("--out", help="output file")],
+    format_: Annotated[str, typer.Option("--format", help="csv | parquet")] = "csv",
+) -> None:
+    """Write one row per evaluation (point_id, status, inputs, metrics, error, timing) to CSV or Parquet."""
+    from ..studies.store import ResultStore
+
+    with ResultStore(db, readonly=True) as s:
+        n = s.export(out, format_)
+    console().print(f"{n} rows -> {out}")
+
+
+@study_app.command("plot")
+def plot_cmd(
+    db: DbOpt,
+    out: Annotated[str, typer.Option("--out", help="image file (.png, .svg, .pdf)")],
+    kind: Annotated[str, typer.Option("--kind", help="pareto | parallel | sensitivity")] = "pareto",
+) -> None:
+    """Pareto front (first two objectives), parallel coordinates, or sensitivity bars."""
+    from ..studies.results import StudyResult
+
+    fig, _ = StudyResult.from_db(db).plot(kind)
+    fig.savefig(out, dpi=130)
+    console().print(f"{kind} plot -> {out}")
