@@ -96,8 +96,8 @@ class LongitudinalSettings:
     air_density_kgpm3: float = 1.2
     road_friction: float = 1.0
     battery_mode: BatteryMode = BatteryMode.SIMPLE
-    split_points: int = 11
-    split_refine: int = 8
+    split_points: int = 5
+    split_refine: int = 6
     trace_tolerance_mps: float = 2.0 / 3.6
     initial_soc: float = 0.9
     accel_dt_s: float = 0.01
@@ -303,9 +303,11 @@ def cycle_kernel(
             inv_loss = 0.0
             tq_f = 0.0
             tq_r = 0.0
-            if f_drive != 0.0:
+            if f_drive != 0.0 or vm > 1e-6:  # spinning machines have no-load losses even at zero torque
                 both = has_axle[v, 0] and has_axle[v, 1]
-                if both:
+                if both and f_drive == 0.0:
+                    share = 0.5  # coasting: both machines spin unloaded
+                elif both:
                     capf = _axle_capacity(tmax_tabs[mi[v, 0]], w_dx[v, 0], w_max[v, 0], w_f, gear[v, 0],
                                           eta_gb[v, 0], r[v, 0], 1e12, mu, v_ratio)  # fmt: skip
                     capr = _axle_capacity(tmax_tabs[mi[v, 1]], w_dx[v, 1], w_max[v, 1], w_r, gear[v, 1],

@@ -38,6 +38,21 @@ TEXT_COLUMNS = (
     "cell_chemistry", "cell_format", "notes",
 )  # fmt: skip
 COLUMNS = ("id", "name", *NUMERIC_COLUMNS, *TEXT_COLUMNS[2:])
+# plausible range of each numeric column (inclusive); outside -> InputError naming the range
+RANGES = {
+    "model_year": (1990, 2100), "curb_mass_kg": (300, 6000), "test_mass_kg": (300, 7000),
+    "front_axle_load_fraction": (0.2, 0.8), "length_mm": (2000, 7000), "width_mm": (1200, 2600),
+    "height_mm": (1000, 3000), "wheelbase_mm": (1500, 4500), "track_front_mm": (1000, 2200),
+    "track_rear_mm": (1000, 2200), "ground_clearance_mm": (50, 400), "drag_coefficient": (0.1, 1.2),
+    "frontal_area_m2": (1.0, 6.0), "rolling_resistance_coefficient": (0.003, 0.03), "auxiliary_power_kw": (0, 5),
+    "motor_front_power_kw": (1, 1500), "motor_rear_power_kw": (1, 1500), "motor_front_torque_nm": (10, 20000),
+    "motor_rear_torque_nm": (10, 20000), "gear_ratio_front": (1, 25), "gear_ratio_rear": (1, 25),
+    "top_speed_kmh": (50, 450), "battery_gross_kwh": (5, 300), "battery_net_kwh": (5, 300),
+    "cells_series": (1, 400), "cells_parallel": (1, 200), "pack_nominal_voltage_v": (100, 1000),
+    "dc_charge_max_kw": (1, 1000), "dc_charge_mean_kw": (1, 1000),
+}  # fmt: skip
+# zero is a valid value here; real_* zeros are read as unknown
+ZERO_ALLOWED = ("auxiliary_power_kw", "price_eur")
 REQUIRED = ("id", "name", "length_mm", "width_mm", "wheelbase_mm", "drive")
 HEIGHT_DEFAULT_M = {"suv": 1.65, "van": 1.85, "pickup": 1.80, "hatchback": 1.50}
 HEIGHT_OTHER_M = 1.45
@@ -68,6 +83,11 @@ class _Row:
                 raise InputError(f"not a finite number: {v!r}", source=source, field=col)
             if f < 0:
                 raise InputError(f"negative value {f:g}; accepted: >= 0", source=source, field=col)
+            if f == 0 and col not in ZERO_ALLOWED and not col.startswith("real_"):
+                raise InputError("zero; accepted: > 0 (leave the cell empty if unknown)", source=source, field=col)
+            lo, hi = RANGES.get(col, (0.0, math.inf))
+            if f and not lo <= f <= hi:
+                raise InputError(f"{f:g} outside the accepted range {lo:g}-{hi:g}", source=source, field=col)
             self.values[col] = f
         for col in TEXT_COLUMNS:
             v = raw.get(col)

@@ -1,0 +1,64 @@
+"""Drive cycles: shipped distances, Ecotest composition, user CSV files, bad files."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import evbench
+from evbench.errors import InputError
+from evbench.maneuvers.cycles import ECOTEST_WLTC_CUT_S, builtin_cycle_names
+
+DISTANCES_KM = {"wltc_class3b": 23.266, "wltc_class3a": 23.194, "udds": 11.990, "hwfet": 16.507, "us06": 12.888}
+
+
+@pytest.mark.parametrize(("name", "km"), DISTANCES_KM.items())
+def test_shipped_cycle_distances(name, km):
+    c = evbench.load_cycle(name)
+    assert c.distance_m / 1e3 == pytest.approx(km, abs=0.0015)
+    assert c.provenance
+
+
+def test_wltc3b_distance_exact():
+    assert round(evbench.load_cycle("wltc_class3b").distance_m / 1e3, 3) == 23.266
+
+
+def test_ecotest_is_wltc_plus_motorway_tail():
+    eco = evbench.load_cycle("ecotest")
+    wltc = evbench.load_cycle("wltc_class3b")
+    keep = wltc.time_s <= ECOTEST_WLTC_CUT_S
+    np.testing.assert_array_equal(eco.speed_mps[: keep.sum()], wltc.speed_mps[keep])
+    assert eco.speed_mps[-1] == 0.0
+    assert eco.distance_m > wltc.distance_m + 5e3
+    assert any("not the official" in n for n in eco.notes)
+    assert set(builtin_cycle_names()) >= {"wltc_class3b", "wltc_class3a", "udds", "hwfet", "us06", "ecotest"}
+
+
+def test_user_csv_with_grade(tmp_path):
+    p = tmp_path / "hill.csv"
+    p.write_text("time_s,speed_kmh,grade_pct\n0,0,0\n1,10,5\n2,20,5\n3,20,-2\n")
+    c = evbench.load_cycle(p)
+    assert c.name == "hill"
+    np.testing.assert_allclose(c.grade_frac, [0, 0.05, 0.05, -0.02])
+
+
+@pytest.mark.parametrize(
+    ("text", "pattern"),
+    [
+        ("t,v\n0,0\n1,1\n", "lack time_s and speed_kmh"),
+        ("time_s,speed_kmh\n0,0\n0,1\n", "increase strictly"),
+        ("time_s,speed_kmh\n0,0\n1,-3\n", "speed outside"),
+        ("time_s,speed_kmh\n0,0\n1,abc\n", "not a number"),
+        ("time_s,speed_kmh\n0,0\n", "at least two rows"),
+    ],
+)
+def test_bad_cycle_files(tmp_path, text, pattern):
+    p = tmp_path / "bad.csv"
+    p.write_text(text)
+    with pytest.raises(InputError, match=pattern):
+        evbench.load_cycle(p)
+
+
+def test_unknown_cycle_lists_accepted():
+    with pytest.raises(InputError, match="accepted: .*wltc_class3b"):
+        evbench.load_cycle("nedc")

@@ -1,0 +1,183 @@
+"""Longitudinal model: closed-form road-load energy, energy conservation, regen bounds, limits, batch."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+import evbench
+from evbench.maneuvers.cycles import Cycle
+from evbench.maneuvers.drive import accel_batch, accelerate, drive, drive_batch
+from evbench.models.longitudinal import LongitudinalSettings
+from evbench.models.longitudinal_params import equivalent_mass_kg
+from evbench.units import G_MPS2
+
+RHO = LongitudinalSettings().air_density_kgpm3
+
+
+def _cycle(t, v, grade=None, name="test"):
+    t = np.asarray(t, float)
+    v = np.asarray(v, float)
+    return Cycle(name, t, v, np.zeros_like(v) if grade is None else np.asarray(grade, float))
+
+
+def test_constant_speed_road_load_energy(m3):
+    v = 25.0
+    t = np.arange(0.0, 400.0 + 1e-9, 1.0)
+    r = drive(m3, _cycle(t, np.full_like(t, v)))
+    d = v * 400.0
+    assert r.distance_km * 1e3 == pytest.approx(d)
+    b = r.energy_breakdown_kwh
+    aero = 0.5 * RHO * m3.aero.cda_m2 * v**2 * d / 3.6e6
+    rolling = m3.mass.test_mass_kg * G_MPS2 * m3.tires.rolling_resistance_coefficient * d / 3.6e6
+    assert b["aero"] == pytest.approx(aero, rel=1e-9)
+    assert b["rolling"] == pytest.approx(rolling, rel=1e-9)
+    assert b["wheel_traction"] == pytest.approx(aero + rolling, rel=1e-9)
+    assert b["wheel_braking"] == 0.0
+
+
+def test_constant_acceleration_energy(m3):
+    a, T, dt = 1.5, 15.0, 0.05
+    t = np.arange(0.0, T + 1e-9, dt)
+    r = drive(m3, _cycle(t, a * t))
+    v_end = a * T
+    cda, m = m3.aero.cda_m2, m3.mass.test_mass_kg
+    e_kin = 0.5 * equivalent_mass_kg(m3) * v_end**2
+    e_aero = 0.5 * RHO * cda * a**3 * T**4 / 4.0  # int 1/2 rho cdA (a t)^2 (a t) dt
+    e_roll = m * G_MPS2 * m3.tires.rolling_resistance_coefficient * 0.5 * a * T**2
+    assert r.energy_breakdown_kwh["wheel_traction"] * 3.6e6 == pytest.approx(e_kin + e_aero + e_roll, rel=2e-4)
+
+
+def test_grade_energy(m3):
+    v, T, g = 20.0, 100.0, 0.06
+    t = np.arange(0.0, T + 1e-9, 1.0)
+    r = drive(m3, _cycle(t, np.full_like(t, v), np.full_like(t, g)))
+    e = m3.mass.test_mass_kg * G_MPS2 * g / math.sqrt(1 + g * g) * v * T
+    assert r.energy_breakdown_kwh["grade"] * 3.6e6 == pytest.approx(e, rel=1e-9)
+
+
+@pytest.mark.parametrize("cycle", ["wltc_class3b", "us06", "ecotest"])
+def test_energy_conservation_and_regen_bounds(fleet, cycle):
+    for v in fleet.values():
+        r = drive(v, cycle)
+        b = r.energy_breakdown_kwh
+        # battery internal energy = wheel work + every loss + auxiliaries - recovered braking work
+        lhs = b["battery_net"]
+        rhs = (b["wheel_traction"] - b["regen_wheel"] + b["gearbox_loss"] + b["machine_loss"] + b["inverter_loss"]
+               + b["battery_loss"] + b["auxiliaries"])  # fmt: skip
+        assert lhs == pytest.approx(rhs, rel=1e-6, abs=1e-9), v.id
+        assert 0.0 <= b["regen_wheel"] <= b["wheel_braking"] + 1e-12
+        assert b["regen_wheel"] + b["friction_brake"] == pytest.approx(b["wheel_braking"], rel=1e-9, abs=1e-12)
+        assert b["battery_in"] < b["regen_wheel"]  # losses on the way back: no energy created
+        road = b["aero"] + b["rolling"] + b["grade"]
+        assert b["wheel_traction"] - b["wheel_braking"] == pytest.approx(road, rel=0.02)
+        assert all(math.isfinite(x) for x in r.metrics.values())
+
+
+def test_weak_car_misses_us06(m3):
+    weak = m3.with_changes({"drive_units.0.peak_power_w": 30e3, "drive_units.0.peak_torque_nm": 120.0})
+    r = drive(weak, "us06")
+    assert r.trace_missed and r.max_speed_shortfall_kmh > 5.0
+    assert r.notes and "trace missed" in r.notes[0]
+    assert not drive(m3, "us06").trace_missed
+
+
+def test_awd_split_search_never_worse_than_axle_extremes(awd):
+    best = drive(awd, "wltc_class3b")
+    extremes = drive(awd, "wltc_class3b", LongitudinalSettings(split_points=2, split_refine=0))
+    assert best.energy_breakdown_kwh["dc_out"] <= extremes.energy_breakdown_kwh["dc_out"] * (1 + 1e-9)
+    share = best.channels["front_force_share"]
+    assert np.all((share >= 0) & (share <= 1))
+    assert 0 < np.mean(share[best.channels["wheel_force_n"] > 0]) < 1  # both axles used somewhere
+
+
+def test_batch_equals_single(fleet):
+    vs = list(fleet.values())
+    b = drive_batch(vs, "wltc_class3b")
+    for i, v in enumerate(vs):
+        s = drive(v, "wltc_class3b")
+        assert b.consumption_battery_kwh_100km[i] == pytest.approx(s.consumption_battery_kwh_100km, rel=1e-12)
+        assert b.range_km[i] == pytest.approx(s.range_km, rel=1e-12)
+
+
+def test_traction_limited_launch_matches_ode(m3):
+    """Huge torque on both axles -> mu-limited launch; compare with the ODE of the same physics."""
+    strong = m3.with_changes({"drive_units.0.peak_torque_nm": 20000.0, "drive_units.0.peak_power_w": 1.4e6,
+                              "drive_units.0.max_speed_radps": 3000.0})  # fmt: skip
+    mu = 1.0
+    r = accelerate(strong, LongitudinalSettings(road_friction=mu, accel_dt_s=0.001))
+    m, me, h, L = (
+        strong.mass.test_mass_kg,
+        equivalent_mass_kg(strong),
+        strong.mass.cg_height_m,
+        strong.dimensions.wheelbase_m,
+    )
+    lf = strong.mass.front_axle_load_frac
+    cda, crr = strong.aero.cda_m2, strong.tires.rolling_resistance_coefficient
+
+    def rhs(_t, y):
+        v = y[0]
+        res = 0.5 * RHO * cda * v * v + m * G_MPS2 * crr
+        # rear-driven: F = mu (m g (1 - lf) + m a h / L), a = (F - res) / me  -> solve for a
+        a = (mu * m * G_MPS2 * (1 - lf) - res) / (me - mu * m * h / L)
+        return [a]
+
+    sol = solve_ivp(rhs, (0, 20), [0.0], events=lambda t, y: y[0] - 100 / 3.6, rtol=1e-9, max_step=0.01)
+    assert r.accel_0_100_s == pytest.approx(sol.t_events[0][0], rel=0.01)
+
+
+def test_top_speed_power_limited_closed_form(m3):
+    free = m3.with_changes({"max_speed_mps": 120.0, "drive_units.0.max_speed_radps": 4000.0})
+    res = accel_batch([free])
+    du = free.drive_units[0]
+    p = du.peak_power_w * du.gearbox_efficiency
+    cda, m, crr = free.aero.cda_m2, free.mass.test_mass_kg, free.tires.rolling_resistance_coefficient
+    v = np.roots([0.5 * RHO * cda, 0.0, m * G_MPS2 * crr, -p])
+    v = float(np.real(v[np.isreal(v)][0]))
+    assert res["top_speed_kmh"][0] == pytest.approx(v * 3.6, abs=0.3)
+    assert res["top_speed_limited_by"][0] == "power vs road load"
+    assert accel_batch([m3])["top_speed_limited_by"][0] == "electronic limit"
+
+
+def test_ecm_mode_runs_and_low_soc_slows(m3):
+    ecm = LongitudinalSettings(battery_mode="ecm")
+    r = drive(m3, "wltc_class3b", ecm)
+    assert r.battery_mode == "ecm" and math.isfinite(r.consumption_battery_kwh_100km)
+    s = drive(m3, "wltc_class3b")
+    assert r.consumption_battery_kwh_100km == pytest.approx(s.consumption_battery_kwh_100km, rel=0.08)
+    assert r.channels["soc"][-1] < r.channels["soc"][0]
+    fast = accel_batch([m3], voltage_ratio=np.array([1.0]))["accel_0_100_s"][0]
+    slow = accel_batch([m3], voltage_ratio=np.array([0.75]))["accel_0_100_s"][0]
+    assert slow > fast
+
+
+def test_every_vehicle_every_cycle_runs(fleet):
+    for v in fleet.values():
+        for c in ["wltc_class3b", "wltc_class3a", "udds", "hwfet", "us06", "ecotest"]:
+            r = drive(v, c)
+            assert r.distance_km > 0 and math.isfinite(r.consumption_grid_kwh_100km)
+            assert 8.0 < r.consumption_battery_kwh_100km < 40.0, (v.id, c)
+        a = accelerate(v)
+        assert 2.0 < a.accel_0_100_s < 15.0 and 120 <= a.top_speed_kmh <= 260
+
+
+def test_result_objects(m3):
+    r = drive(m3, "udds")
+    df = r.to_dataframe()
+    assert {"time_s", "speed_mps", "battery_power_w", "soc"} <= set(df.columns)
+    assert len(df) == len(r.cycle.time_s)
+    fig, axes = r.plot()
+    assert len(axes) == 3
+    j = r.to_json()
+    assert set(j) == {"cycle", "distance_km", "battery_energy_kwh", "consumption_battery_kwh_100km",
+                      "consumption_grid_kwh_100km", "trace_missed", "max_speed_shortfall_kmh"}  # fmt: skip
+    fig, ax = accelerate(m3).plot()
+    assert ax.get_xlabel() == "time [s]"
+
+
+def test_api_names():
+    assert callable(evbench.load_vehicle) and callable(evbench.read_spec_sheet)
+    assert callable(evbench.load_cycle) and callable(evbench.drive)

@@ -1,0 +1,149 @@
+"""Vehicle parameters: validation, estimation marking, YAML round trip, bad input messages."""
+
+from __future__ import annotations
+
+import csv
+import math
+from pathlib import Path
+
+import pytest
+import yaml
+
+import evbench
+from evbench.errors import InputError
+from evbench.params import read_spec_sheet, read_vehicle_file, write_vehicle_file
+from evbench.params.spec_sheet import COLUMNS, read_rows
+from evbench.params.tire_size import parse_tire_size
+
+SPECS = Path(evbench.__file__).parent / "data" / "fleet" / "specs.csv"
+
+
+def _rows():
+    return read_rows(SPECS)
+
+
+def _write_sheet(tmp_path, rows, name="sheet.csv"):
+    p = tmp_path / name
+    with p.open("w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    return p
+
+
+def test_builtin_fleet_loads_every_row(fleet):
+    assert len(fleet) == len(_rows()) == 9
+    for v in fleet.values():
+        assert v.mass.test_mass_kg >= v.mass.curb_mass_kg
+        assert 0 < v.battery.net_energy_j <= v.battery.gross_energy_j
+        assert v.drive in ("FWD", "RWD", "AWD")
+
+
+def test_estimated_values_are_marked(fleet):
+    ioniq = fleet["hyundai_ioniq5_726_awd_2021"]
+    assert "mass.curb_mass_kg" in ioniq.estimated  # empty in the sheet
+    assert "regression" in ioniq.estimated["mass.curb_mass_kg"]
+    m3 = fleet["tesla_m3_srp_2021"]
+    assert "mass.curb_mass_kg" not in m3.estimated  # given
+    assert "drive_units.rear.peak_torque_nm" not in m3.estimated
+    assert "drive_units.front.peak_torque_nm" in fleet["mb_eqs580_2021"].estimated
+
+
+def test_given_values_are_used_verbatim(m3):
+    assert m3.mass.curb_mass_kg == 1745
+    assert m3.aero.drag_coefficient == 0.23
+    assert m3.drive_units[0].peak_power_w == 239e3
+    assert m3.drive_units[0].gear_ratio == 9.0
+    assert math.isclose(m3.max_speed_mps * 3.6, 225)
+
+
+def test_tire_geometry_closed_form():
+    g = parse_tire_size("235/45 R18")
+    assert math.isclose(g.width_m, 0.235)
+    assert math.isclose(g.unloaded_radius_m, 0.5 * 18 * 0.0254 + 0.235 * 0.45)
+    assert g.dynamic_radius_m < g.unloaded_radius_m
+    assert parse_tire_size("255/45ZR20 101Y").code == "255/45 R20"
+
+
+@pytest.mark.parametrize("code", ["235/45", "R18", "abc", "100/45 R18", "235/45 R40"])
+def test_bad_tire_codes(code):
+    with pytest.raises(InputError, match="tyre code"):
+        parse_tire_size(code)
+
+
+def test_yaml_round_trip(tmp_path, fleet):
+    for v in fleet.values():
+        p = tmp_path / f"{v.id}.yaml"
+        write_vehicle_file(v, p)
+        w = read_vehicle_file(p)
+        assert w.id == v.id and w.estimated == v.estimated and w.real == v.real
+        assert math.isclose(w.battery.net_energy_j, v.battery.net_energy_j, rel_tol=1e-12)
+        assert math.isclose(w.drive_units[0].max_speed_radps, v.drive_units[0].max_speed_radps, rel_tol=1e-12)
+
+
+def test_yaml_spec_form(tmp_path):
+    row = {k: v for k, v in _rows()[2].items() if v not in ("", None)}
+    p = tmp_path / "id3.yaml"
+    p.write_text(yaml.safe_dump({"spec": row}))
+    v = read_vehicle_file(p)
+    assert v.id == "vw_id3_properf_2020" and v.drive == "RWD"
+
+
+def test_with_changes_revalidates(m3):
+    heavier = m3.with_changes({"mass.test_mass_kg": 2000.0})
+    assert heavier.mass.test_mass_kg == 2000.0 and m3.mass.test_mass_kg != 2000.0
+    with pytest.raises(Exception):
+        m3.with_changes({"mass.test_mass_kg": -5.0})
+
+
+@pytest.mark.parametrize(
+    ("column", "value", "pattern"),
+    [
+        ("curb_mass_kg", "-1500", "curb_mass_kg: negative value"),
+        ("curb_mass_kg", "heavy", "curb_mass_kg: not a number"),
+        ("motor_rear_type", "DCM", "motor_rear_type: unknown value 'DCM'; accepted: PMSM, IM, EESM"),
+        ("tire_front", "235-45-18", "tire_front: tyre code"),
+        ("drive", "4WD", "drive: unknown drive"),
+        ("length_mm", "", "length_mm: required value is missing"),
+        ("wheelbase_mm", "5000", "wheelbase_m"),
+    ],
+)
+def test_bad_spec_rows_give_one_line_errors(tmp_path, column, value, pattern):
+    rows = _rows()[:1]
+    rows[0] = dict(rows[0], **{column: value})
+    p = _write_sheet(tmp_path, rows)
+    with pytest.raises(InputError) as exc:
+        read_spec_sheet(p)
+    msg = str(exc.value)
+    assert "\n" not in msg
+    assert str(p) in msg and "row 2" in msg
+    assert pattern in msg
+
+
+def test_unknown_column_rejected(tmp_path):
+    rows = [dict(_rows()[0], mass_lb="3000")]
+    p = _write_sheet(tmp_path, rows)
+    with pytest.raises(InputError, match="unknown column"):
+        read_spec_sheet(p)
+
+
+def test_vehicle_yaml_wrong_unit_and_unknown_field(tmp_path, m3):
+    p = tmp_path / "v.yaml"
+    write_vehicle_file(m3, p)
+    data = yaml.safe_load(p.read_text())
+    data["vehicle"]["mass"]["curb_mass_lb"] = 3800
+    p.write_text(yaml.safe_dump(data))
+    with pytest.raises(InputError, match="mass.curb_mass_lb"):
+        read_vehicle_file(p)
+    data = yaml.safe_load(p.read_text())
+    del data["vehicle"]["mass"]["curb_mass_lb"]
+    data["vehicle"]["drive_units"][0]["motor_type"] = "steam"
+    p.write_text(yaml.safe_dump(data))
+    with pytest.raises(InputError, match="drive_units.0.motor_type"):
+        read_vehicle_file(p)
+
+
+def test_spec_sheet_columns_are_the_shared_ones():
+    with SPECS.open() as fh:
+        header = next(csv.reader(fh))
+    assert set(header) == set(COLUMNS)
