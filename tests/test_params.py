@@ -92,7 +92,7 @@ def test_yaml_spec_form(tmp_path):
 def test_with_changes_revalidates(m3):
     heavier = m3.with_changes({"mass.test_mass_kg": 2000.0})
     assert heavier.mass.test_mass_kg == 2000.0 and m3.mass.test_mass_kg != 2000.0
-    with pytest.raises(Exception):
+    with pytest.raises(InputError, match="mass.test_mass_kg"):
         m3.with_changes({"mass.test_mass_kg": -5.0})
 
 

@@ -265,9 +265,10 @@ def vehicle_from_spec(raw: Mapping[str, object], source: str, stats: est.FleetSt
             raise InputError(f"required for a {drive} vehicle (peak power of the {ax} machine, kW > 0)",
                              source=source, field=f"motor_{ax}_power_kw")  # fmt: skip
         ratio = stats.torque_per_kw[mtype.value]
-        torque = get(
-            f"motor_{ax}_torque_nm", f"{prefix}.peak_torque_nm", lambda: (power * ratio.value, ratio.note + " x power")
-        )  # noqa: B023
+        torque = r.num(f"motor_{ax}_torque_nm")
+        if torque is None:
+            torque = power * ratio.value
+            estimated[f"{prefix}.peak_torque_nm"] = ratio.note + " x power"
         gear = r.num(f"gear_ratio_{ax}")
         v_top = top_kmh / KMH_PER_MPS
         lo, hi = est.MOTOR_MAX_SPEED_RANGE_RPM

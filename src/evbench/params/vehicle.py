@@ -11,9 +11,9 @@ import math
 from enum import StrEnum
 from functools import cached_property
 
-from pydantic import Field, field_validator, model_validator
+from pydantic import Field, ValidationError, field_validator, model_validator
 
-from .base import Efficiency, Fraction, Frozen, NonNegativeFloat, PositiveFloat
+from .base import Efficiency, Fraction, Frozen, NonNegativeFloat, PositiveFloat, validation_error_to_input_error
 from .chassis import Chassis
 from .tire_size import TireGeometry, parse_tire_size
 
@@ -346,9 +346,9 @@ class Vehicle(Frozen):
             node = data
             keys = path.split(".")
             for k in keys[:-1]:
-                node = node[int(k)] if isinstance(node, list | tuple) else node[k]
+                node = node[_list_index(node, k, path)] if isinstance(node, list | tuple) else node[k]
             if isinstance(node, list | tuple):
-                node[int(keys[-1])] = value
+                node[_list_index(node, keys[-1], path)] = value
             else:
                 node[keys[-1]] = value
             if note is None:
@@ -356,4 +356,19 @@ class Vehicle(Frozen):
             else:
                 estimated[path] = note
         data["estimated"] = estimated
-        return Vehicle.model_validate(data)
+        try:
+            return Vehicle.model_validate(data)
+        except ValidationError as exc:
+            raise validation_error_to_input_error(exc, f"vehicle {self.id} (changed)") from None
+
+
+def _list_index(items: list, key: str, path: str) -> int:
+    """Index into a list by position or, for drive units, by axle name ("front"/"rear")."""
+    if key.isdigit():
+        return int(key)
+    for i, item in enumerate(items):
+        if isinstance(item, dict) and item.get("axle") in (key, Axle(key) if key in ("front", "rear") else None):
+            return i
+    from ..errors import InputError
+
+    raise InputError(f"no list item {key!r}", field=path)
