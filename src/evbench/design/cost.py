@@ -116,8 +116,9 @@ def powertrain_cost(vehicle: Vehicle, model: CostModel = DEFAULT_COST_MODEL) -> 
         raise InputError(f"no battery cost for chemistry {chem}", field="cost.battery_eur_per_kwh")
     if fmt not in model.cell_format_factor:
         raise InputError(f"no cell-format factor for {fmt}", field="cost.cell_format_factor")
-    battery = model.battery_fixed_eur + b.gross_energy_j / J_PER_KWH * model.battery_eur_per_kwh[chem] * (
-        model.cell_format_factor[fmt]
+    battery = (
+        model.battery_fixed_eur
+        + b.gross_energy_j / J_PER_KWH * model.battery_eur_per_kwh[chem] * (model.cell_format_factor[fmt])
     )
     machines = inverters = gearboxes = 0.0
     for du in vehicle.drive_units:

@@ -180,3 +180,65 @@ def raise_missing(required: Sequence[str], metrics: Mapping[str, Any], failures:
 
     missing = [k for k in required if k not in metrics]
     raise SimulationError(f"metric(s) not produced: {', '.join(missing)} ({failures})")
+
+
+def evaluate_metrics_batch(vehicles: Sequence[Vehicle], options: Mapping[str, Any]) -> list[dict[str, Any] | Exception]:
+    """Vectorised :func:`evaluate_metrics`: the longitudinal provider's keys from one ``drive_batch`` per
+    cycle and one ``accel_batch`` over the variant axis; the other providers one vehicle at a time.
+
+    Gives the same keys and values as the one-by-one path (``maneuvers.longitudinal_metrics``).
+    """
+    import numpy as np
+
+    from ..errors import SimulationError
+    from ..evaluate.evaluation import PROVIDERS
+
+    providers = options.get("providers")
+    names = list(providers) if providers else list(PROVIDERS)
+    if "longitudinal" not in names:
+        return [_try(evaluate_metrics, v, options) for v in vehicles]
+    from ..maneuvers import longitudinal_metrics as lmet
+    from ..maneuvers.drive import accel_batch, drive_batch
+    from ..models.longitudinal import LongitudinalSettings
+
+    ls = LongitudinalSettings(battery_mode=options.get("battery_mode", "simple"), record=False)
+    vs = list(vehicles)
+    acc = accel_batch(vs, ls)
+    wltp = drive_batch(vs, lmet.WLTP_CYCLE, ls)
+    eco = drive_batch(vs, lmet.ECOTEST_CYCLE, ls)
+    others = [n for n in names if n != "longitudinal"]
+    rest_opts = {**options, "providers": others}
+    out: list[dict[str, Any] | Exception] = []
+    for i, v in enumerate(vs):
+        t100 = float(acc["accel_0_100_s"][i])
+        if not np.isfinite(t100):
+            out.append(SimulationError(f"{v.id}: 100 km/h not reached within 60 s"))
+            continue
+        row: dict[str, Any] = {
+            "accel_0_100_s": t100,
+            "top_speed_kmh": float(acc["top_speed_kmh"][i]),
+            "consumption_wltp_battery_kwh_100km": float(wltp.consumption_battery_kwh_100km[i]),
+            "consumption_wltp_grid_kwh_100km": float(wltp.consumption_grid_kwh_100km[i]),
+            "range_wltp_km": float(wltp.range_km[i]),
+            "range_ecotest_km": float(eco.range_km[i]),
+            "consumption_ecotest_grid_kwh_100km": float(eco.consumption_grid_kwh_100km[i]),
+            "wltp_max_speed_shortfall_kmh": float(wltp.max_speed_shortfall_kmh[i]),
+        }
+        if others or options.get("cost"):
+            more = _try(evaluate_metrics, v, rest_opts)
+            if isinstance(more, Exception):
+                out.append(more)
+                continue
+            row.update(more)
+        out.append(row)
+    return out
+
+
+def _try(fn, vehicle: Vehicle, options: Mapping[str, Any]) -> Any:
+    try:
+        return fn(vehicle, options)
+    except Exception as exc:  # noqa: BLE001 - the caller records it per point
+        return exc
+
+
+evaluate_metrics.batch = evaluate_metrics_batch  # type: ignore[attr-defined]
