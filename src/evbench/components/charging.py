@@ -1,0 +1,205 @@
+"""DC fast charging: the seed's generic-curve method and a CC-CV / power-limited charge on the pack ECM.
+
+(a) Seed 004 §4.3 (eq. 2): four generic curves P/P_max over SOC (``data/charging``), each with a
+charging factor = mean power over 10-80 % / max power (0.64, 0.73, 0.79, 0.89). The curve whose factor
+is closest to the vehicle's dc_mean/dc_max is scaled to the vehicle's max power, and
+
+    t_10-80 = (0.80 E_net - 0.10 E_net) / (P_charg,mean eta_charg) * 60 min          (eq. 2)
+
+with P_charg,mean the mean of the scaled curve over 10-80 % SOC (arithmetic mean over SOC, as the seed
+says "instead of the integral, the average charging power is used") and eta_charg = 0.95. E_net in kWh,
+P in kW gives hours; x 60 -> minutes.
+
+(b) Physical: the pack ECM (components.battery) is charged with the largest current allowed by
+    a max C-rate (cell current limit), the charger/vehicle power limit (terminal power <= P_max) and
+    the cell voltage limit (terminal cell voltage <= v_max: constant-voltage phase),
+advanced with the exact RC update at each step. No thermal or lithium-plating derating (assumption:
+the simulation is therefore a lower bound of the real time when the BMS derates).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cache
+
+import numpy as np
+from numba import njit
+
+from ..data.registry import data_path
+from ..errors import InputError
+from .battery import PackEcm, _interp_soc
+
+SEED_CHARGING_EFFICIENCY = 0.95  # eta_charg of seed 004 eq. 2 (coulombic/charging efficiency)
+PROFILES_FILE = "charging/generic_charging_profiles.csv"
+
+
+@dataclass(frozen=True)
+class GenericCurve:
+    """One generic charging curve: P/P_max over SOC (percent grid; NaN where not defined)."""
+
+    name: str
+    factor: float
+    soc_pct: np.ndarray
+    power_frac: np.ndarray
+
+    def power_w(self, soc_pct, max_power_w: float) -> np.ndarray:
+        """Scaled charging power at SOC (percent), W (linear interpolation over the defined part)."""
+        ok = np.isfinite(self.power_frac)
+        return np.interp(soc_pct, self.soc_pct[ok], self.power_frac[ok]) * max_power_w
+
+    def mean_fraction(self, soc_from_pct: float = 10.0, soc_to_pct: float = 80.0) -> float:
+        """Arithmetic mean of P/P_max over the SOC interval (seed 004 §4.3), on a 0.1 % grid."""
+        s = np.linspace(soc_from_pct, soc_to_pct, int(round((soc_to_pct - soc_from_pct) * 10)) + 1)
+        return float(np.mean(self.power_w(s, 1.0)))
+
+
+@cache
+def generic_curves() -> tuple[GenericCurve, ...]:
+    """The four generic curves of ``data/charging/generic_charging_profiles.csv``."""
+    path = data_path(PROFILES_FILE)
+    with path.open(encoding="utf-8") as fh:
+        header = fh.readline().strip().split(",")
+    data = np.genfromtxt(path, delimiter=",", skip_header=1)
+    curves = []
+    for j, col in enumerate(header[1:], start=1):
+        # column names such as "low_(0.64)" carry the curve's charging factor
+        name, _, rest = col.partition("_(")
+        try:
+            factor = float(rest.rstrip(")"))
+        except ValueError as exc:
+            raise InputError(f"column {col!r} must look like name_(factor)", source=PROFILES_FILE) from exc
+        curves.append(GenericCurve(name, factor, data[:, 0].copy(), data[:, j].copy()))
+    return tuple(curves)
+
+
+def select_curve(charging_factor: float) -> GenericCurve:
+    """The generic curve whose charging factor is closest to ``charging_factor`` (dc_mean / dc_max)."""
+    if not (math.isfinite(charging_factor) and 0.0 < charging_factor <= 1.0):
+        raise InputError(f"charging factor {charging_factor} outside 0-1", field="charging.dc_mean_power_w")
+    return min(generic_curves(), key=lambda c: abs(c.factor - charging_factor))
+
+
+def seed_charge_time_s(
+    net_energy_j: float,
+    max_power_w: float,
+    mean_power_w: float,
+    soc_from: float = 0.10,
+    soc_to: float = 0.80,
+    efficiency: float = SEED_CHARGING_EFFICIENCY,
+) -> tuple[float, GenericCurve, float]:
+    """Seed 004 eq. 2: (charging time s, selected curve, simulated mean power W)."""
+    if not 0.0 <= soc_from < soc_to <= 1.0:
+        raise InputError(f"SOC window {soc_from}-{soc_to} invalid; accepted 0 <= from < to <= 1", field="soc")
+    curve = select_curve(mean_power_w / max_power_w)
+    p_mean = curve.mean_fraction(100 * soc_from, 100 * soc_to) * max_power_w
+    return (soc_to - soc_from) * net_energy_j / (p_mean * efficiency), curve, p_mean
+
+
+@njit(cache=True)
+def _cccv(soc0, soc_end, dt, t_max, p_max_cell, c_max, v_max, soc_grid, ocv, r0_tab, r1, tau1, r2, tau2, q_c,
+          c_cutoff, out):  # fmt: skip
+    """Charge one cell from soc0 to soc_end. out columns: time, soc, current (charge +), v_t, power, loss.
+
+    Returns (number of rows, reached).
+    """
+    soc = soc0
+    v1 = 0.0
+    v2 = 0.0
+    t = 0.0
+    n = out.shape[0]
+    k = 0
+    while k < n:
+        o = _interp_soc(soc_grid, ocv, soc)
+        r0 = _interp_soc(soc_grid, r0_tab, soc)
+        e = o - v1 - v2  # v1, v2 <= 0 while charging
+        c_cv = (v_max - e) / r0
+        c_p = (-e + math.sqrt(e * e + 4.0 * r0 * p_max_cell)) / (2.0 * r0)
+        c = c_max
+        if c_p < c:
+            c = c_p
+        if c_cv < c:
+            c = c_cv
+        if c < 0.0:
+            c = 0.0
+        v_t = e + r0 * c
+        loss = c * c * r0
+        if r1 > 0.0:
+            loss += v1 * v1 / r1
+        if r2 > 0.0:
+            loss += v2 * v2 / r2
+        out[k, 0] = t
+        out[k, 1] = soc
+        out[k, 2] = c
+        out[k, 3] = v_t
+        out[k, 4] = c * v_t
+        out[k, 5] = loss
+        if soc >= soc_end:
+            return k + 1, True
+        if c < c_cutoff or t > t_max:
+            return k + 1, False
+        step = dt
+        if soc + c * step / q_c > soc_end:
+            step = (soc_end - soc) * q_c / c  # land exactly on the target
+        a1 = math.exp(-step / tau1)
+        a2 = math.exp(-step / tau2)
+        v1 = v1 * a1 - r1 * (1.0 - a1) * c
+        v2 = v2 * a2 - r2 * (1.0 - a2) * c
+        soc += c * step / q_c
+        t += step
+        k += 1
+    return n, False
+
+
+@dataclass(frozen=True)
+class CcCvTrace:
+    """Pack-level trace of a CC-CV charge: time s, gross SOC, current A, terminal voltage V, power W, loss W."""
+
+    time_s: np.ndarray
+    soc: np.ndarray
+    current_a: np.ndarray
+    voltage_v: np.ndarray
+    power_w: np.ndarray
+    loss_w: np.ndarray
+    reached: bool
+
+
+def cccv_charge(
+    ecm: PackEcm,
+    soc_from: float,
+    soc_to: float,
+    max_power_w: float,
+    max_c_rate: float | None = None,
+    v_cell_max: float | None = None,
+    dt_s: float = 1.0,
+    max_time_s: float = 6 * 3600.0,
+) -> CcCvTrace:
+    """CC-CV / power-limited charge of the pack between two gross SOCs (pack-level trace).
+
+    max_c_rate: cell current limit in 1/h (default: the chemistry's ``i_cell_max_charge_a``);
+    v_cell_max: cell voltage limit, V (default: chemistry's); max_power_w: terminal power limit, W.
+    """
+    if not 0.0 <= soc_from < soc_to <= 1.0:
+        raise InputError(f"SOC window {soc_from}-{soc_to} invalid; accepted 0 <= from < to <= 1", field="soc")
+    if not (math.isfinite(max_power_w) and max_power_w > 0):
+        raise InputError(f"max_power_w {max_power_w} must be > 0", field="charging.dc_max_power_w")
+    q_ah = ecm.capacity_cell_c / 3600.0
+    c_max = ecm.i_cell_max_charge_a if max_c_rate is None else max_c_rate * q_ah
+    if not c_max > 0:
+        raise InputError(f"max_c_rate {max_c_rate} must be > 0", field="max_c_rate")
+    v_max = ecm.v_cell_max if v_cell_max is None else float(v_cell_max)
+    if not ecm.ocv_cell_v[0] < v_max <= 5.0:
+        raise InputError(f"v_cell_max {v_max} V outside {ecm.ocv_cell_v[0]:.2f}-5 V", field="v_cell_max")
+    n_cells = ecm.cells_series * ecm.cells_parallel
+    n_rows = int(max_time_s / dt_s) + 2
+    out = np.zeros((n_rows, 6))
+    n, reached = _cccv(
+        float(soc_from), float(soc_to), float(dt_s), float(max_time_s), max_power_w / n_cells, float(c_max),
+        v_max, ecm.soc_grid, ecm.ocv_cell_v, ecm.r0_cell_ohm, ecm.r1_cell_ohm, ecm.tau1_s, ecm.r2_cell_ohm,
+        ecm.tau2_s, ecm.capacity_cell_c, 0.02 * q_ah, out,
+    )  # fmt: skip
+    o = out[:n]
+    return CcCvTrace(
+        time_s=o[:, 0].copy(), soc=o[:, 1].copy(), current_a=o[:, 2] * ecm.cells_parallel,
+        voltage_v=o[:, 3] * ecm.cells_series, power_w=o[:, 4] * n_cells, loss_w=o[:, 5] * n_cells, reached=reached,
+    )  # fmt: skip
