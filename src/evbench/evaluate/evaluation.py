@@ -19,6 +19,7 @@ from ..params.vehicle import Vehicle
 PROVIDERS: dict[str, str] = {
     "longitudinal": "evbench.maneuvers.longitudinal_metrics:longitudinal_metrics",
     "cost": "evbench.design.cost_metrics:cost_metrics",
+    "powertrain": "evbench.maneuvers.powertrain_metrics:powertrain_metrics",
 }
 
 
