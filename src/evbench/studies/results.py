@@ -142,9 +142,15 @@ class StudyResult:
         else:
             ax.scatter([r["metrics"][x] for r in feas], [r["metrics"][y] for r in feas], s=14, alpha=0.7,
                        label="feasible")  # fmt: skip
-        front = sorted(self.pareto(), key=lambda r: r["metrics"][x])
+        full = self.pareto()
+        if len(objs) > 2:
+            ax.scatter([r["metrics"][x] for r in full], [r["metrics"][y] for r in full], s=40, facecolors="none",
+                       edgecolors="k", lw=0.8, label=f"Pareto front, all {len(objs)} objectives ({len(full)})")  # fmt: skip
+        pair = self.study.model_copy(update={"objectives": (objs[0], objs[1])})
+        front = sorted(pareto_rows(done, pair), key=lambda r: r["metrics"][x])
         ax.plot([r["metrics"][x] for r in front], [r["metrics"][y] for r in front], "k.-", lw=1.2, ms=7,
-                label=f"Pareto front ({len(front)})")  # fmt: skip
+                drawstyle="steps-post" if objs[0].sense == objs[1].sense else "default",
+                label=f"Pareto front of {x} / {y} ({len(front)})")  # fmt: skip
         ax.set_xlabel(x)
         ax.set_ylabel(y)
         ax.set_title(f"{self.study.name}: {len(done)} evaluations")
