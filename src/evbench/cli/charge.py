@@ -1,0 +1,56 @@
+"""``evbench charge VEHICLE|--all [--specs FILE] [--json] [--plot FILE]``: DC 10 -> 80 % charging times."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+
+from .common import console, fmt, print_json, select_vehicles
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``charge`` to ``app``."""
+
+    @app.command("charge")
+    def charge_cmd(
+        vehicle: Annotated[list[str] | None, typer.Argument(help="built-in id, YAML path or --specs row id")] = None,
+        all_: Annotated[bool, typer.Option("--all", help="every built-in vehicle (or every --specs row)")] = False,
+        specs: Annotated[str | None, typer.Option(help="spec sheet (CSV/xlsx) the ids refer to")] = None,
+        max_c_rate: Annotated[float | None, typer.Option(help="ECM run: cell charge current limit, 1/h")] = None,
+        json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
+        plot: Annotated[str | None, typer.Option(help="write the charging curves of the first vehicle here")] = None,
+    ) -> None:  # fmt: skip
+        """10 -> 80 % DC charging: seed 004 eq. 2 (generic curves) and the pack-ECM CC-CV run vs the real time."""
+        from rich.table import Table
+
+        from ..maneuvers.charging import charge_fleet
+
+        vehicles = select_vehicles(vehicle, all_, specs)
+        fleet = charge_fleet(vehicles, max_c_rate=max_c_rate)
+        if plot:
+            fig, _ = fleet.rows[0].plot()
+            fig.savefig(plot, dpi=120)
+        if json_:
+            print_json(fleet.to_json())
+            return
+        t = Table(title="DC charging 10 -> 80 % (minutes)")
+        for c in ("vehicle", "seed eq. 2", "ECM CC-CV", "real", "dev seed", "dev ECM", "curve", "P mean kW seed/ECM"):
+            t.add_column(c)
+        for r in fleet.rows:
+            j = r.to_json()
+            pct = lambda x: "-" if x is None else f"{100 * x:+.1f} %"  # noqa: E731
+            ecm = fmt(j["charge_10_80_min_ecm"], 1) if j["ecm_status"] == "ok" else f"failed: {j['ecm_message']}"
+            t.add_row(r.vehicle_id, fmt(j["charge_10_80_min"], 1), ecm, fmt(j["real_dc_charge_10_80_min"], 1),
+                      pct(j["deviation_seed"]), pct(j["deviation_ecm"]), f"{j['curve']} ({j['curve_factor']:.2f})",
+                      f"{j['mean_power_kw_seed']:.0f} / {j['mean_power_kw_ecm']:.0f}")  # fmt: skip
+        console().print(t)
+        s = fleet.to_json()
+        if s["n_with_real"]:
+            p = lambda x: "-" if x is None else f"{100 * x:+.1f} %"  # noqa: E731
+            console().print(
+                f"mean deviation over {s['n_with_real']} vehicles with a real time: seed {p(s['mean_deviation_seed'])}, "
+                f"ECM {p(s['mean_deviation_ecm'])}"
+            )
+        else:
+            console().print("no vehicle with a real 10-80 % time: no deviation")

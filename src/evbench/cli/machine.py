@@ -1,0 +1,103 @@
+"""``evbench machine show VEHICLE [--model scaled|generic|ipm] [--plot FILE] [--json]``."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+
+from .common import console, fmt, print_json, select_vehicles
+
+
+def _unit_json(vehicle, du, model: str) -> dict:
+    import numpy as np
+
+    from ..components.machine import machine_map_for, scaled_machine_for
+    from ..components.machine.scaled import added_unsprung_mass_kg
+
+    m = machine_map_for(du, model, dc_voltage_v=vehicle.battery.nominal_voltage_v)
+    sm = scaled_machine_for(du)
+    s, t, eta = m.efficiency_grid(21, 21)
+    rpm = 60.0 / (2.0 * np.pi)
+    return {
+        "axle": du.axle.value,
+        "motor_type": du.motor_type.value,
+        "layout": du.layout.value,
+        "n_machines": du.n_machines,
+        "model": model,
+        "source": m.source,
+        "peak_torque_nm": du.peak_torque_nm,
+        "peak_power_kw": du.peak_power_w / 1e3,
+        "max_speed_rpm": du.max_speed_radps * rpm,
+        "base_speed_rpm": du.base_speed_radps * rpm,
+        "peak_efficiency": m.peak_efficiency(),
+        "scale_factor": sm.scale_factor,
+        "paper_peak_power_kw": sm.paper_peak_power_w / 1e3,
+        "paper_max_speed_rpm": sm.paper_max_speed_radps * rpm,
+        "machine_mass_kg": sm.mass_kg,
+        "machine_volume_l": sm.volume_l,
+        "machine_outer_diameter_mm": sm.outer_diameter_m * 1e3,
+        "machine_outer_length_mm": sm.outer_length_m * 1e3,
+        "added_unsprung_mass_per_wheel_kg": added_unsprung_mass_kg(du),
+        "envelope": {
+            "speed_rpm": (m.speed_radps * rpm).tolist(),
+            "max_torque_nm": m.max_torque_nm.tolist(),
+            "min_torque_nm": m.min_torque_nm.tolist(),
+        },
+        "efficiency_map": {"speed_rpm": (s * rpm).tolist(), "torque_nm": t.tolist(), "efficiency": eta.tolist()},
+    }
+
+
+def register(app: typer.Typer) -> None:
+    """Add the ``machine`` command group to ``app``."""
+    machine_app = typer.Typer(help="Electric machines of a vehicle: torque envelope, efficiency map, size.")
+    app.add_typer(machine_app, name="machine")
+
+    @machine_app.command("show")
+    def show_cmd(
+        vehicle: Annotated[str, typer.Argument(help="built-in id, YAML path or --specs row id")],
+        model: Annotated[str, typer.Option(help="machine model: scaled | generic | ipm")] = "scaled",
+        specs: Annotated[str | None, typer.Option(help="spec sheet (CSV/xlsx) the id refers to")] = None,
+        plot: Annotated[str | None, typer.Option(help="write envelope + efficiency maps to this PNG/SVG")] = None,
+        json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
+    ) -> None:  # fmt: skip
+        """Torque envelope, efficiency map, scaled size/mass of each drive unit (axle totals)."""
+        from rich.table import Table
+
+        from ..components.machine import MACHINE_MODELS, machine_map_for
+        from ..errors import InputError
+
+        if model not in MACHINE_MODELS:
+            raise InputError(f"unknown machine model {model!r}; accepted: {', '.join(MACHINE_MODELS)}", field="--model")
+        (v,) = select_vehicles([vehicle], False, specs)
+        units = [_unit_json(v, du, model) for du in v.drive_units]
+        if plot:
+            import matplotlib
+
+            matplotlib.use("Agg", force=False)
+            import matplotlib.pyplot as plt
+
+            fig, axes = plt.subplots(1, len(v.drive_units), figsize=(7 * len(v.drive_units), 5), squeeze=False)
+            for ax, du in zip(axes[0], v.drive_units, strict=True):
+                m = machine_map_for(du, model, dc_voltage_v=v.battery.nominal_voltage_v)
+                m.plot(ax=ax, title=f"{v.id} {du.axle.value}: {du.motor_type.value} {du.layout.value} ({model})")
+            fig.savefig(plot, dpi=120)
+        if json_:
+            print_json({"id": v.id, "drive_units": units})
+            return
+        t = Table(title=f"{v.id}: drive units ({model} machine model, axle totals)")
+        cols = ("axle", "type", "layout", "T peak N m", "P peak kW", "n max rpm", "n base rpm", "eta peak",
+                "lambda", "mass kg", "volume L", "D x L mm", "+unsprung kg/wheel")  # fmt: skip
+        for c in cols:
+            t.add_column(c)
+        for u in units:
+            t.add_row(u["axle"], u["motor_type"], f"{u['n_machines']} x {u['layout']}", fmt(u["peak_torque_nm"], 0),
+                      fmt(u["peak_power_kw"], 0), fmt(u["max_speed_rpm"], 0), fmt(u["base_speed_rpm"], 0),
+                      fmt(u["peak_efficiency"], 3), fmt(u["scale_factor"], 3), fmt(u["machine_mass_kg"], 1),
+                      fmt(u["machine_volume_l"], 1),
+                      f"{u['machine_outer_diameter_mm']:.0f} x {u['machine_outer_length_mm']:.0f}",
+                      fmt(u["added_unsprung_mass_per_wheel_kg"], 1))  # fmt: skip
+        console().print(t)
+        console().print(
+            "mass/volume/size: one machine scaled from its reference by lambda = (T/T_ref)^(1/3) (seed 004 eq. 1)"
+        )
