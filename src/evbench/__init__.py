@@ -20,7 +20,7 @@ _LAZY = {
     "Cycle": "evbench.maneuvers.cycles",
     "drive": "evbench.maneuvers.drive",
     "DriveResult": "evbench.maneuvers.drive",
-    "evaluate": "evbench.evaluate.evaluation",
+    "evaluate_vehicle": "evbench.evaluate.evaluation",
 }
 
 

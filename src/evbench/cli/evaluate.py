@@ -46,6 +46,7 @@ def register(app: typer.Typer) -> None:
         report: Annotated[str | None, typer.Option(help="write evaluation.json and metrics.csv to this folder")] = None,
         only: Annotated[str | None, typer.Option(help="comma-separated provider names (default: all)")] = None,
         battery: Annotated[str, typer.Option(help="battery model in the cycles: simple | ecm")] = "simple",
+        mode: Annotated[str, typer.Option(help="specified (vehicle as given) | reference (its state-of-the-art reference model)")] = "specified",
     ) -> None:  # fmt: skip
         """Evaluate vehicles: acceleration, top speed, consumption, range (+ every registered metric)."""
         import json
@@ -67,7 +68,7 @@ def register(app: typer.Typer) -> None:
         if battery not in ("simple", "ecm"):
             raise InputError(f"unknown battery model {battery!r}; accepted: simple, ecm", field="--battery")
         vehicles = select_vehicles(vehicle, all_, specs)
-        settings = EvaluationSettings(battery_mode=battery, providers=providers)
+        settings = EvaluationSettings(battery_mode=battery, providers=providers, mode=mode)
         evals = _evaluate_all(vehicles, settings, show_progress=not json_)
         payload = {"vehicles": [e.to_json() for e in evals]}
         if report:

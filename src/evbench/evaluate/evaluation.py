@@ -23,12 +23,28 @@ PROVIDERS: dict[str, str] = {
 }
 
 
+EVALUATION_MODES = ("specified", "reference")
+
+
 @dataclass(frozen=True)
 class EvaluationSettings:
     """Settings of an evaluation (solver options, kept apart from the vehicle)."""
 
     battery_mode: str = "simple"
     providers: tuple[str, ...] | None = None  # None = all registered
+    mode: str = "specified"  # "specified": the vehicle as given; "reference": its state-of-the-art reference
+
+    def __post_init__(self) -> None:
+        from ..errors import InputError
+
+        if self.mode not in EVALUATION_MODES:
+            raise InputError(f"unknown mode {self.mode!r}; accepted: {', '.join(EVALUATION_MODES)}", field="mode")
+        if self.battery_mode not in ("simple", "ecm"):
+            raise InputError(f"unknown battery mode {self.battery_mode!r}; accepted: simple, ecm", field="battery_mode")
+        unknown = [p for p in (self.providers or ()) if p not in PROVIDERS]
+        if unknown:
+            raise InputError(f"unknown provider(s) {', '.join(unknown)}; accepted: {', '.join(PROVIDERS)}",
+                             field="providers")  # fmt: skip
 
 
 @dataclass
@@ -54,13 +70,24 @@ def _resolve(spec: str):
     return getattr(import_module(module), func)
 
 
+def evaluate_vehicle(vehicle: Vehicle, settings: EvaluationSettings | None = None) -> Evaluation:
+    """Alias of :func:`evaluate` (exposed as ``evbench.evaluate_vehicle``)."""
+    return evaluate(vehicle, settings)
+
+
 def evaluate(vehicle: Vehicle, settings: EvaluationSettings | None = None) -> Evaluation:
     """Run every registered provider (or ``settings.providers``) on ``vehicle``."""
     from ..errors import EvbenchError
 
     settings = settings or EvaluationSettings()
     names: Iterable[str] = settings.providers or PROVIDERS.keys()
-    ev = Evaluation(vehicle.id, estimated=sorted(vehicle.estimated))
+    notes = []
+    if settings.mode == "reference":
+        from ..design.reference import reference_vehicle  # the seed-004 reference model (packaging issue)
+
+        vehicle = reference_vehicle(vehicle)[0]
+        notes.append("evaluated on the state-of-the-art reference model of the vehicle")
+    ev = Evaluation(vehicle.id, estimated=sorted(vehicle.estimated), notes=notes)
     for name in names:
         try:
             values = _resolve(PROVIDERS[name])(vehicle, settings)

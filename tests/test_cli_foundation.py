@@ -1,0 +1,80 @@
+"""CLI of the foundation: JSON keys as stated in the issue, exit code 2 with one line on bad input."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+DRIVE_KEYS = {"cycle", "distance_km", "battery_energy_kwh", "consumption_battery_kwh_100km",
+              "consumption_grid_kwh_100km", "trace_missed", "max_speed_shortfall_kmh"}  # fmt: skip
+EVAL_KEYS = {"accel_0_100_s", "top_speed_kmh", "consumption_wltp_battery_kwh_100km",
+             "consumption_wltp_grid_kwh_100km", "range_wltp_km", "range_ecotest_km"}  # fmt: skip
+
+
+def run(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "evbench", *args], capture_output=True, text=True, timeout=300)
+
+
+def test_drive_json_keys():
+    p = run("drive", "tesla_m3_srp_2021", "--cycle", "udds", "--json")
+    assert p.returncode == 0, p.stderr
+    out = json.loads(p.stdout)
+    assert set(out) == DRIVE_KEYS
+    assert out["cycle"] == "udds" and out["distance_km"] == pytest.approx(11.99, abs=0.01)
+
+
+def test_evaluate_all_json_has_every_vehicle():
+    p = run("evaluate", "--all", "--json", "--only", "longitudinal")
+    assert p.returncode == 0, p.stderr
+    out = json.loads(p.stdout)
+    assert len(out["vehicles"]) == 9
+    for v in out["vehicles"]:
+        assert EVAL_KEYS <= set(v["metrics"])
+        assert isinstance(v["estimated"], list)
+        assert all(isinstance(x, float) for x in v["metrics"].values())
+
+
+def test_drive_with_specs_sheet_row(tmp_path):
+    import evbench
+
+    src = evbench.__file__.replace("__init__.py", "data/fleet/specs.csv")
+    p = run("drive", "vw_id3_properf_2020", "--specs", src, "--cycle", "hwfet", "--json")
+    assert p.returncode == 0, p.stderr
+    assert json.loads(p.stdout)["cycle"] == "hwfet"
+
+
+@pytest.mark.parametrize(
+    ("args", "pattern"),
+    [
+        (("drive", "no_such_car"), "unknown vehicle 'no_such_car'"),
+        (("drive", "tesla_m3_srp_2021", "--cycle", "nedc"), "unknown cycle 'nedc'"),
+        (("evaluate",), "name at least one vehicle"),
+        (("evaluate", "tesla_m3_srp_2021", "--only", "magic"), "unknown provider"),
+        (("vehicle", "validate", "missing.yaml"), "missing.yaml: file not found"),
+    ],
+)
+def test_bad_input_exit_2_one_line(args, pattern):
+    p = run(*args)
+    assert p.returncode == 2
+    assert p.stderr.strip().count("\n") == 0, p.stderr
+    assert pattern in p.stderr
+    assert "Traceback" not in p.stderr
+
+
+def test_bad_vehicle_file_exit_2(tmp_path):
+    f = tmp_path / "bad.yaml"
+    f.write_text("spec:\n  id: x\n  name: X\n  length_mm: 4000\n  width_mm: 1800\n  wheelbase_mm: 2600\n"
+                 "  drive: RWD\n  motor_rear_type: PMSM\n  motor_rear_power_kw: 100\n  battery_net_kwh: 50\n"
+                 "  curb_mass_kg: -3\n")  # fmt: skip
+    p = run("vehicle", "validate", str(f))
+    assert p.returncode == 2 and "curb_mass_kg: negative value" in p.stderr
+
+
+def test_vehicles_and_show():
+    p = run("vehicles", "--json")
+    assert p.returncode == 0 and len(json.loads(p.stdout)["vehicles"]) == 9
+    p = run("vehicle", "show", "hyundai_ioniq5_726_awd_2021")
+    assert p.returncode == 0 and "regression" in p.stdout
