@@ -1,0 +1,89 @@
+"""Package factors fitted on a fleet (seed 004 §3.1.5 "averaged package factors").
+
+No module/pack teardown data are shipped, so the package factor of a cell format is the fleet mean of
+the factor at which each vehicle's filling reproduces its *given* gross energy (vehicles whose gross
+energy or cell format is estimated are not used). A format with fewer than two calibration vehicles uses
+the documented per-format default ``defaults.PACKAGE_FACTOR_DEFAULT``. Refit on your own
+vehicles with :func:`fit_package_factors`.
+"""
+
+from __future__ import annotations
+
+import statistics
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from functools import cache
+
+from ...errors import InputError
+from ...params.vehicle import Vehicle
+from . import defaults as d
+from .cells import FillArea, package_factor_for_energy
+
+
+@dataclass(frozen=True)
+class PackageFactorFit:
+    """Per-format package factors with the per-vehicle calibration values."""
+
+    by_format: dict[str, float]
+    per_vehicle: dict[str, tuple[str, float]]  # id -> (format, factor)
+    overall: float
+    skipped: dict[str, str] = field(default_factory=dict)
+
+    def factor_for(self, cell_format: str) -> float:
+        """Package factor for a format (fleet mean of the format, else the documented per-format default)."""
+        return self.by_format.get(cell_format, d.PACKAGE_FACTOR_DEFAULT.get(cell_format, self.overall))
+
+    def note_for(self, cell_format: str) -> str:
+        """How the factor of a format was obtained."""
+        n = sum(1 for f, _ in self.per_vehicle.values() if f == cell_format)
+        if cell_format in self.by_format:
+            return f"fleet mean for {cell_format} cells, n={n} calibration vehicles"
+        return f"{cell_format}: {n} calibration vehicle(s) < 2, documented default of defaults.PACKAGE_FACTOR_DEFAULT"
+
+    def leave_one_out(self, vehicle_id: str) -> float:
+        """Factor for ``vehicle_id``'s format fitted without that vehicle (validation)."""
+        fmt, _ = self.per_vehicle.get(vehicle_id, ("", 0.0))
+        rest = {k: v for k, v in self.per_vehicle.items() if k != vehicle_id}
+        same = [f for fm, f in rest.values() if fm == fmt]
+        if len(same) >= 2:
+            return statistics.fmean(same)
+        return d.PACKAGE_FACTOR_DEFAULT.get(fmt, d.PACKAGE_FACTOR_FALLBACK)
+
+
+def fit_package_factors(vehicles: Iterable[Vehicle]) -> PackageFactorFit:
+    """Fit package factors on vehicles with given gross energy and cell format."""
+    from .layout import PackagingOptions, _space
+
+    per: dict[str, tuple[str, float]] = {}
+    skipped: dict[str, str] = {}
+    for v in vehicles:
+        if "battery.gross_energy_j" in v.estimated or "battery.cell_format" in v.estimated:
+            skipped[v.id] = "gross energy or cell format estimated"
+            continue
+        try:
+            sp = _space(v, PackagingOptions())
+        except InputError as exc:
+            skipped[v.id] = f"package does not close: {exc}"
+            continue
+        fmt = v.battery.cell_format.value
+        n = v.battery.cells_series * v.battery.cells_parallel
+        f = package_factor_for_energy([FillArea(a.name, a.length_m, a.width_m) for a in sp["areas"]], n, fmt,
+                                      sp["cell_height_m"], v.battery.gross_energy_j)  # fmt: skip
+        if f is None:
+            skipped[v.id] = "no package factor in 1.0-3.0 reproduces the gross energy"
+            continue
+        per[v.id] = (fmt, f)
+    by_fmt: dict[str, list[float]] = {}
+    for fmt, f in per.values():
+        by_fmt.setdefault(fmt, []).append(f)
+    overall = statistics.fmean([f for _, f in per.values()]) if per else d.PACKAGE_FACTOR_FALLBACK
+    return PackageFactorFit({k: statistics.fmean(v) for k, v in by_fmt.items() if len(v) >= 2}, per, overall,
+                            skipped)  # fmt: skip
+
+
+@cache
+def shipped_package_factors() -> PackageFactorFit:
+    """Package factors fitted on the built-in fleet (computed once)."""
+    from ...params import builtin_vehicles
+
+    return fit_package_factors(builtin_vehicles().values())
