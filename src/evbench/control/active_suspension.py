@@ -1,0 +1,133 @@
+"""Active and semi-active suspension control laws, written as state-feedback gain matrices (SI).
+
+Every controller here is a desired corner force u_d = -G x (G of shape (4, 14), x = (q, dq/dt) of
+:mod:`evbench.models.ride`); the ride kernel realises u_d with an ideal force source, the hydraulic actuator
+of seed 002 §3.1 (inner force-tracking loop with gain P), or a semi-active damper (clipped to dissipation).
+
+* SAS (seed 002 §3.2, eq. 32 reconstructed): outer loop on the body motions, heave force
+  F_z = -(K_z z_b + B_z dz_b), roll moment M_phi = -(K_phi phi + B_phi dphi), pitch moment
+  M_theta = -(K_theta theta + B_theta dtheta), distributed to the corners so that each generalised force is
+  reproduced exactly and the others are untouched (heave: b/2L front, a/2L rear; roll: +-1/(2 t) per axle;
+  pitch: -+1/(2L)); 1st inner loop adds a virtual damper C_d (dz_u - dz_s); the 2nd inner loop (force
+  tracking, gain P) lives in the actuator model. The printed eq. 32 is garbled; the distribution is
+  reconstructed from the statics and the L_r / 2(L_f + L_r) factors that survive in the text.
+* Skyhook: u_d = -c_sky dz_s (body corner absolute velocity); groundhook: u_d = +c_gnd dz_u.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import InputError
+from ..models.ride import N_Q, FullCarParams, full_car_state_space
+
+
+def _finite(name: str, value: float, nonneg: bool = True) -> None:
+    if not (isinstance(value, float | int) and math.isfinite(value)) or (nonneg and value < 0):
+        raise InputError(f"{name} = {value} must be a finite number{' >= 0' if nonneg else ''}", field=name)
+
+
+@dataclass(frozen=True)
+class SasGains:
+    """SAS gains; defaults are the values seed 002 found by its tuning (K = 1e6, B = 1e5, C_d = 0, P = 18)."""
+
+    k_heave_n_per_m: float = 1e6
+    k_roll_nm_per_rad: float = 1e6
+    k_pitch_nm_per_rad: float = 1e6
+    b_heave_ns_per_m: float = 1e5
+    b_roll_nms_per_rad: float = 1e5
+    b_pitch_nms_per_rad: float = 1e5
+    c_d_ns_per_m: float = 0.0
+    p_force: float = 18.0
+
+    def __post_init__(self) -> None:
+        for name, value in self.__dict__.items():
+            _finite(name, value, nonneg=False)
+
+    @classmethod
+    def uniform(cls, k: float, b: float, c_d: float = 0.0, p_force: float = 18.0) -> SasGains:
+        """Same K and B for heave, roll and pitch (the form of seed 002's Table 1)."""
+        return cls(k, k, k, b, b, b, c_d, p_force)
+
+
+@dataclass(frozen=True)
+class SemiActiveGains:
+    """Skyhook / groundhook gain and the damper range of the semi-active (or ideal active) realisation."""
+
+    c_ns_per_m: float
+    c_min_ns_per_m: float
+    c_max_ns_per_m: float
+
+    def __post_init__(self) -> None:
+        for name, value in self.__dict__.items():
+            _finite(name, value)
+        if self.c_min_ns_per_m > self.c_max_ns_per_m:
+            raise InputError("c_min must not exceed c_max", field="c_min_ns_per_m")
+
+
+def default_semi_active_gains(p: FullCarParams) -> SemiActiveGains:
+    """Documented default: c_sky = 2 x mean passive damping, damper range 0.2 ... 3 x mean passive damping."""
+    c = float(np.mean(p.damper_mean_ns_per_m))
+    return SemiActiveGains(2.0 * c, 0.2 * c, 3.0 * c)
+
+
+def _corner_geometry(p: FullCarParams) -> tuple[np.ndarray, np.ndarray]:
+    x, y = p.corner_x_m, p.corner_y_m
+    T = np.column_stack([np.ones(4), y, -x])
+    E = np.hstack([-T, np.eye(4)])
+    return T, E
+
+
+def sas_distribution(p: FullCarParams) -> np.ndarray:
+    """Corner forces per unit heave force, roll moment and pitch moment, shape (4, 3)."""
+    a, b, L = p.cg_to_front_axle_m, p.cg_to_rear_axle_m, p.wheelbase_m
+    tf, tr = p.track_front_m, p.track_rear_m
+    return np.array([
+        [b / (2 * L), 1 / (2 * tf), -1 / (2 * L)],
+        [b / (2 * L), -1 / (2 * tf), -1 / (2 * L)],
+        [a / (2 * L), 1 / (2 * tr), 1 / (2 * L)],
+        [a / (2 * L), -1 / (2 * tr), 1 / (2 * L)],
+    ])  # fmt: skip
+
+
+def sas_gain_matrix(p: FullCarParams, g: SasGains) -> np.ndarray:
+    """G of the SAS outer loop + 1st inner loop (u_d = -G x), shape (4, 14)."""
+    D = sas_distribution(p)
+    _, E = _corner_geometry(p)
+    G = np.zeros((4, 2 * N_Q))
+    G[:, 0:3] = D @ np.diag([g.k_heave_n_per_m, g.k_roll_nm_per_rad, g.k_pitch_nm_per_rad])
+    G[:, N_Q : N_Q + 3] = D @ np.diag([g.b_heave_ns_per_m, g.b_roll_nms_per_rad, g.b_pitch_nms_per_rad])
+    G[:, N_Q:] -= g.c_d_ns_per_m * E  # virtual damper C_d (dz_u - dz_s)
+    return G
+
+
+def skyhook_gain_matrix(p: FullCarParams, c_sky_ns_per_m: float) -> np.ndarray:
+    """G of skyhook damping u_d = -c_sky dz_s at each body corner, shape (4, 14)."""
+    T, _ = _corner_geometry(p)
+    G = np.zeros((4, 2 * N_Q))
+    G[:, N_Q : N_Q + 3] = c_sky_ns_per_m * T
+    return G
+
+
+def groundhook_gain_matrix(p: FullCarParams, c_gnd_ns_per_m: float) -> np.ndarray:
+    """G of groundhook damping: force on the wheel -c_gnd dz_u (on the body +c_gnd dz_u), shape (4, 14)."""
+    G = np.zeros((4, 2 * N_Q))
+    for i in range(4):
+        G[i, N_Q + 3 + i] = -c_gnd_ns_per_m
+    return G
+
+
+def passive_equivalent_sas_gains(p: FullCarParams) -> SasGains:
+    """SAS gains that reproduce the passive damper exactly (K = B = 0, C_d = mean passive damping)."""
+    return SasGains(0, 0, 0, 0, 0, 0, float(np.mean(p.damper_mean_ns_per_m)), 18.0)
+
+
+def closed_loop_is_stable(p: FullCarParams, G: np.ndarray, remove_damper: bool = True) -> bool:
+    """Stability of the linear car with an ideal actuator u = -G x (passive damper removed if asked)."""
+    pp = p.with_changes(damper_bump_ns_per_m=(0.0,) * 4, damper_rebound_ns_per_m=(0.0,) * 4) if remove_damper else p
+    ss = full_car_state_space(pp)
+    Bu = ss.B[:, 8:12]
+    return bool(np.all(np.linalg.eigvals(ss.A - Bu @ G).real < 1e-9))
