@@ -150,7 +150,7 @@ def _axle_power(f_wheel, w_m, gear, eta_gb, r, loss_tab, w_dx, t_y0, t_dy, eta_i
     return p_dc
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _split_power(s, f_total, w_f, w_r, gear, eta_gb, r, loss_tabs, mi, w_dx, t_y0, t_dy, eta_inv, v, buf):
     pf = _axle_power(s * f_total, w_f, gear[v, 0], eta_gb[v, 0], r[v, 0], loss_tabs[mi[v, 0]], w_dx[v, 0],
                      t_y0[v, 0], t_dy[v, 0], eta_inv[v, 0], buf)  # fmt: skip
