@@ -48,8 +48,10 @@ def test_overrides_are_partial_and_validated(id3):
     assert m.battery_eur_per_kwh["LFP"] == DEFAULT_COST_MODEL.battery_eur_per_kwh["LFP"]
     assert m.machine["PMSM"].eur_per_kw == DEFAULT_COST_MODEL.machine["PMSM"].eur_per_kw
     assert powertrain_cost(id3, m).battery_eur < powertrain_cost(id3).battery_eur
-    with pytest.raises(Exception):
+    with pytest.raises(InputError, match="battery_fixed_eur"):
         DEFAULT_COST_MODEL.with_overrides({"battery_fixed_eur": -5})
+    with pytest.raises(InputError, match="turbo"):
+        DEFAULT_COST_MODEL.with_overrides({"turbo_eur": 5})
     with pytest.raises(InputError):
         powertrain_cost(id3, CostModel(battery_eur_per_kwh={"LFP": 90.0}))
 

@@ -26,9 +26,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from pydantic import Field
+from pydantic import Field, ValidationError
 
-from ..params.base import Frozen, NonNegativeFloat, PositiveFloat
+from ..params.base import Frozen, NonNegativeFloat, PositiveFloat, validation_error_to_input_error
 from ..params.vehicle import DriveLayout, Vehicle
 from ..units import J_PER_KWH
 
@@ -81,7 +81,10 @@ class CostModel(Frozen):
                 data[key] = merged
             else:
                 data[key] = value
-        return CostModel.model_validate(data)
+        try:
+            return CostModel.model_validate(data)
+        except ValidationError as exc:
+            raise validation_error_to_input_error(exc, "cost overrides") from None
 
 
 DEFAULT_COST_MODEL = CostModel()

@@ -259,6 +259,13 @@ def study_from_dict(data: dict, source: str = "<study>") -> Study:
     from .derive import check_variable_names
 
     check_variable_names(study, source)
+    if study.cost:
+        from ..design.cost import DEFAULT_COST_MODEL
+
+        try:
+            DEFAULT_COST_MODEL.with_overrides(study.cost)
+        except InputError as exc:
+            raise InputError(str(exc), source=source, field="cost") from None
     return study
 
 
