@@ -1,0 +1,64 @@
+"""Inverter conduction + switching losses and the pack-voltage range check."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import evbench
+from evbench.components.battery import battery_pack
+from evbench.components.inverter import (
+    SI_IGBT_400V,
+    SIC_MOSFET_800V,
+    check_pack_voltage,
+    inverter_efficiency,
+    inverter_for_voltage,
+    inverter_loss_w,
+)
+from evbench.errors import InputError
+
+
+def test_loss_grows_with_current_voltage_and_frequency():
+    p = SI_IGBT_400V
+    i = np.array([0.0, 100.0, 300.0, 600.0])
+    loss = inverter_loss_w(p, i, 400.0)
+    assert loss[0] == pytest.approx(p.fixed_loss_w)  # no current: only the fixed loss
+    assert np.all(np.diff(loss) > 0)
+    assert inverter_loss_w(p, 300.0, 450.0) > inverter_loss_w(p, 300.0, 300.0)
+    assert inverter_loss_w(p, 300.0, 400.0, switching_frequency_hz=20e3) > inverter_loss_w(p, 300.0, 400.0)
+
+
+def test_switching_loss_closed_form():
+    p = SI_IGBT_400V
+    base = inverter_loss_w(p, 200.0, 400.0, switching_frequency_hz=0.0)
+    with_sw = inverter_loss_w(p, 200.0, 400.0, switching_frequency_hz=10e3)
+    expected = 6 * 10e3 * p.e_sw_ref_j * (200.0 / np.pi) / p.i_ref_a * (400.0 / p.v_ref_v) ** p.k_v
+    assert with_sw - base == pytest.approx(expected)
+
+
+def test_conduction_total_independent_of_power_factor_for_equal_devices():
+    """Switch + diode with identical parameters: the m cos(phi) terms cancel."""
+    p = SI_IGBT_400V
+    q = type(p)(**{**p.__dict__, "u_d0_v": p.u_t0_v, "r_d_ohm": p.r_t_ohm, "switching_frequency_hz": 1.0})
+    a = inverter_loss_w(q, 300.0, 400.0, 0.9, 1.0)
+    b = inverter_loss_w(q, 300.0, 400.0, 0.9, -1.0)
+    assert a == pytest.approx(b)
+
+
+def test_efficiency_range():
+    for p, v in ((SI_IGBT_400V, 380.0), (SIC_MOSFET_800V, 700.0)):
+        eta = inverter_efficiency(p, np.array([10e3, 50e3, 150e3]), v)
+        assert np.all((eta > 0.95) & (eta < 0.999))
+    assert inverter_efficiency(SIC_MOSFET_800V, 50e3, 700.0) > inverter_efficiency(SI_IGBT_400V, 50e3, 380.0)
+
+
+def test_pack_voltage_range_check():
+    for vid in evbench.builtin_vehicles():
+        b = evbench.load_vehicle(vid).battery
+        pack = battery_pack(b)
+        check_pack_voltage(pack.cells_series, pack.ecm.v_cell_min, pack.ecm.v_cell_max,
+                           inverter_for_voltage(b.nominal_voltage_v), vid)  # fmt: skip
+    with pytest.raises(InputError, match=r"180 cells in series give .* outside the inverter range"):
+        check_pack_voltage(180, 2.8, 4.2, SI_IGBT_400V, "x.yaml")
+    with pytest.raises(InputError, match="v_dc_min_v"):
+        type(SI_IGBT_400V)(**{**SI_IGBT_400V.__dict__, "v_dc_min_v": 500.0})

@@ -1,0 +1,126 @@
+"""IPM dq model (seed 001 eqs. 1-4) against closed forms and its limits."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from evbench.components.machine.ipm import (
+    IpmParameters,
+    base_speed_radps,
+    ipm_from_rating,
+    ipm_map,
+    mtpa_angle_rad,
+    operating_points,
+    torque_envelope,
+)
+from evbench.errors import InputError
+
+RPM = math.pi / 30.0
+
+
+def surface_pm(r=0.0, v_dc=400.0):
+    return IpmParameters(resistance_ohm=r, ld_h=2e-4, lq_h=2e-4, psi_pm_vs=0.08, pole_pairs=4,
+                         current_max_a=400.0, dc_voltage_v=v_dc)  # fmt: skip
+
+
+def interior_pm(r=0.0, v_dc=400.0):
+    return IpmParameters(resistance_ohm=r, ld_h=1.0e-4, lq_h=2.5e-4, psi_pm_vs=0.06, pole_pairs=4,
+                         current_max_a=500.0, dc_voltage_v=v_dc, iron_hyst_ws=2.0, iron_eddy_ws2=0.002,
+                         friction_nms=0.1, windage_nms3=1e-9)  # fmt: skip
+
+
+def test_mtpa_angle_zero_for_surface_machine():
+    p = surface_pm()
+    assert mtpa_angle_rad(p, 300.0) == 0.0
+    op = operating_points(p, 10.0, [50.0, 150.0, 300.0])  # low speed: no field weakening
+    np.testing.assert_allclose(op.id_a, 0.0, atol=1e-9)
+    np.testing.assert_allclose(op.iq_a, np.array([50.0, 150.0, 300.0]) / (1.5 * 4 * 0.08), rtol=1e-9)
+
+
+def test_mtpa_of_ipm_matches_closed_form():
+    p = interior_pm()
+    beta = mtpa_angle_rad(p, 500.0)
+    assert 0.0 < beta < math.pi / 4
+    i_d, i_q = -500.0 * math.sin(beta), 500.0 * math.cos(beta)
+    t = 1.5 * 4 * (0.06 * i_q + (1.0e-4 - 2.5e-4) * i_d * i_q)
+    # the numerical least-current point for that torque at low speed is the closed-form MTPA point
+    op = operating_points(p, 1.0, t)
+    assert float(op.id_a) == pytest.approx(i_d, rel=1e-4)
+    assert float(op.iq_a) == pytest.approx(i_q, rel=1e-4)
+    # and it is the largest torque at that current: neighbouring angles give less
+    for db in (-0.05, 0.05):
+        b = beta + db
+        tb = 1.5 * 4 * (0.06 * 500 * math.cos(b) + (1.0e-4 - 2.5e-4) * (-500 * math.sin(b)) * 500 * math.cos(b))
+        assert tb < t
+
+
+@pytest.mark.parametrize("make", [surface_pm, interior_pm])
+def test_base_speed_and_corner_from_voltage_limit(make):
+    p = make()
+    wb = base_speed_radps(p)
+    # closed form for the surface machine: w_b = V_max / (p sqrt(psi^2 + (L I)^2))
+    if p.ld_h == p.lq_h:
+        v_max = 0.95 * 400 / math.sqrt(3)
+        assert wb == pytest.approx(v_max / (4 * math.hypot(0.08, 2e-4 * 400)), rel=1e-12)
+    tmax, _ = torque_envelope(p, np.array([0.0, 0.97 * wb, 1.05 * wb, 1.5 * wb]))
+    assert tmax[0] == pytest.approx(tmax[1], rel=1e-6)
+    assert tmax[2] < tmax[1] * 0.999
+    assert tmax[3] < tmax[2]
+
+
+@pytest.mark.parametrize("make", [surface_pm, interior_pm])
+@pytest.mark.parametrize("r", [0.0, 0.01])
+def test_envelope_obeys_current_circle_and_voltage_ellipse(make, r):
+    p = make(r=r)
+    w = np.linspace(0.0, 3.0 * base_speed_radps(p), 60)
+    for sign, env in zip((1, -1), torque_envelope(p, w), strict=True):
+        op = operating_points(p, w, env)
+        assert op.feasible.all()
+        assert np.all(np.hypot(op.id_a, op.iq_a) <= p.current_max_a * (1 + 1e-6))
+        assert np.all(np.hypot(op.vd_v, op.vq_v) <= p.voltage_max_v * (1 + 1e-6))
+        assert np.all(sign * env >= 0)
+        # 2 % more torque is infeasible wherever the envelope is positive
+        more = operating_points(p, w[np.abs(env) > 1], env[np.abs(env) > 1] * 1.02)
+        assert not more.feasible.any()
+
+
+def test_map_from_rating_delivers_rating():
+    w_max = 16000 * RPM
+    p = ipm_from_rating(420.0, 240e3, w_max, 360.0)
+    m = ipm_map(p, w_max, 100, 100, power_limit_w=240e3)
+    assert m.loss_w.shape == (100, 100)
+    assert m.max_torque_nm[0] == pytest.approx(420.0, rel=1e-3)
+    corner = 240e3 / 420.0
+    tq, _ = m.envelope(0.9 * corner)
+    assert float(tq) == pytest.approx(420.0, rel=1e-3)
+    assert m.max_torque_nm[-1] * w_max == pytest.approx(240e3, rel=1e-3)
+    assert 0.94 < m.peak_efficiency() < 0.985
+    assert np.all(np.isfinite(m.loss_w)) and np.all(m.loss_w >= 0)
+
+
+def test_lower_dc_voltage_lowers_corner_speed():
+    w_max = 16000 * RPM
+    p = ipm_from_rating(420.0, 240e3, w_max, 360.0)
+    wb_hi = base_speed_radps(p)
+    wb_lo = base_speed_radps(p.with_dc_voltage(300.0))
+    assert wb_lo / wb_hi == pytest.approx(300.0 / 360.0, rel=1e-9)
+    t_hi, _ = torque_envelope(p, np.array([1.3 * wb_lo]))
+    t_lo, _ = torque_envelope(p.with_dc_voltage(300.0), np.array([1.3 * wb_lo]))
+    assert t_lo[0] < t_hi[0]
+
+
+def test_bad_machines_are_reported():
+    with pytest.raises(InputError, match="L_d"):
+        IpmParameters(0.01, 3e-4, 1e-4, 0.05, 4, 300.0, 400.0)
+    with pytest.raises(InputError, match="pole_pairs"):
+        IpmParameters(0.01, 1e-4, 2e-4, 0.05, 0, 300.0, 400.0)
+    # psi/L_d > I_max: finite max speed; a too low voltage for the rated speed is reported with numbers
+    p = IpmParameters(0.0, 1e-4, 2e-4, 0.08, 4, 300.0, 200.0)
+    assert math.isfinite(p.max_speed_radps)
+    with pytest.raises(InputError, match=r"V_dc = 200 V too low"):
+        ipm_map(p, 2.0 * p.max_speed_radps)
+    with pytest.raises(InputError, match="dc_voltage_v"):
+        ipm_from_rating(300.0, 150e3, 1500.0, -1.0)

@@ -1,0 +1,135 @@
+"""Scaled reference machines (seed 004 §3.2 eq. 1) and the machine_map_for hook."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import evbench
+from evbench.components.machine import MACHINE_MODELS, machine_map_for
+from evbench.components.machine.scaled import (
+    REFERENCES,
+    added_unsprung_mass_kg,
+    scale_reference,
+    scaled_machine_for,
+    unsprung_mass_added_per_wheel,
+)
+from evbench.errors import InputError
+
+
+@pytest.mark.parametrize("motor_type", ["PMSM", "IM", "EESM"])
+def test_reference_scales_to_itself(motor_type):
+    ref = REFERENCES[motor_type]
+    m = scale_reference(motor_type, ref.peak_torque_nm)
+    assert m.scale_factor == pytest.approx(1.0)
+    assert m.active_diameter_m == pytest.approx(ref.active_diameter_m)
+    assert m.paper_peak_power_w == pytest.approx(ref.peak_power_w)
+    assert m.paper_max_speed_radps == pytest.approx(ref.max_speed_radps)
+
+
+@pytest.mark.parametrize("motor_type", ["PMSM", "IM", "EESM"])
+def test_scaling_laws(motor_type):
+    ref = REFERENCES[motor_type]
+    a = scale_reference(motor_type, ref.peak_torque_nm)
+    b = scale_reference(motor_type, 8.0 * ref.peak_torque_nm)  # lambda = 2
+    assert b.scale_factor == pytest.approx(2.0)
+    assert b.active_diameter_m / a.active_diameter_m == pytest.approx(2.0)
+    assert b.active_length_m / a.active_length_m == pytest.approx(2.0)
+    assert b.active_mass_kg / a.active_mass_kg == pytest.approx(8.0)
+    assert b.paper_peak_power_w / a.paper_peak_power_w == pytest.approx(4.0)  # power ~ lambda^2
+    assert b.paper_max_speed_radps / a.paper_max_speed_radps == pytest.approx(0.5)  # speed ~ 1/lambda
+    assert b.rotor_inertia_kgm2 / a.rotor_inertia_kgm2 == pytest.approx(32.0)
+    assert b.volume_m3 > 6.0 * a.volume_m3
+    assert b.outer_diameter_m > b.active_diameter_m and b.outer_length_m > b.active_length_m
+
+
+@pytest.mark.parametrize("motor_type", ["PMSM", "IM", "EESM"])
+def test_efficiency_map_keeps_its_shape(motor_type):
+    """Seed 004 §3.2: the scaled map equals the reference map at shifted operating points."""
+    ref = REFERENCES[motor_type]
+    a = scale_reference(motor_type, ref.peak_torque_nm)
+    b = scale_reference(motor_type, 3.0 * ref.peak_torque_nm)
+    t = np.linspace(0.05, 1.0, 7)
+    s = np.linspace(0.1, 2.5, 7)
+    T, S = np.meshgrid(t, s)
+    eta = []
+    for m in (a, b):
+        w = S * m.base_speed_radps
+        p = T * m.peak_torque_nm * w
+        eta.append(p / (p + m.loss_w(w, T * m.peak_torque_nm)))
+    np.testing.assert_allclose(eta[0], eta[1], rtol=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("motor_type", "lo", "hi"), [("PMSM", 0.955, 0.975), ("IM", 0.935, 0.955), ("EESM", 0.95, 0.975)]
+)
+def test_peak_efficiency_of_types(motor_type, lo, hi):
+    ref = REFERENCES[motor_type]
+    eta = scale_reference(motor_type, ref.peak_torque_nm).machine_map(81, 101).peak_efficiency()
+    assert lo <= eta <= hi
+
+
+def test_losses_positive_and_map_valid():
+    m = scale_reference("PMSM", 300.0, 150e3, 1600.0).machine_map()
+    assert np.all(m.loss_w >= 0)
+    S, T = np.meshgrid(m.speed_radps, m.torque_nm, indexing="ij")
+    assert np.all(m.loss_w[(S > 0) | (T != 0)] > 0)
+    assert m.max_torque_nm[0] == pytest.approx(300.0)
+    assert m.max_torque_nm[-1] * m.speed_radps[-1] == pytest.approx(150e3, rel=1e-6)
+    # generating losses equal motoring losses at |T| (symmetric model)
+    np.testing.assert_allclose(m.loss_w[:, 0], m.loss_w[:, -1])
+
+
+def test_bad_input():
+    with pytest.raises(InputError, match="base speed"):
+        scale_reference("PMSM", 100.0, 500e3, 1000.0)
+    with pytest.raises(InputError, match="motor type"):
+        scale_reference("DC", 100.0)
+    with pytest.raises(InputError, match="peak_torque_nm"):
+        scale_reference("PMSM", -5.0)
+    du = evbench.load_vehicle("tesla_m3_srp_2021").drive_units[0]
+    with pytest.raises(InputError, match="machine model"):
+        machine_map_for(du, "nonsense")
+    with pytest.raises(InputError, match="dc_voltage_v"):
+        machine_map_for(du, "ipm")
+
+
+def test_machine_map_for_models():
+    v = evbench.load_vehicle("tesla_m3_srp_2021")
+    du = v.drive_units[0]
+    maps = {m: machine_map_for(du, m, dc_voltage_v=v.battery.nominal_voltage_v) for m in MACHINE_MODELS}
+    assert "scaled" in machine_map_for(du).source
+    assert "generic" in maps["generic"].source
+    for m in maps.values():
+        assert m.max_torque_nm.max() == pytest.approx(du.peak_torque_nm, rel=1e-3)
+        assert m.max_speed_radps == pytest.approx(du.max_speed_radps)
+        assert 0.9 < m.peak_efficiency() < 0.99
+
+
+def test_in_wheel_unsprung_mass():
+    v = evbench.load_vehicle("tesla_m3_srp_2021")
+    du = v.drive_units[0]
+    assert added_unsprung_mass_kg(du) == 0.0
+    iw = v.with_changes({"drive_units.0.layout": "in_wheel", "drive_units.0.gear_ratio": 1.0})
+    du_iw = iw.drive_units[0]
+    assert du_iw.n_machines == 2
+    sm = scaled_machine_for(du_iw)
+    assert sm.peak_torque_nm == pytest.approx(du.peak_torque_nm / 2)
+    extra = unsprung_mass_added_per_wheel(iw)
+    assert extra["front"] == 0.0
+    assert extra["rear"] == pytest.approx(added_unsprung_mass_kg(du_iw))
+    assert extra["rear"] > sm.mass_kg > 5.0
+    # axle map of two in-wheel machines carries the axle total
+    m = machine_map_for(du_iw)
+    assert m.max_torque_nm[0] == pytest.approx(du.peak_torque_nm)
+
+
+def test_every_builtin_drive_unit_has_a_scaled_machine():
+    for vid in evbench.builtin_vehicles():
+        for du in evbench.load_vehicle(vid).drive_units:
+            sm = scaled_machine_for(du)
+            assert 0.5 < sm.scale_factor < 2.0
+            assert 10.0 < sm.mass_kg < 150.0
+            assert math.isfinite(sm.volume_m3) and sm.volume_m3 > 0
