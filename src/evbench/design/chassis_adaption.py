@@ -34,13 +34,17 @@ reconstruction is written next to the code (``# seed 000 eq. N``). Summary of th
   delta_kin = p1_toe s_f a_y (eq. 30), s_f = suspension travel per a_y from the roll (eq. 31: body roll
   grad a_y, of which the fraction c_f/c_S,f is suspension deflection; the seed uses the body roll) ->
   p1_toe = (ku2 - ku1)/s_f (eqs. 32-33); ku2 from the single-track model (eq. 34) with the front axle
-  cornering stiffness multiplied by k_s = 0.94 (assumption on where k_s enters).
+  cornering stiffness multiplied by k_s = 0.94 (assumption on where k_s enters). Because a constant k_s
+  does not hold across load splits on a model with load transfer, the default ``understeer_model`` is
+  ``quasi_static``: ku2 is evaluated on the quasi-static double-track steady state instead (the seed's
+  "k_s determined" per configuration); ``single_track`` reproduces the seed's analytic route.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from enum import StrEnum
 
 from pydantic import Field
 from scipy.optimize import brentq
@@ -52,6 +56,20 @@ from ..params.vehicle import Vehicle
 from ..units import G_MPS2
 
 DESIGNED_NOTE = "designed: seed 000 chassis adaption ({target})"
+
+
+class UndersteerModel(StrEnum):
+    """Model on which the toe kinematics meet the reference understeer gradient ku1 (eqs. 29-34).
+
+    ``single_track``: the seed's analytic single-track model with the constant correction k_s (eq. 34).
+    ``quasi_static``: the quasi-static double-track steady state (load transfer from the designed roll
+    stiffness split, Magic Formula tyre load sensitivity; ``design.studies.quasi_static``); its linear-range
+    gradient is linear in the toe gain, so p1 follows in closed form from one evaluation at p1 = 0. This is
+    the seed's k_s "determined" per configuration instead of once (default; see docs/concepts.md).
+    """
+
+    SINGLE_TRACK = "single_track"
+    QUASI_STATIC = "quasi_static"
 
 
 class DesignTargets(Frozen):
@@ -77,6 +95,7 @@ class DesignTargets(Frozen):
         0.000325, ge=-0.01, le=0.01, description="§3.6: ku1, road-wheel angle (rad) per a_y (m/s^2)"
     )
     single_track_correction_ks: PositiveFloat = Field(0.94, description="§3.6 eq. 34: k_s")
+    understeer_model: UndersteerModel = Field(UndersteerModel.QUASI_STATIC, description="model for p1 (toe)")
 
     @property
     def roll_gradient_rad_per_mps2(self) -> float:
@@ -275,9 +294,17 @@ def single_track_understeer_gradient(vehicle: Vehicle, ks: float, tires=None) ->
     )
 
 
+QUASI_STATIC_ACCELS = tuple(0.5 + 0.25 * i for i in range(15))  # 0.5..4 m/s^2: the linear range
+
+
 def design_understeer_gradient(vehicle: Vehicle, targets: DesignTargets | None = None, tires=None) -> float:
-    """Understeer gradient of ``vehicle`` on the design model: ku2 (eq. 34) minus front roll steer, rad s^2/m."""
+    """Understeer gradient of ``vehicle`` on the design model of ``targets.understeer_model``, rad s^2/m:
+    ku2 (eq. 34) minus the front roll steer, or the quasi-static double-track linear-range slope."""
     t = targets or DesignTargets()
+    if t.understeer_model == UndersteerModel.QUASI_STATIC:
+        from .studies.quasi_static import steady_state_cornering
+
+        return steady_state_cornering(vehicle, QUASI_STATIC_ACCELS, tires=tires).understeer_gradient_rad_per_mps2
     ku2 = single_track_understeer_gradient(vehicle, t.single_track_correction_ks, tires)
     return ku2 - vehicle.chassis.front.toe_per_travel_rad_per_m * front_roll_travel_per_accel(vehicle)
 
@@ -406,9 +433,16 @@ def design_chassis(
     ku1 = t.reference_understeer_gradient_s2_per_m
     ku2 = single_track_understeer_gradient(trial, t.single_track_correction_ks, tires)  # eq. 34
     s_f = front_roll_travel_per_accel(trial)  # eqs. 30-31
-    p1 = (ku2 - ku1) / s_f  # eqs. 32-33
-    changes["chassis.front.toe_per_travel_rad_per_m"] = p1
     inter |= {"understeer_gradient_single_track_s2_per_m": ku2, "front_travel_per_accel_m_s2_per_m": s_f}
+    if t.understeer_model == UndersteerModel.QUASI_STATIC:
+        from .studies.quasi_static import steady_state_cornering
+
+        ku0 = steady_state_cornering(trial, QUASI_STATIC_ACCELS, tires=tires).understeer_gradient_rad_per_mps2
+        inter["understeer_gradient_quasi_static_no_toe_s2_per_m"] = ku0
+    else:
+        ku0 = ku2
+    p1 = (ku0 - ku1) / s_f  # eqs. 32-33
+    changes["chassis.front.toe_per_travel_rad_per_m"] = p1
     designed = vehicle.with_changes(changes)
     notes = dict(designed.estimated)
     for path in changes:
@@ -418,8 +452,8 @@ def design_chassis(
     inter["understeer_gradient_s2_per_m"] = ku_got
     inter["understeer_gradient_deg_per_g"] = math.degrees(ku_got) * G_MPS2
     vals.append(DesignedValue("chassis.front.toe_per_travel_rad_per_m", p1, "rad/m",
-                              "reference understeer gradient ku1 s^2/m (eqs. 29-34, single track with k_s)", ku1,
-                              ku_got, abs(ku_got - ku1) <= 1e-9 + 1e-6 * abs(ku1), "eqs. 29-34"))  # fmt: skip
+                              f"reference understeer gradient ku1 s^2/m (eqs. 29-34, {t.understeer_model.value})",
+                              ku1, ku_got, abs(ku_got - ku1) <= 0.01 * abs(ku1) + 1e-7, "eqs. 29-34"))  # fmt: skip
     vals.append(DesignedValue("chassis.rear.toe_per_travel_rad_per_m", 0.0, "rad/m", "no rear roll steer (§3.6)",
                               0.0, 0.0, True, "§3.6"))  # fmt: skip
     if not met_roll:

@@ -1,0 +1,187 @@
+"""Quasi-static steady-state cornering of a double-track vehicle (fallback check model of the design layer).
+
+Used by the concept studies while the handling manoeuvre runners are not available: for a list of
+lateral accelerations on a constant radius (ISO 4138 constant-radius variant), it solves the steady state
+algebraically instead of simulating it:
+
+* axle side forces from the moment balance F_yf = m a_y b/l, F_yr = m a_y a/l (drive forces neglected);
+* sprung-mass roll about the roll axis with the gravity term, split over the axles by their series
+  (suspension + reduced tyre) roll stiffness exactly as in the seed-000 design model
+  (``chassis_adaption.roll_stiffness_budget``), plus the roll-centre (link) and unsprung load transfer
+  -> per-wheel vertical loads (a lifted wheel is clipped at zero);
+* roll steer: toe change = toe gain x suspension travel (outer wheel compresses by phi_S t/2);
+* tyres: Magic Formula (symmetric copy of the vehicle's default tyres), one slip angle per axle solved so
+  that the two wheels' side forces sum to the axle force; camber thrust and self-aligning torque are left
+  out (assumption);
+* steering: delta = l/R + alpha_f - alpha_r - delta_roll_steer_f + delta_roll_steer_r, delta_H = i_s delta.
+
+The understeer gradient is the least-squares slope of (delta - l/R) over the linear range
+a_y <= ``LINEAR_RANGE_MPS2`` (seed 000 Fig. 3: curves compared up to 5 m/s^2; ISO 4138 linear range).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...params.vehicle import Vehicle
+from ...units import G_MPS2
+
+LINEAR_RANGE_MPS2 = 4.0  # upper end of the linear range used for the gradients
+LINEAR_RANGE_START_MPS2 = 0.5
+DEFAULT_RADIUS_M = 100.0
+_ALPHA_GRID = np.linspace(0.0, 0.30, 601)
+
+
+@dataclass(frozen=True)
+class SteadyStateCurve:
+    """Steady-state cornering results over lateral acceleration (named channels, SI)."""
+
+    name: str
+    radius_m: float
+    lateral_accel_mps2: np.ndarray
+    road_wheel_angle_rad: np.ndarray
+    steering_wheel_angle_rad: np.ndarray
+    roll_angle_rad: np.ndarray
+    slip_angle_front_rad: np.ndarray
+    slip_angle_rear_rad: np.ndarray
+    wheel_load_n: np.ndarray  # (n, 4) FL, FR, RL, RR in a left turn (left = inner)
+    max_lateral_accel_mps2: float
+    status: str
+    message: str
+
+    @property
+    def understeer_gradient_rad_per_mps2(self) -> float:
+        """Slope of the road-wheel angle beyond Ackermann over the linear range, rad/(m/s^2)."""
+        ay = self.lateral_accel_mps2
+        sel = (ay >= LINEAR_RANGE_START_MPS2 - 1e-9) & (ay <= LINEAR_RANGE_MPS2 + 1e-9)
+        excess = self.road_wheel_angle_rad - 0.0  # l/R is constant on a constant radius: slope unaffected
+        return float(np.polyfit(ay[sel], excess[sel], 1)[0])
+
+    @property
+    def roll_gradient_rad_per_mps2(self) -> float:
+        """Slope of the body roll angle over the linear range, rad/(m/s^2)."""
+        ay = self.lateral_accel_mps2
+        sel = (ay >= LINEAR_RANGE_START_MPS2 - 1e-9) & (ay <= LINEAR_RANGE_MPS2 + 1e-9)
+        return float(np.polyfit(ay[sel], self.roll_angle_rad[sel], 1)[0])
+
+    @property
+    def metrics(self) -> dict[str, float]:
+        """Understeer and roll gradient (deg/g), max lateral acceleration (m/s^2)."""
+        return {
+            "understeer_gradient_deg_per_g": math.degrees(self.understeer_gradient_rad_per_mps2) * G_MPS2,
+            "roll_gradient_deg_per_g": math.degrees(self.roll_gradient_rad_per_mps2) * G_MPS2,
+            "max_lateral_accel_mps2": self.max_lateral_accel_mps2,
+        }
+
+    def to_dataframe(self):
+        """One row per lateral acceleration."""
+        import pandas as pd
+
+        return pd.DataFrame({
+            "lateral_accel_mps2": self.lateral_accel_mps2,
+            "steering_wheel_angle_deg": np.degrees(self.steering_wheel_angle_rad),
+            "road_wheel_angle_deg": np.degrees(self.road_wheel_angle_rad),
+            "roll_angle_deg": np.degrees(self.roll_angle_rad),
+            "slip_angle_front_deg": np.degrees(self.slip_angle_front_rad),
+            "slip_angle_rear_deg": np.degrees(self.slip_angle_rear_rad),
+        })  # fmt: skip
+
+
+def _axle_slip(tire, fz_outer: np.ndarray, fz_inner: np.ndarray, force_n: np.ndarray) -> np.ndarray:
+    """Slip angle (positive, rad) at which the two wheels' side forces sum to ``force_n``; NaN beyond the peak."""
+    n = force_n.shape[0]
+    a = np.broadcast_to(_ALPHA_GRID, (n, _ALPHA_GRID.size))
+    fo = np.broadcast_to(fz_outer[:, None], a.shape)
+    fi = np.broadcast_to(fz_inner[:, None], a.shape)
+    fy = np.asarray(tire.forces(fo.ravel(), 0.0, -a.ravel()).fy_n).reshape(a.shape)
+    fy = fy + np.asarray(tire.forces(np.maximum(fi, 1e-3).ravel(), 0.0, -a.ravel()).fy_n).reshape(a.shape) * (fi > 1.0)
+    out = np.full(n, np.nan)
+    for j in range(n):
+        row = fy[j]
+        k_peak = int(np.argmax(row))
+        if force_n[j] > row[k_peak]:
+            continue
+        k = int(np.searchsorted(row[: k_peak + 1], force_n[j]))
+        if k == 0:
+            out[j] = 0.0
+            continue
+        f0, f1 = row[k - 1], row[k]
+        out[j] = _ALPHA_GRID[k - 1] + (force_n[j] - f0) / max(f1 - f0, 1e-12) * (_ALPHA_GRID[k] - _ALPHA_GRID[k - 1])
+    return out
+
+
+def steady_state_cornering(
+    vehicle: Vehicle,
+    lateral_accel_mps2: np.ndarray | None = None,
+    *,
+    radius_m: float = DEFAULT_RADIUS_M,
+    tires=None,
+    name: str | None = None,
+) -> SteadyStateCurve:
+    """Quasi-static constant-radius cornering (left turn) of ``vehicle`` at each lateral acceleration (m/s^2).
+
+    Beyond the tyres' limit the curve ends (``status`` 'limit reached' with the acceleration); never NaN
+    in the returned channels.
+    """
+    from ...components.tire import tires_for_vehicle
+    from ..chassis_adaption import roll_stiffness_budget
+
+    ay = np.arange(0.25, 12.01, 0.25) if lateral_accel_mps2 is None else np.asarray(lateral_accel_mps2, float)
+    tf, tr = tires if tires is not None else tires_for_vehicle(vehicle)
+    tf, tr = tf.symmetric() if hasattr(tf, "symmetric") else tf, tr.symmetric() if hasattr(tr, "symmetric") else tr
+    ch, d = vehicle.chassis, vehicle.dimensions
+    m = vehicle.mass.test_mass_kg
+    lam = vehicle.mass.front_axle_load_frac
+    L = d.wheelbase_m
+    a_m, b_m = L * (1 - lam), L * lam
+    budget = roll_stiffness_budget(vehicle)
+    mu = {"f": ch.front.unsprung_mass_kg, "r": ch.rear.unsprung_mass_kg}
+    m_s = m - 2 * (mu["f"] + mu["r"])
+    m_sax = {"f": m * lam - 2 * mu["f"], "r": m * (1 - lam) - 2 * mu["r"]}
+    arm = budget["roll_arm_m"]
+    c_tot = budget["total"]
+    # eqs. 21-22 of seed 000: M_s = m_s arm (a_y + g phi), phi = M_s / c_tot
+    m_susp = m_s * arm * ay / (1.0 - m_s * G_MPS2 * arm / c_tot)
+    phi = m_susp / c_tot
+    fz, alpha, steer_roll = {}, {}, {}
+    for key, ax, force in (("f", "front", m * ay * b_m / L), ("r", "rear", m * ay * a_m / L)):
+        axle = getattr(ch, ax)
+        t = getattr(d, f"track_{ax}_m")
+        r_w = getattr(vehicle.tires, ax).dynamic_radius_m
+        m_axle = budget[f"axle_{key}"] * phi
+        dfz = (m_axle + m_sax[key] * ay * axle.roll_center_height_m + 2 * mu[key] * ay * r_w) / t
+        static = m * G_MPS2 * (lam if key == "f" else 1 - lam) / 2
+        fo, fi = static + dfz, np.maximum(static - dfz, 0.0)
+        fz[key] = (fi, fo)
+        travel = m_axle / budget[f"susp_{key}"] * t / 2  # outer-wheel suspension travel (bump +)
+        steer_roll[key] = axle.toe_per_travel_rad_per_m * travel  # both wheels steer into the turn per toe-in
+        alpha[key] = _axle_slip(tf if key == "f" else tr, fo, fi, force)
+    ok = np.isfinite(alpha["f"]) & np.isfinite(alpha["r"])
+    n_ok = int(np.argmin(ok)) if not ok.all() else ok.size
+    sl = slice(0, n_ok)
+    delta = L / radius_m + alpha["f"] - alpha["r"] - steer_roll["f"] + steer_roll["r"]
+    status, msg = ("ok", "")
+    if n_ok < ay.size:
+        status, msg = "limit reached", f"steady state not reachable above a_y = {ay[max(n_ok - 1, 0)]:.2f} m/s^2"
+    loads = np.stack([fz["f"][0], fz["f"][1], fz["r"][0], fz["r"][1]], axis=1)
+    return SteadyStateCurve(
+        name or vehicle.id, radius_m, ay[sl], delta[sl], ch.steering_ratio * delta[sl], phi[sl], alpha["f"][sl],
+        alpha["r"][sl], loads[sl], float(ay[n_ok - 1]) if n_ok else 0.0, status, msg,
+    )  # fmt: skip
+
+
+def equivalent_single_track(vehicle: Vehicle, curve: SteadyStateCurve, tires=None):
+    """Linear single-track model whose understeer gradient equals the curve's (front cornering stiffness
+    adjusted; rear kept at the static-load value) — the transient (Bode) fallback of the studies."""
+    from ...models.single_track import linear_single_track
+
+    lst = linear_single_track(vehicle, tires)
+    eg = curve.understeer_gradient_rad_per_mps2
+    m, L, a, b = lst.mass_kg, lst.wheelbase_m, lst.a_m, lst.b_m
+    cr = lst.cornering_stiffness_rear_n_per_rad
+    # EG = m/L (b/C_f - a/C_r) -> C_f = b / (EG L/m + a/C_r)
+    cf = b / (eg * L / m + a / cr)
+    return lst._replace(cornering_stiffness_front_n_per_rad=cf)
