@@ -511,10 +511,15 @@ def score_fleet(
     for c in definition.criteria:
         have = {e.id: e.adapted_pct[c.name] for e in entries if c.name in e.adapted_pct}
         if len(have) < 2:
-            reasons = sorted({e.missing.get(c.name, "") for e in entries if c.name in e.missing} - {""})
-            why = "; ".join(reasons) if reasons else "no values"
-            skipped.append({"criterion": c.name, "vehicle": None,
-                            "reason": f"{len(have)} vehicle(s) with simulated and real values, eq. 4 needs 2 or more ({why})"})  # fmt: skip
+            n_sim = sum(1 for e in entries if c.name in e.sim)
+            n_real = sum(1 for e in entries if c.name in e.real)
+            if n_sim == 0:
+                why = "; ".join(sorted({e.missing.get(c.name, "") for e in entries} - {""})) or "no simulated value"
+            elif n_real == 0:
+                why = f"no real value for any vehicle ({c.real})"
+            else:
+                why = f"only {len(have)} vehicle(s) with both simulated and real values; eq. 4 needs 2 or more"
+            skipped.append({"criterion": c.name, "vehicle": None, "reason": why})
             for e in entries:
                 e.scores.pop(c.name, None)
                 e.adapted_pct.pop(c.name, None)
@@ -698,7 +703,9 @@ def _entry(sv: SimulatedVehicle, definition: BenchmarkDefinition) -> VehicleScor
         if s is None:
             fails = [f"{k}: {m}" for k, m in sv.failures.items() if k.split(".")[0] == (c.provider or "")]
             if c.provider and c.provider not in PROVIDERS:
-                e.missing[c.name] = f"metric {c.metric} not available (provider '{c.provider}' not registered)"
+                e.missing[c.name] = (
+                    f"metric {c.metric} not produced by any registered provider (expected from '{c.provider}')"
+                )
             elif fails:
                 e.missing[c.name] = f"simulation of {c.metric} failed ({'; '.join(fails)})"
             else:

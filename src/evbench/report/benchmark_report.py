@@ -1,0 +1,353 @@
+"""Plots and the self-contained HTML report of a benchmark (seed 004 §5, Figs. 9-21).
+
+``write_report(result, directory)`` writes ``benchmark_report.html`` (one file, every plot embedded as
+base64 PNG) and ``ranking.csv``. The plot functions return ``(fig, ax)``; matplotlib is imported lazily
+with the Agg backend.
+"""
+
+from __future__ import annotations
+
+import base64
+import datetime as _dt
+import html
+import io
+import math
+from importlib import resources
+from pathlib import Path
+from string import Template
+
+import numpy as np
+
+from .plots import _figure
+
+REPORT_FILE = "benchmark_report.html"
+CSV_FILE = "ranking.csv"
+GOOD, BAD, NEUTRAL = "#38a169", "#c53030", "#718096"
+
+
+def _esc(x: object) -> str:
+    return html.escape(str(x))
+
+
+def _num(x: float | None, digits: int = 1) -> str:
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "–"
+    return f"{x:.{digits}f}"
+
+
+def _png(fig, dpi: int = 90) -> str:
+    import matplotlib.pyplot as plt
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")
+    plt.close(fig)
+    return base64.b64encode(buf.getvalue()).decode("ascii")
+
+
+def _img(fig, alt: str, dpi: int = 90) -> str:
+    return f'<img alt="{_esc(alt)}" src="data:image/png;base64,{_png(fig, dpi)}">'
+
+
+# ------------------------------------------------------------------------------------------- plots
+
+
+def plot_ranking(result, ax=None):
+    """Horizontal bars of the Engineering score per vehicle (ranked first, unranked hatched); (fig, ax)."""
+    vs = [v for v in result.vehicles if v.engineering_score is not None]
+    if ax is None:
+        fig, axes = _figure(figsize=(8, 0.45 * max(len(vs), 2) + 1.2))
+        ax = axes[0, 0]
+    else:
+        fig = ax.figure
+    y = np.arange(len(vs))[::-1]
+    for yi, v in zip(y, vs, strict=True):
+        ranked = v.rank is not None
+        ax.barh(yi, v.engineering_score, color="#2b6cb0" if ranked else "#cbd5e0", hatch=None if ranked else "//",
+                edgecolor="#2a4365")  # fmt: skip
+        label = f"{v.engineering_score:.1f}" + ("" if ranked else f" (not ranked, {v.weight_coverage:.0%} of weight)")
+        ax.text(v.engineering_score + 1, yi, label, va="center", fontsize=8)
+    ax.set_yticks(y, [f"{v.rank}. {v.name}" if v.rank else v.name for v in vs], fontsize=8)
+    ax.set_xlim(0, 115)
+    ax.set_xlabel("Engineering score [points]")
+    ax.set_title("Engineering score ranking")
+    ax.grid(axis="x", alpha=0.3)
+    return fig, ax
+
+
+def plot_radar(result, vehicle_id: str, ax=None):
+    """Radar chart of one vehicle's scores per weight key (Fig. 20); (fig, ax). Missing keys are drawn at
+    0 with a hollow marker and labelled 'n/a'."""
+    keys = list(result.weights)
+    labels = [result.definition.weight_labels.get(k, k) for k in keys]
+    v = result.vehicle(vehicle_id)
+    if ax is None:
+        import matplotlib
+
+        matplotlib.use("Agg", force=False)
+        import matplotlib.pyplot as plt
+
+        fig = plt.figure(figsize=(4.2, 4.2))
+        ax = fig.add_subplot(projection="polar")
+    else:
+        fig = ax.figure
+    angles = np.linspace(0, 2 * np.pi, len(keys), endpoint=False)
+    vals = np.array([v.scores.get(k, np.nan) for k in keys])
+    have = np.isfinite(vals)
+    closed = np.append(angles, angles[0])
+    ax.plot(closed, np.append(np.where(have, vals, 0.0), vals[0] if have[0] else 0.0), color="#2b6cb0", lw=1.5)
+    ax.fill(closed, np.append(np.where(have, vals, 0.0), vals[0] if have[0] else 0.0), color="#2b6cb0", alpha=0.2)
+    ax.plot(angles[have], vals[have], "o", color="#2b6cb0", ms=4)
+    ax.plot(angles[~have], np.zeros((~have).sum()), "o", mfc="white", mec=NEUTRAL, ms=4)
+    ax.set_xticks(angles, [lab + ("" if h else "\n(n/a)") for lab, h in zip(labels, have, strict=True)], fontsize=7)
+    ax.set_ylim(0, 100)
+    ax.set_yticks([25, 50, 75, 100], ["25", "50", "75", "100"], fontsize=6)
+    score = "–" if v.engineering_score is None else f"{v.engineering_score:.1f}"
+    ax.set_title(f"{v.name}\nEngineering score {score}", fontsize=9)
+    return fig, ax
+
+
+def plot_deviations(result, criterion: str, ax=None):
+    """Bars of the deviation Δx (eq. 3) of every vehicle with values for one criterion (Figs. 9-17); bars
+    green when the real car is better than its reference model; (fig, ax)."""
+    c = next(c for c in result.definition.criteria if c.name == criterion)
+    vs = [v for v in result.vehicles if criterion in v.deviations_pct]
+    vs.sort(key=lambda v: v.deviations_pct[criterion])
+    if ax is None:
+        fig, axes = _figure(figsize=(4.6, 0.32 * max(len(vs), 3) + 1.3))
+        ax = axes[0, 0]
+    else:
+        fig = ax.figure
+    d = np.array([v.deviations_pct[criterion] for v in vs])
+    adapted = np.array([v.adapted_pct.get(criterion, np.nan) for v in vs])
+    colors = [GOOD if a > 0 else BAD if a < 0 else NEUTRAL for a in adapted]
+    y = np.arange(len(vs))
+    ax.barh(y, d, color=colors)
+    ax.axvline(0, color="k", lw=0.8)
+    ax.set_yticks(y, [v.name for v in vs], fontsize=7)
+    ax.set_xlabel("deviation Δx [%]")
+    mean = float(np.mean(d)) if len(d) else 0.0
+    ax.set_title(f"{c.label}: mean {mean:+.1f} %", fontsize=9)
+    ax.grid(axis="x", alpha=0.3)
+    return fig, ax
+
+
+def plot_price(result, ax=None):
+    """Engineering score over price with the linear trend and R² (Fig. 21); (fig, ax). Needs >= 3 prices."""
+    fit = result.price_fit
+    if fit is None:
+        raise ValueError("score vs price needs at least 3 vehicles with price_eur")
+    if ax is None:
+        fig, axes = _figure(figsize=(6.5, 4.2))
+        ax = axes[0, 0]
+    else:
+        fig = ax.figure
+    vs = [v for v in result.vehicles if v.price_eur and v.engineering_score is not None]
+    x = np.array([v.price_eur / 1e3 for v in vs])
+    y = np.array([v.engineering_score for v in vs])
+    ax.scatter(x, y, color="#2b6cb0", zorder=3)
+    for xi, yi, v in zip(x, y, vs, strict=True):
+        ax.annotate(v.name, (xi, yi), fontsize=7, xytext=(3, 3), textcoords="offset points")
+    xx = np.linspace(x.min(), x.max(), 2)
+    ax.plot(xx, fit["intercept_points"] + fit["slope_points_per_keur"] * xx, color="#dd6b20",
+            label=f"linear trend, R² = {fit['r2']:.2f}")  # fmt: skip
+    ax.set_xlabel("price [k EUR]")
+    ax.set_ylabel("Engineering score [points]")
+    ax.set_ylim(0, 105)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return fig, ax
+
+
+def plot_energy_breakdown(result, cycle: str, ax=None):
+    """Stacked bars of the simulated energy breakdown per vehicle on one cycle, kWh/100 km; (fig, ax)."""
+    from ..evaluate.explain import ENERGY_COMPONENTS, ENERGY_LABELS
+
+    rows = [(v, result.explanations.get(v.id, {}).get("energy_breakdown_kwh_100km", {}).get(cycle))
+            for v in result.vehicles]  # fmt: skip
+    rows = [(v, r) for v, r in rows if r]
+    if ax is None:
+        fig, axes = _figure(figsize=(9, 0.4 * max(len(rows), 2) + 1.6))
+        ax = axes[0, 0]
+    else:
+        fig = ax.figure
+    y = np.arange(len(rows))[::-1]
+    left_pos = np.zeros(len(rows))
+    left_neg = np.zeros(len(rows))
+    cmap = __import__("matplotlib").colormaps["tab10"]
+    for j, k in enumerate(ENERGY_COMPONENTS):
+        vals = np.array([r[k] for _, r in rows])
+        start = np.where(vals >= 0, left_pos, left_neg + vals)
+        ax.barh(y, np.abs(vals), left=start, color=cmap(j), label=ENERGY_LABELS[k], edgecolor="white", lw=0.5)
+        left_pos = left_pos + np.where(vals >= 0, vals, 0)
+        left_neg = left_neg + np.where(vals < 0, vals, 0)
+    net = np.array([r["battery_net"] for _, r in rows])
+    ax.plot(net, y, "k|", ms=14, mew=2, label="net battery energy")
+    ax.set_yticks(y, [v.name for v, _ in rows], fontsize=8)
+    ax.set_xlabel("energy [kWh/100 km]")
+    ax.set_title(f"Energy breakdown on {cycle} (simulated model)")
+    ax.legend(fontsize=7, ncol=5, loc="upper center", bbox_to_anchor=(0.5, -0.18))
+    ax.grid(axis="x", alpha=0.3)
+    return fig, ax
+
+
+# ------------------------------------------------------------------------------------------- HTML
+
+
+def _ranking_table(result) -> str:
+    keys = list(result.weights)
+    labels = result.definition.weight_labels
+    head = "".join(f"<th>{_esc(labels.get(k, k))}</th>" for k in keys)
+    rows = []
+    for v in result.vehicles:
+        cells = "".join(f"<td>{_num(v.scores.get(k))}</td>" for k in keys)
+        cls = "" if v.rank else ' class="unranked"'
+        rows.append(
+            f"<tr{cls}><td>{v.rank or '–'}</td><td class='l'>{_esc(v.name)}</td><td><b>{_num(v.engineering_score)}</b></td>"
+            f"<td>{_num(v.performance_score)}</td><td>{_num(v.comfort_score)}</td><td>{v.weight_coverage:.0%}</td>{cells}</tr>"
+        )
+    return (
+        "<table><tr><th>rank</th><th class='l'>vehicle</th><th>Engineering score</th><th>performance</th>"
+        f"<th>comfort</th><th>weight covered</th>{head}</tr>{''.join(rows)}</table>"
+        "<p>Scores in points (0–100, eq. 4, between the fleet's worst and best adapted deviation). "
+        "Grey rows are not ranked (too little of the weight covered by known values).</p>"
+    )
+
+
+def _explanations(result) -> str:
+    crit = {c.name: c for c in result.definition.criteria}
+    parts = []
+    for v in result.vehicles:
+        ex = result.explanations.get(v.id)
+        if not ex:
+            continue
+        body = [f"<p>status: {_esc(ex.get('status', ''))}</p>"]
+        rows = []
+        for name, ce in ex.get("criteria", {}).items():
+            top = (
+                ", ".join(f"{_esc(r['parameter'])} {r['contribution_pct']:+.1f}" for r in ce["contributions"][:4])
+                or "–"
+            )
+            cls = "good" if v.adapted_pct.get(name, 0) > 0 else "bad"
+            rows.append(
+                f"<tr><td class='l'>{_esc(crit[name].label)}</td><td>{_num(ce['simulated'], 2)}</td><td>{_num(ce['real'], 2)}</td>"
+                f"<td class='l'>{_esc(ce['unit'])}</td><td class='{cls}'>{ce['deviation_pct']:+.1f}</td>"
+                f"<td class='l'>{top}</td><td>{ce['residual_pct']:+.1f}</td></tr>"
+            )
+        if rows:
+            body.append(
+                "<table><tr><th class='l'>criterion</th><th>simulated</th><th>real</th><th class='l'>unit</th>"
+                "<th>Δx [%]</th><th class='l'>largest contributions [%-points]</th><th>residual [%-points]</th></tr>"
+                + "".join(rows) + "</table>"
+            )  # fmt: skip
+        if ex.get("swaps"):
+            srows = "".join(
+                f"<tr><td class='l'>{_esc(s['parameter'])}</td><td class='l'>{_esc(_kv(s['reference']))}</td>"
+                f"<td class='l'>{_esc(_kv(s['real']))}</td><td class='l'>{_esc(s['status'])}</td></tr>"
+                for s in ex["swaps"]
+            )
+            body.append(
+                "<table><tr><th class='l'>parameter group</th><th class='l'>reference model</th>"
+                f"<th class='l'>real car</th><th class='l'>swap</th></tr>{srows}</table>"
+            )
+        for n in v.notes + ex.get("notes", []):
+            body.append(f"<div class='note'>{_esc(n)}</div>")
+        parts.append(f"<details><summary>{_esc(v.name)} ({_esc(v.id)})</summary>{''.join(body)}</details>")
+    return "".join(parts) or "<p>No explanations computed.</p>"
+
+
+def _kv(d: dict) -> str:
+    return "; ".join(f"{k.split('.')[-1]}={v}" for k, v in d.items())
+
+
+def _skipped(result) -> str:
+    crit = {c.name: c for c in result.definition.criteria}
+    fleet = [s for s in result.skipped if s.get("vehicle") is None]
+    per = [s for s in result.skipped if s.get("vehicle") is not None]
+    out = []
+    if fleet:
+        out.append("<h3>Skipped for the whole fleet</h3><ul>")
+        out += [f"<li><b>{_esc(crit[s['criterion']].label)}</b>: {_esc(s['reason'])}</li>" for s in fleet]
+        out.append("</ul>")
+    if per:
+        out.append("<h3>Missing for single vehicles</h3><table><tr><th class='l'>vehicle</th>"
+                   "<th class='l'>criterion</th><th class='l'>reason and handling</th></tr>")  # fmt: skip
+        out += [
+            f"<tr><td class='l'>{_esc(s['vehicle'])}</td><td class='l'>{_esc(crit[s['criterion']].label)}</td>"
+            f"<td class='l'>{_esc(s['reason'])}</td></tr>"
+            for s in per
+        ]
+        out.append("</table>")
+    return "".join(out) or "<p>None: every criterion was scored for every vehicle.</p>"
+
+
+def _weights_table(result) -> str:
+    labels = result.definition.weight_labels
+    rows = "".join(
+        f"<tr><td class='l'>{_esc(labels.get(k, k))}</td><td class='l'>{_esc(k)}</td><td>{w * 100:.1f}</td>"
+        f"<td class='l'>{_esc(', '.join(c.name for c in result.definition.criteria_of(k)))}</td></tr>"
+        for k, w in result.weights.items()
+    )
+    return (
+        "<table><tr><th class='l'>criterion</th><th class='l'>key</th><th>weight [%]</th><th class='l'>scores used</th></tr>"
+        f"{rows}</table><p>Missing values: <b>{_esc(result.missing_policy)}</b> "
+        f"(exclude = weights renormalised per vehicle; median = scored at the fleet median). Definition: "
+        f"{_esc(Path(result.definition.source).name)}.</p>"
+    )
+
+
+def render_html(result) -> str:
+    """The report as one self-contained HTML string (plots embedded as base64 PNG)."""
+    from .. import __version__
+
+    tmpl = Template(resources.files("evbench.report").joinpath("templates/benchmark_report.html").read_text("utf-8"))
+    ranked = [v for v in result.vehicles if v.rank]
+    best = f"best: {ranked[0].name} ({ranked[0].engineering_score:.1f})" if ranked else "no vehicle ranked"
+    subtitle = f"{len(result.vehicles)} vehicles, {len(ranked)} ranked; {best}."
+    notes = "".join(f"<div class='note'>{_esc(n)}</div>" for n in result.notes)
+    scored = [c.name for c in result.definition.criteria if any(c.name in v.deviations_pct for v in result.vehicles)]
+    dev_imgs = (
+        "".join(_img(plot_deviations(result, c)[0], f"deviations {c}") for c in scored) or "<p>No criterion scored.</p>"
+    )
+    radar = "".join(_img(plot_radar(result, v.id)[0], f"radar {v.id}") for v in result.vehicles)
+    if result.price_fit:
+        fit = result.price_fit
+        price = _img(plot_price(result)[0], "score vs price") + (
+            f"<p>R² of the linear trend = {fit['r2']:.3f} over {int(fit['n'])} vehicles "
+            f"(slope {fit['slope_points_per_keur']:+.2f} points per 1000 EUR).</p>"
+        )
+    else:
+        n = sum(1 for v in result.vehicles if v.price_eur)
+        price = (f"<p>Not drawn: {n} vehicle(s) with a price (<code>price_eur</code> in the spec sheet); "
+                 "the scatter needs at least 3.</p>")  # fmt: skip
+    cycles = []
+    for ex in result.explanations.values():
+        for cyc in ex.get("energy_breakdown_kwh_100km", {}):
+            if cyc not in cycles:
+                cycles.append(cyc)
+    energy = "".join(_img(plot_energy_breakdown(result, c)[0], f"energy {c}") for c in cycles)
+    return tmpl.substitute(
+        subtitle=_esc(subtitle),
+        notes=notes,
+        ranking_table=_ranking_table(result),
+        ranking_plot=_img(plot_ranking(result)[0], "ranking"),
+        radar_plots=radar,
+        deviation_plots=dev_imgs,
+        price_plot=price,
+        energy_plots=energy or "<p>No energy breakdown computed (run with explanations).</p>",
+        explanations=_explanations(result),
+        skipped=_skipped(result),
+        weights_table=_weights_table(result),
+        version=_esc(__version__),
+        generated=_dt.datetime.now().strftime("%Y-%m-%d %H:%M"),
+    )
+
+
+def write_report(result, directory: str | Path) -> Path:
+    """Write ``benchmark_report.html`` (self-contained) and ``ranking.csv`` into ``directory``; returns
+    the HTML path."""
+    d = Path(directory)
+    d.mkdir(parents=True, exist_ok=True)
+    path = d / REPORT_FILE
+    path.write_text(render_html(result), encoding="utf-8")
+    result.write_csv(d / CSV_FILE)
+    return path
