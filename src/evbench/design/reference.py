@@ -1,0 +1,187 @@
+"""The state-of-the-art reference model of seed 004 (§2, §3): same size and topology as the real car,
+everything else from the packaging simulation, the cell filling and the mass model.
+
+:func:`reference_vehicle` returns the reference as a :class:`~evbench.params.Vehicle` (so every simulation
+runs on it unchanged: the evaluation's ``reference`` mode) and a :class:`ReferenceReport` comparing real
+and reference side by side. What the reference changes: curb and test mass (mass model), gross and net
+battery energy (cell filling with the real series × parallel configuration). What it keeps: dimensions,
+tyres, drive units (the machines are scaled to the real torque, eq. 1, so their rating is the real one;
+their size and mass are in the report), aero, auxiliaries, charging, chassis. The id is kept, the name gets
+" (reference)"; the changed fields are marked in ``Vehicle.estimated`` as ``reference model: ...``.
+Applying :func:`reference_vehicle` to a reference gives the same reference (idempotent).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..params.vehicle import Vehicle
+from ..units import J_PER_KWH
+from .mass_model import MassBreakdown, MassModelFit, predict_mass, shipped_mass_model
+from .packaging.layout import Package, PackagingOptions, package
+
+#: metric keys of the evaluate provider (stable JSON keys, issue 6)
+METRIC_KEYS = ("reference_mass_kg", "reference_battery_net_kwh", "h61_1_mm", "h61_2_mm", "l50_2_mm", "trunk_volume_l")
+
+
+@dataclass(frozen=True)
+class ComparisonRow:
+    """One quantity of the real vs reference table (I/O units); ``deviation_pct`` = (ref - real) / real."""
+
+    quantity: str
+    unit: str
+    real: float | None
+    reference: float
+    real_note: str = ""
+
+    @property
+    def deviation_pct(self) -> float | None:
+        """Relative deviation of the reference from the real value, % (None when the real value is unknown)."""
+        if self.real is None or self.real == 0:
+            return None
+        return 100.0 * (self.reference - self.real) / self.real
+
+
+@dataclass
+class ReferenceReport:
+    """Real vs reference of one vehicle: package, mass breakdown, comparison rows and all assumptions."""
+
+    vehicle_id: str
+    name: str
+    package: Package
+    mass: MassBreakdown
+    mass_fit: MassModelFit
+    rows: list[ComparisonRow]
+    assumptions: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def metrics(self) -> dict[str, float]:
+        """The six provider keys plus the package numbers (all finite floats)."""
+        pm = self.package.metrics
+        out = {
+            "reference_mass_kg": self.mass.curb_mass_kg,
+            "reference_battery_net_kwh": self.package.net_energy_j / J_PER_KWH,
+            "h61_1_mm": pm["h61_1_mm"],
+            "h61_2_mm": pm["h61_2_mm"],
+            "l50_2_mm": pm["l50_2_mm"],
+            "trunk_volume_l": pm["trunk_volume_l"],
+        }
+        out.update({f"reference_{k}": v for k, v in pm.items() if k not in out})
+        out.update({f"reference_mass_{k}": v for k, v in self.mass.as_dict().items() if k != "curb_mass_kg"})
+        return out
+
+    def deviation_pct(self, quantity: str) -> float | None:
+        """Deviation reference vs real of one comparison row, % (None if unknown)."""
+        for r in self.rows:
+            if r.quantity == quantity:
+                return r.deviation_pct
+        raise KeyError(quantity)
+
+    def to_dataframe(self):
+        """The comparison table (quantity, unit, real, reference, deviation_pct, real_note)."""
+        import pandas as pd
+
+        return pd.DataFrame([{"quantity": r.quantity, "unit": r.unit, "real": r.real, "reference": r.reference,
+                              "deviation_pct": r.deviation_pct, "real_note": r.real_note} for r in self.rows])  # fmt: skip
+
+    def to_json(self) -> dict:
+        """JSON form used by ``evbench reference --json`` (no NaN: unknown values are null)."""
+        return {
+            "id": self.vehicle_id,
+            "name": self.name,
+            "comparison": [
+                {
+                    "quantity": r.quantity,
+                    "unit": r.unit,
+                    "real": r.real,
+                    "reference": r.reference,
+                    "deviation_pct": r.deviation_pct,
+                    "real_note": r.real_note,
+                }
+                for r in self.rows
+            ],  # fmt: skip
+            "metrics": self.metrics,
+            "sae_mm": self.package.concept.as_mm(),
+            "battery_areas": self.package.to_dataframe().to_dict(orient="records"),
+            "drive_units": {
+                ax: {
+                    "orientation": u.orientation,
+                    "machine_scale_factor": u.machine.scale_factor,
+                    "machine_diameter_mm": u.machine.diameter_m * 1e3,
+                    "machine_length_mm": u.machine.length_m * 1e3,
+                    "machine_mass_kg": u.machine.mass_kg,
+                    "gear_stage_ratios": list(u.gearbox.stage_ratios),
+                    "gear_centre_distances_mm": [a * 1e3 for a in u.gearbox.centre_distances_m],
+                    "gearbox_mass_kg": u.gearbox.mass_kg,
+                    "inverter_mass_kg": u.inverter_mass_kg,
+                    "machine_source": u.machine.source,
+                }
+                for ax, u in self.package.drive_units.items()
+            },  # fmt: skip
+            "mass_model": {
+                "regressors": list(self.mass_fit.regressors),
+                "r2": self.mass_fit.r2,
+                "f_p_value": self.mass_fit.f_p_value,
+                "n": self.mass_fit.n,
+            },  # fmt: skip
+            "assumptions": self.assumptions,
+        }
+
+    def plot(self, path: str | None = None):
+        """Side and top view of the reference package; returns (fig, axes)."""
+        return self.package.plot(path)
+
+
+def _real(v: Vehicle, path: str) -> str:
+    return f"estimated: {v.estimated[path]}" if path in v.estimated else "given"
+
+
+def reference_vehicle(
+    vehicle: Vehicle,
+    options: PackagingOptions | None = None,
+    mass_fit: MassModelFit | None = None,
+    package_factor: float | None = None,
+) -> tuple[Vehicle, ReferenceReport]:
+    """Build the state-of-the-art reference of ``vehicle`` (same size and topology) and the comparison report.
+
+    Raises :class:`~evbench.errors.InputError` when the package geometry does not close.
+    """  # fmt: skip
+    pkg = package(vehicle, options, package_factor=package_factor)
+    fit = mass_fit or shipped_mass_model()
+    mass = predict_mass(vehicle, pkg.gross_energy_j, fit)
+    m_ref = mass.curb_mass_kg
+    load = vehicle.mass.test_mass_kg - vehicle.mass.curb_mass_kg
+    ref = vehicle.with_changes(
+        {"mass.curb_mass_kg": m_ref, "mass.test_mass_kg": m_ref + load},
+        note=f"reference model: mass model (body regression on {', '.join(fit.regressors)}, n={fit.n}, "
+        f"R2={fit.r2:.2f}) + battery + drive units, iterated; test mass keeps the real load {load:.0f} kg",
+    )
+    ref = ref.with_changes(
+        {"battery.gross_energy_j": pkg.gross_energy_j, "battery.net_energy_j": pkg.net_energy_j},
+        note=f"reference model: cell filling of {pkg.fill.n_cells} {pkg.fill.cell_format} cells "
+        f"({vehicle.battery.cells_series}s{vehicle.battery.cells_parallel}p), {pkg.integration}",
+    )
+    if not vehicle.name.endswith(" (reference)"):
+        ref = ref.with_changes({"name": f"{vehicle.name} (reference)"})
+    c = pkg.concept
+    rows = [
+        ComparisonRow("curb mass", "kg", vehicle.mass.curb_mass_kg, m_ref, _real(vehicle, "mass.curb_mass_kg")),
+        ComparisonRow("battery gross energy", "kWh", vehicle.battery.gross_energy_j / J_PER_KWH,
+                      pkg.gross_energy_j / J_PER_KWH, _real(vehicle, "battery.gross_energy_j")),
+        ComparisonRow("battery net energy", "kWh", vehicle.battery.net_energy_j / J_PER_KWH,
+                      pkg.net_energy_j / J_PER_KWH, _real(vehicle, "battery.net_energy_j")),
+        ComparisonRow("trunk volume", "l", vehicle.real.trunk_volume_l, pkg.trunk.volume_m3 * 1e3,
+                      "given (real.trunk_volume_l)" if vehicle.real.trunk_volume_l else "unknown"),
+        ComparisonRow("H61-1 headroom front", "mm", None, c.h61_1_m * 1e3, "not in the spec sheet"),
+        ComparisonRow("H61-2 headroom rear", "mm", None, c.h61_2_m * 1e3, "not in the spec sheet"),
+        ComparisonRow("L50-2 couple distance", "mm", None, c.l50_2_m * 1e3, "not in the spec sheet"),
+        ComparisonRow("battery length", "mm", None, pkg.limits.length_m * 1e3, "not in the spec sheet"),
+        ComparisonRow("battery width", "mm", None, pkg.limits.width_m * 1e3, "not in the spec sheet"),
+        ComparisonRow("drive units mass", "kg", None, mass.drive_units_kg, "not in the spec sheet"),
+    ]  # fmt: skip
+    assumptions = dict(pkg.assumptions)
+    assumptions["mass_model"] = (f"body regression on {', '.join(fit.regressors)} (dropped: "
+                                 f"{', '.join(fit.dropped) or 'none'}), n={fit.n}, R2={fit.r2:.3f}, "
+                                 f"F p={fit.f_p_value:.3g}")  # fmt: skip
+    report = ReferenceReport(vehicle.id, vehicle.name, pkg, mass, fit, rows, assumptions)
+    return ref, report
