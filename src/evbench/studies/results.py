@@ -90,7 +90,7 @@ class StudyResult:
         recs = []
         for r in self.rows:
             rec = {"point_id": r["point_id"], "status": r["status"], **r["inputs"], **r["metrics"]}
-            rec.update(error=r["error"], elapsed_s=r["elapsed_s"])
+            rec.update(error=r["error"], elapsed_s=r["elapsed_s"], worker=r["worker"])
             recs.append(rec)
         return pd.DataFrame.from_records(recs)
 
