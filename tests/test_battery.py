@@ -137,3 +137,16 @@ def test_result_object():
     import matplotlib.pyplot as plt
 
     plt.close(fig)
+
+
+def test_acceleration_drops_at_low_soc_through_pack_voltage():
+    """ECM feedback: a lower loaded pack voltage lowers the corner speed and lengthens 0-100 km/h."""
+    from evbench.maneuvers.drive import accel_batch
+
+    v = evbench.load_vehicle("tesla_m3_srp_2021")
+    pack = battery_pack(v.battery)
+    p = sum(du.peak_power_w for du in v.drive_units) / 0.9
+    ratios = [pack.voltage_ratio(s, p) for s in (0.95, 0.5, 0.1)]
+    assert ratios[0] >= ratios[1] > ratios[2]
+    t = accel_batch([v, v, v], voltage_ratio=np.array(ratios))["accel_0_100_s"]
+    assert t[0] <= t[1] < t[2]

@@ -352,6 +352,18 @@ class BatteryPack:
         s = np.linspace(soc_from, soc_to, 201)
         return float(np.trapezoid(self.ocv_v(s), s)) * self.capacity_ah * 3600.0
 
+    def pulse_voltage_v(self, soc: float, power_w: float, duration_s: float = 5.0) -> float:
+        """Terminal voltage at the end of a constant-power pulse from rest at gross ``soc``, V."""
+        t = np.linspace(0.0, duration_s, 51)
+        return float(self.simulate_power(t, power_w, soc).channels["terminal_voltage_v"][-1])
+
+    def voltage_ratio(self, soc: float, power_w: float, duration_s: float = 5.0) -> float:
+        """Loaded pulse voltage / OCV at 50 % SOC (the ECM-mode reference voltage of the longitudinal kernel).
+
+        Pass it as ``voltage_ratio`` to ``maneuvers.drive.accel_batch`` to see acceleration at low SOC.
+        """
+        return min(1.0, self.pulse_voltage_v(soc, power_w, duration_s) / float(self.ocv_v(0.5)))
+
     def _run(self, mode: int, time_s, u, soc0: float) -> PackResult:
         t = np.ascontiguousarray(np.asarray(time_s, float))
         uu = np.ascontiguousarray(np.broadcast_to(np.asarray(u, float), t.shape))
