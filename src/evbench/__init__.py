@@ -21,6 +21,8 @@ _LAZY = {
     "drive": "evbench.maneuvers.drive",
     "DriveResult": "evbench.maneuvers.drive",
     "evaluate_vehicle": "evbench.evaluate.evaluation",
+    "iso2631_weighting": "evbench.components.iso2631",
+    "iso8608_road": "evbench.components.road",
 }
 
 

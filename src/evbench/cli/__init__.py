@@ -13,7 +13,7 @@ import typer
 
 from ..errors import InputError, SimulationError
 
-COMMAND_MODULES = ("vehicles", "drive", "evaluate", "study", "machine", "charge", "benchmark")
+COMMAND_MODULES = ("vehicles", "drive", "evaluate", "study", "machine", "charge", "benchmark", "ride")
 
 app = typer.Typer(
     name="evbench",

@@ -184,6 +184,8 @@ def road_from_spec(spec: str, length_m: float, seed: int = 0, correlation: float
         if kind == "csv":
             return csv_road(rest)
         values = [float(v) for v in rest.split(":")] if rest else []
+    except InputError:
+        raise
     except ValueError:
         raise InputError(f"cannot parse road {spec!r}; accepted: {accepted}", field="--road") from None
     if kind == "sine" and len(values) == 2:

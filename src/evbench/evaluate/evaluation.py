@@ -20,6 +20,7 @@ PROVIDERS: dict[str, str] = {
     "longitudinal": "evbench.maneuvers.longitudinal_metrics:longitudinal_metrics",
     "cost": "evbench.design.cost_metrics:cost_metrics",
     "powertrain": "evbench.maneuvers.powertrain_metrics:powertrain_metrics",
+    "ride": "evbench.maneuvers.ride_metrics:ride_metrics",
 }
 
 

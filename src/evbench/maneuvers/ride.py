@@ -173,6 +173,7 @@ class RideScenario:
     dt_s: float = 1e-3
     seed: int = 2631
     correlation: float = 0.0
+    left_right_delay_s: float = 0.0  # > 0: right track = left track delayed (seed 002 eqs. 33-34)
     suspension: str = "passive"
     actuator: str | None = None
     asymmetric_dampers: bool = True
@@ -185,6 +186,8 @@ class RideScenario:
             raise InputError(f"duration {self.duration_s} s outside ({2 * SETTLE_S}, 3600]", field="--duration")
         if not (math.isfinite(self.dt_s) and 1e-5 <= self.dt_s <= 5e-3):
             raise InputError(f"time step {self.dt_s} s outside [1e-5, 5e-3]", field="dt_s")
+        if not (math.isfinite(self.left_right_delay_s) and 0.0 <= self.left_right_delay_s <= 1.0):
+            raise InputError(f"left/right delay {self.left_right_delay_s} s outside [0, 1]", field="left_right_delay_s")
         if self.suspension not in SUSPENSIONS:
             raise InputError(f"suspension {self.suspension!r}; accepted: {', '.join(SUSPENSIONS)}",
                              field="--suspension")  # fmt: skip
@@ -300,7 +303,13 @@ class RideResult:
         pitch_w = iso2631.weight_signal("we", o[:, rm.O_PITCH_ACC], fs)[w]
         power = o[w, rm.O_ACT_POWER : rm.O_ACT_POWER + 4]
         force = o[w, rm.O_ACT_FORCE : rm.O_ACT_FORCE + 4]
-        d = {f"seat_wk_{k}": v for k, v in iso2631.comfort_metrics(o[:, rm.O_SEAT_ACC], fs, "wk").items()}
+        mt = iso2631.mtvv(seat_w, fs)
+        d = {
+            "seat_wk_mtvv_mps2": mt,
+            "seat_wk_mtvv_ratio": mt / self._metrics["ride_weighted_accel_rms_mps2"] if mt > 0 else 0.0,
+            "seat_wk_vdv_mps175": iso2631.vdv(seat_w, fs),
+            "seat_wk_crest_factor": iso2631.crest_factor(seat_w),
+        }
         d.update({
             "roll_accel_we_rms_radps2": _rms(roll_w),
             "pitch_accel_we_rms_radps2": _rms(pitch_w),
@@ -353,6 +362,9 @@ def _road_for(params: rm.FullCarParams, s: RideScenario) -> tuple[RoadProfile, n
     t = np.arange(n) * s.dt_s
     length = params.wheelbase_m + s.speed_mps * s.duration_s + 5.0
     road = road_from_spec(s.road, length, seed=s.seed, correlation=s.correlation)
+    if s.left_right_delay_s > 0:  # seed 002 eqs. 33-34: the right wheels meet the left profile later
+        shifted = np.interp(road.x_m - s.speed_mps * s.left_right_delay_s, road.x_m, road.z_left_m)
+        road = RoadProfile(road.name, road.x_m, road.z_left_m, shifted)
     if not s.road.lower().startswith(("bump", "pothole")):
         ramp = np.clip(road.x_m / ROAD_FADE_IN_M, 0.0, 1.0)
         ramp = 0.5 - 0.5 * np.cos(math.pi * ramp)
@@ -533,7 +545,8 @@ def conversion_scenario(set_name: str = "abubakar2014_ev_conversion") -> RideSce
     """The comparison scenario of a parameter set (road, speed, duration from its YAML)."""
     sc = _load_set(set_name)["scenario"]
     return RideScenario(road=sc["road"], speed_mps=float(sc["speed_kmh"]) / KMH_PER_MPS,
-                        duration_s=float(sc["duration_s"]), correlation=float(sc["correlation"]),
+                        duration_s=float(sc["duration_s"]), correlation=float(sc.get("correlation", 0.0)),
+                        left_right_delay_s=float(sc.get("left_right_delay_s", 0.0)),
                         asymmetric_dampers=False, tire_liftoff=False)  # fmt: skip
 
 

@@ -27,7 +27,7 @@ scenario:                          # seed 002 §4 does not state class or speed:
   road: "iso8608:C"
   speed_kmh: 80.0
   duration_s: 20.0
-  correlation: 0.0
+  left_right_delay_s: 0.05         # seed 002 eqs. 33-34: same profile left and right, T2 - T1 (value assumed)
 actuator:                          # seed 002 §3.1
   piston_area_m2: 0.0044
   alpha_n_per_m5: 2.273e9
