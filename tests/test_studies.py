@@ -309,3 +309,13 @@ def test_sqlite_file_is_a_plain_database(tmp_path):
     con = sqlite3.connect(db)
     n = con.execute("SELECT count(*) FROM evaluations WHERE status='completed'").fetchone()[0]
     assert n == 18
+
+
+def test_batch_runs_only_the_named_providers_and_hooks(id3):
+    out = evaluate_metrics_batch([id3, id3], {"providers": ["longitudinal"]})
+    assert "powertrain_cost_eur" not in out[0] and "accel_0_100_s" in out[0]
+    adapted = dv.derive_vehicle(id3, {"topology": "AWD"}, chassis_hook="adaption")
+    simple = dv.derive_vehicle(id3, {"topology": "AWD"})
+    assert adapted.chassis != simple.chassis
+    with pytest.raises(InputError, match="derive.chassis"):
+        study_from_dict(spec(derive={"chassis": "magic"}), "s.yaml")

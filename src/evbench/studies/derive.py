@@ -19,8 +19,10 @@ every concept is parameterised by the same rules and concepts stay comparable. T
    inverter and gearbox masses from the linear rules below. Curb and test mass change by the sum;
    the front axle load moves with the masses (battery at mid-wheelbase, units on their axles).
 5. **Chassis**: re-estimated for the new mass and load split with ``params.chassis.estimate_chassis``
-   (or a ``derive.chassis`` hook ``"module:function"``, ``f(vehicle) -> Vehicle``, e.g. the chassis
-   adaption of the concept-variation issue), plus the in-wheel machines' unsprung mass per wheel.
+   plus the in-wheel machines' unsprung mass per wheel; or ``derive.chassis: adaption`` = the seed-000
+   chassis adaption of the design layer (``design.chassis_adaption.design_chassis``: springs, dampers,
+   anti-roll bars, roll centres, kinematics for the target understeer; ~50 ms per point), or any hook
+   ``"module:function"`` with ``f(vehicle) -> Vehicle``.
    ``evbench.design.mass_model`` can replace rule 4 later through the same kind of hook.
 
 Assumptions (stated, not from the seeds): the constants below; CG height kept; tyres kept.
@@ -283,6 +285,10 @@ def derive_vehicle(base: Vehicle, point: Mapping[str, Any], chassis_hook: str = 
             for ax, m_add in unsprung_mass_added_per_wheel(v).items():
                 ch[ax]["unsprung_mass_kg"] += m_add
             v = v.with_changes({"chassis": ch}, note="study derive rule: estimate_chassis + in-wheel unsprung mass")
+        elif chassis_hook == "adaption":  # seed-000 chassis adaption of the design layer
+            from ..design.chassis_adaption import design_chassis
+
+            v = design_chassis(v)[0]
         else:
             v = _hook(chassis_hook)(v)
         changes = {k: val for k, val in point.items() if k in direct}

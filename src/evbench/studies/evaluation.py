@@ -142,7 +142,8 @@ def _finish(res: dict[str, Any], out: Any, required: Sequence[str], elapsed_s: f
 def evaluate_metrics(vehicle: Vehicle, options: Mapping[str, Any]) -> dict[str, float]:
     """Default study evaluator: ``evbench.evaluate`` with ``options["providers"]`` (None = all).
 
-    ``options["cost"]`` (overrides of the cost model) replaces the cost provider's default rates.
+    ``options["cost"]`` (overrides of the cost model) replaces the cost provider's default rates;
+    ``options["steady_state"]`` adds the quasi-static steady-state cornering metrics.
     Providers that fail are listed under ``_failures`` (dropped before storing) so a missing required
     metric is reported with the reason.
     """
@@ -150,7 +151,7 @@ def evaluate_metrics(vehicle: Vehicle, options: Mapping[str, Any]) -> dict[str, 
 
     providers = options.get("providers")
     cost = options.get("cost") or {}
-    names = tuple(providers) if providers else None
+    names = tuple(providers) if providers is not None else None
     use_own_cost = bool(cost) and (names is None or "cost" in names)
     if use_own_cost:
         from ..evaluate.evaluation import PROVIDERS
@@ -166,12 +167,22 @@ def evaluate_metrics(vehicle: Vehicle, options: Mapping[str, Any]) -> dict[str, 
         from ..design.cost_metrics import cost_metrics
 
         metrics.update(cost_metrics(vehicle, None, DEFAULT_COST_MODEL.with_overrides(cost)))
+    if options.get("steady_state"):
+        metrics.update(steady_state_metrics(vehicle))
     if ev and ev.failures:
         failures = "; ".join(f"{k}: {v}" for k, v in ev.failures.items())
         required = options.get("_required", ())
         if any(k not in metrics for k in required):
             raise_missing(required, metrics, failures)
     return metrics
+
+
+def steady_state_metrics(vehicle: Vehicle) -> dict[str, float]:
+    """Quasi-static constant-radius cornering (design layer): ``understeer_gradient_deg_per_g``,
+    ``roll_gradient_deg_per_g``, ``max_lateral_accel_mps2`` (evaluator option ``steady_state: true``)."""
+    from ..design.studies.quasi_static import steady_state_cornering
+
+    return dict(steady_state_cornering(vehicle).metrics)
 
 
 def raise_missing(required: Sequence[str], metrics: Mapping[str, Any], failures: str) -> None:
@@ -224,7 +235,7 @@ def evaluate_metrics_batch(vehicles: Sequence[Vehicle], options: Mapping[str, An
             "consumption_ecotest_grid_kwh_100km": float(eco.consumption_grid_kwh_100km[i]),
             "wltp_max_speed_shortfall_kmh": float(wltp.max_speed_shortfall_kmh[i]),
         }
-        if others or options.get("cost"):
+        if others or options.get("cost") or options.get("steady_state"):
             more = _try(evaluate_metrics, v, rest_opts)
             if isinstance(more, Exception):
                 out.append(more)

@@ -201,11 +201,19 @@ class EvaluationSpec(Frozen):
 class DeriveSpec(Frozen):
     """Hooks of the re-derivation of dependent parameters (``"simple"`` or ``"module:function"``).
 
-    ``chassis``: ``f(vehicle) -> Vehicle`` re-parameterising the chassis (default: ``estimate_chassis``);
-    the concept-variation issue's chassis adaption plugs in here.
+    ``chassis``: ``simple`` (``params.chassis.estimate_chassis``, default, fast), ``adaption`` (seed-000
+    chassis adaption, ``design.chassis_adaption.design_chassis``) or ``"module:function"``,
+    ``f(vehicle) -> Vehicle``.
     """
 
     chassis: str = "simple"
+
+    @field_validator("chassis")
+    @classmethod
+    def _hook(cls, v: str) -> str:
+        if v not in ("simple", "adaption") and v.count(":") != 1:
+            raise ValueError("derive.chassis must be 'simple', 'adaption' or 'module:function'")
+        return v
 
 
 class Study(Frozen):
