@@ -21,6 +21,7 @@ PROVIDERS: dict[str, str] = {
     "cost": "evbench.design.cost_metrics:cost_metrics",
     "powertrain": "evbench.maneuvers.powertrain_metrics:powertrain_metrics",
     "ride": "evbench.maneuvers.ride_metrics:ride_metrics",
+    "reference": "evbench.design.reference_metrics:reference_metrics",
 }
 
 
