@@ -63,7 +63,7 @@ def test_efficiency_map_keeps_its_shape(motor_type):
 
 
 @pytest.mark.parametrize(
-    ("motor_type", "lo", "hi"), [("PMSM", 0.955, 0.975), ("IM", 0.935, 0.955), ("EESM", 0.95, 0.975)]
+    ("motor_type", "lo", "hi"), [("PMSM", 0.96, 0.98), ("IM", 0.935, 0.955), ("EESM", 0.955, 0.975)]
 )
 def test_peak_efficiency_of_types(motor_type, lo, hi):
     ref = REFERENCES[motor_type]

@@ -30,7 +30,7 @@ Loss model (normalised, per unit of peak power; assumption, physically motivated
     mechanical         a_fr s + a_wi s^3                     (bearings, windage)
 
 The coefficients below are synthetic, representative of 2020 liquid-cooled traction machines (peak
-efficiency ~96.5 % PMSM, ~94.5 % IM, ~96.5 % EESM, ~95.5 % in-wheel axial flux); they are not the
+efficiency ~97.4 % PMSM, ~94.5 % IM, ~97.0 % EESM, ~95.5 % in-wheel axial flux); they are not the
 data of a specific product.
 The in-wheel reference is an axial-flux PMSM of the EMRAX 228 class that seed 001 uses for its in-wheel
 configuration (its Table I is not legible in the seed text; catalogue-class values, approximate).
@@ -106,7 +106,7 @@ REFERENCES: dict[str, ReferenceMachine] = {
         housing_radial_frac=0.03,
         end_shield_m=0.02,
         losses=LossCoefficients(
-            a_cu=0.14, k_fw=0.10, a_mag=0.0, a_ex=0.0, a_h=0.0084, a_e=0.0033, a_fr=0.0022, a_wi=0.00011
+            a_cu=0.13, k_fw=0.10, a_mag=0.0, a_ex=0.0, a_h=0.0045, a_e=0.0018, a_fr=0.0009, a_wi=0.00005
         ),
         note="synthetic interior-PM reference, hairpin winding, 8 poles (assumption)",
     ),
@@ -144,7 +144,7 @@ REFERENCES: dict[str, ReferenceMachine] = {
         housing_radial_frac=0.03,
         end_shield_m=0.025,
         losses=LossCoefficients(
-            a_cu=0.14, k_fw=0.0, a_mag=0.0, a_ex=0.040, a_h=0.0095, a_e=0.0035, a_fr=0.0028, a_wi=0.00012
+            a_cu=0.14, k_fw=0.0, a_mag=0.0, a_ex=0.040, a_h=0.0085, a_e=0.0033, a_fr=0.0020, a_wi=0.0001
         ),
         note="synthetic wound-rotor synchronous reference with slip rings, 8 poles (assumption)",
     ),
@@ -250,9 +250,7 @@ class ScaledMachine:
         t = np.asarray(torque_nm, float) / self.peak_torque_nm
         return self.peak_power_w * normalised_loss(self.motor_type, self.reference.losses, t, s)
 
-    def machine_map(
-        self, n_speed: int = STANDARD_SPEED_POINTS, n_torque: int = STANDARD_TORQUE_POINTS
-    ) -> MachineMap:
+    def machine_map(self, n_speed: int = STANDARD_SPEED_POINTS, n_torque: int = STANDARD_TORQUE_POINTS) -> MachineMap:
         """Loss map and constant-torque / constant-power envelope on a uniform grid (one machine)."""
         s = np.linspace(0.0, self.max_speed_radps, n_speed)
         t = np.linspace(-self.peak_torque_nm, self.peak_torque_nm, n_torque)
@@ -302,9 +300,7 @@ def scale_reference(
     d_out = d + 2.0 * wall
     l_out = length + 2.0 * (ref.end_winding_factor * d + ref.end_shield_m)
     volume = math.pi / 4.0 * d_out**2 * l_out
-    shell = (
-        math.pi / 4.0 * (d_out**2 - d**2) * l_out + 2.0 * math.pi / 4.0 * d_out**2 * ref.end_shield_m * 0.5
-    )
+    shell = math.pi / 4.0 * (d_out**2 - d**2) * l_out + 2.0 * math.pi / 4.0 * d_out**2 * ref.end_shield_m * 0.5
     housing_mass = ALUMINIUM_DENSITY_KGPM3 * shell
     active_mass = ref.active_mass_kg * lam**3
     return ScaledMachine(
