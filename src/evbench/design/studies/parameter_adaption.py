@@ -1,0 +1,236 @@
+"""Seed 000 §4: parameter-adaption study (Angerer et al. 2019, Figs. 3-4).
+
+Base glider (default the built-in Tesla Model S 85D) against 60/40 and 40/60 load splits (total mass kept)
+and -10 % / +10 % mass (split kept); each with the chassis designed for it (*adaptive*,
+``chassis_adaption.design_chassis``) and with the base vehicle's designed chassis (*non-adaptive*).
+Compared on steady-state cornering (steering-wheel angle vs a_y, constant radius) and on the yaw-rate
+frequency response of a sine sweep.
+
+Models (labelled in every output): steady state from the quasi-static double-track model
+(``quasi_static.steady_state_cornering``); frequency response from the linear single-track model with the
+front cornering stiffness matched to each configuration's steady-state understeer gradient
+(``quasi_static.equivalent_single_track``) — the transient runners of the handling layer replace these
+when they land (see docs/concepts.md).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...params.vehicle import Vehicle
+from ...units import G_MPS2, KMH_PER_MPS
+from ..chassis_adaption import DesignTargets, design_chassis
+from ._common import finite, vary_mass_and_split, with_chassis_of
+from .quasi_static import SteadyStateCurve, equivalent_single_track, steady_state_cornering
+
+DEFAULT_VEHICLE = "tesla_ms_85d_2015"
+VARIATIONS = (  # name, mass factor, front load fraction (None: base)
+    ("base", 1.0, None),
+    ("front_60_40", 1.0, 0.6),
+    ("front_40_60", 1.0, 0.4),
+    ("mass_minus_10pct", 0.9, None),
+    ("mass_plus_10pct", 1.1, None),
+)
+SWEEP_SPEED_MPS = 80.0 / KMH_PER_MPS  # ISO 7401 test speed (assumption: the seed does not state it)
+SWEEP_FREQUENCIES_HZ = np.geomspace(0.1, 3.0, 60)
+LINEAR_LIMIT_MPS2 = 5.0  # seed 000: curves coincide in the linear range up to 5 m/s^2
+TOLERANCE_PCT = 5.0  # done criterion: adaptive understeer gradients within +-5 % of the base
+MODEL_LABEL = "quasi-static double-track steady state; linear single-track frequency response"
+
+
+@dataclass(frozen=True)
+class Configuration:
+    """One configuration of the study with its vehicle, steady-state curve and yaw-rate response."""
+
+    name: str
+    adaptive: bool
+    vehicle: Vehicle
+    curve: SteadyStateCurve
+    frequency_hz: np.ndarray
+    yaw_rate_response: np.ndarray  # complex, (rad/s) per rad of steering-wheel angle
+
+    @property
+    def metrics(self) -> dict[str, float]:
+        """Gradients (deg/g), max a_y, yaw-rate gain at 0.1 Hz (1/s) and its resonance (Hz) if it has one."""
+        mag = np.abs(self.yaw_rate_response)
+        k = int(np.argmax(mag))
+        out = {**self.curve.metrics, "yaw_rate_gain_per_s": float(mag[0])}
+        if 0 < k < mag.size - 1:  # a resonance only when the gain has an interior peak
+            out["yaw_resonance_hz"] = float(self.frequency_hz[k])
+        return finite(out)
+
+
+@dataclass(frozen=True)
+class ParameterAdaptionResult:
+    """All configurations, a table, plots and the verdict."""
+
+    base_vehicle_id: str
+    configurations: tuple[Configuration, ...]
+    targets: DesignTargets
+    title: str = "Parameter adaption (seed 000 §4)"
+
+    def config(self, name: str, adaptive: bool) -> Configuration:
+        """The configuration called ``name`` with or without adaption."""
+        for c in self.configurations:
+            if c.name == name and c.adaptive == adaptive:
+                return c
+        raise KeyError((name, adaptive))
+
+    def table(self):
+        """One row per configuration: name, adaptive, gradients, deviation from the base."""
+        import pandas as pd
+
+        base = self.config("base", True).metrics["understeer_gradient_deg_per_g"]
+        rows = []
+        for c in self.configurations:
+            m = c.metrics
+            ku = m["understeer_gradient_deg_per_g"]
+            rows.append({"name": c.name, "adaptive": c.adaptive, **m,
+                         "understeer_deviation_from_base_pct": 100.0 * (ku - base) / abs(base) if base else 0.0,
+                         "front_axle_load_frac": c.vehicle.mass.front_axle_load_frac,
+                         "test_mass_kg": c.vehicle.mass.test_mass_kg})  # fmt: skip
+        return pd.DataFrame(rows)
+
+    def to_dataframe(self):
+        """Same as :meth:`table`."""
+        return self.table()
+
+    @property
+    def max_adaptive_deviation_pct(self) -> float:
+        """Largest |understeer gradient - base| / |base| of the adaptive configurations, %."""
+        t = self.table()
+        return float(t.loc[t["adaptive"], "understeer_deviation_from_base_pct"].abs().max())
+
+    @property
+    def max_non_adaptive_deviation_pct(self) -> float:
+        """Same for the non-adaptive configurations, %."""
+        t = self.table()
+        return float(t.loc[~t["adaptive"], "understeer_deviation_from_base_pct"].abs().max())
+
+    @property
+    def metrics(self) -> dict[str, float]:
+        """Study-level numbers."""
+        base = self.config("base", True).metrics
+        return finite({
+            "base_understeer_gradient_deg_per_g": base["understeer_gradient_deg_per_g"],
+            "base_roll_gradient_deg_per_g": base["roll_gradient_deg_per_g"],
+            "max_adaptive_understeer_deviation_pct": self.max_adaptive_deviation_pct,
+            "max_non_adaptive_understeer_deviation_pct": self.max_non_adaptive_deviation_pct,
+            "max_adaptive_steer_spread_deg_linear": self._linear_spread_deg(True),
+            "max_non_adaptive_steer_spread_deg_linear": self._linear_spread_deg(False),
+        })  # fmt: skip
+
+    def _linear_spread_deg(self, adaptive: bool) -> float:
+        """Largest spread of steering-wheel angle between configurations for a_y <= 5 m/s^2, deg."""
+        curves = [c.curve for c in self.configurations if c.adaptive == adaptive]
+        ay = np.arange(0.5, LINEAR_LIMIT_MPS2 + 1e-9, 0.5)
+        vals = []
+        for cv in curves:
+            if cv.max_lateral_accel_mps2 < LINEAR_LIMIT_MPS2:
+                return math.inf
+            vals.append(np.interp(ay, cv.lateral_accel_mps2, np.degrees(cv.steering_wheel_angle_rad)))
+        v = np.array(vals)
+        return float((v.max(axis=0) - v.min(axis=0)).max())
+
+    @property
+    def passed(self) -> bool:
+        """Adaptive understeer gradients of all configurations within +-5 % of the base."""
+        return self.max_adaptive_deviation_pct <= TOLERANCE_PCT
+
+    @property
+    def verdict(self) -> str:
+        """Short verdict in words."""
+        m = self.metrics
+        t = self.table()
+        nad = t[~t["adaptive"]].set_index("name")["understeer_gradient_deg_per_g"]
+        return (
+            f"With adaption the understeer gradients of all five configurations lie within "
+            f"{self.max_adaptive_deviation_pct:.2g} % of the base ({m['base_understeer_gradient_deg_per_g']:.3f} "
+            f"deg/g; criterion +-{TOLERANCE_PCT:g} %: {'met' if self.passed else 'NOT met'}); the steering-wheel "
+            f"angles up to {LINEAR_LIMIT_MPS2:g} m/s^2 differ by at most "
+            f"{m.get('max_adaptive_steer_spread_deg_linear', math.nan):.2f} deg. Without adaption the load split "
+            f"dominates: 60/40 gives {nad['front_60_40']:.2f} deg/g, 40/60 {nad['front_40_60']:.2f} deg/g, while "
+            f"-/+10 % mass gives {nad['mass_minus_10pct']:.2f}/{nad['mass_plus_10pct']:.2f} deg/g. Near the limit "
+            f"the adaption cannot align the curves (tyre degression). Models: {MODEL_LABEL}."
+        )
+
+    def to_json(self) -> dict:
+        """The CLI's JSON: ``{"configurations": [{name, adaptive, understeer/roll gradient}]}``."""
+        return {
+            "configurations": [
+                {
+                    "name": c.name,
+                    "adaptive": c.adaptive,
+                    "understeer_gradient_deg_per_g": c.metrics["understeer_gradient_deg_per_g"],
+                    "roll_gradient_deg_per_g": c.metrics["roll_gradient_deg_per_g"],
+                }
+                for c in self.configurations
+            ]
+        }
+
+    def plot(self):
+        """Steering-wheel angle vs a_y and yaw-rate Bode (solid adaptive, dashed non-adaptive); (fig, axes)."""
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
+        colours = dict(zip([v[0] for v in VARIATIONS], plt.rcParams["axes.prop_cycle"].by_key()["color"],
+                           strict=False))  # fmt: skip
+        for c in self.configurations:
+            ls = "-" if c.adaptive else "--"
+            lbl = f"{c.name} ({'adaptive' if c.adaptive else 'non-adaptive'})"
+            col = colours.get(c.name)
+            axes[0].plot(c.curve.lateral_accel_mps2, np.degrees(c.curve.steering_wheel_angle_rad), ls, color=col,
+                         label=lbl, lw=1.2)  # fmt: skip
+            axes[1].semilogx(c.frequency_hz, np.abs(c.yaw_rate_response), ls, color=col, lw=1.2)
+            axes[2].semilogx(c.frequency_hz, np.degrees(np.unwrap(np.angle(c.yaw_rate_response))), ls, color=col,
+                             lw=1.2)  # fmt: skip
+        axes[0].axvline(LINEAR_LIMIT_MPS2, color="grey", lw=0.6)
+        axes[0].set_xlabel("lateral acceleration (m/s^2)")
+        axes[0].set_ylabel("steering-wheel angle (deg)")
+        axes[0].legend(fontsize=7)
+        axes[1].set_xlabel("frequency (Hz)")
+        axes[1].set_ylabel("yaw rate / steering-wheel angle (1/s)")
+        axes[2].set_xlabel("frequency (Hz)")
+        axes[2].set_ylabel("phase (deg)")
+        for ax in axes:
+            ax.grid(alpha=0.3)
+        fig.suptitle(f"{self.title}: {self.base_vehicle_id} (solid: adaptive, dashed: non-adaptive)")
+        fig.tight_layout()
+        return fig, axes
+
+
+def _configuration(name: str, adaptive: bool, vehicle: Vehicle, tires) -> Configuration:
+    curve = steady_state_cornering(vehicle, tires=tires, name=f"{name}/{'adaptive' if adaptive else 'fixed'}")
+    lst = equivalent_single_track(vehicle, curve, tires)
+    h = lst.frequency_response(SWEEP_SPEED_MPS, SWEEP_FREQUENCIES_HZ)["yaw_rate"]
+    return Configuration(name, adaptive, vehicle, curve, SWEEP_FREQUENCIES_HZ, h)
+
+
+def run_parameter_adaption(
+    vehicle: Vehicle | None = None, targets: DesignTargets | None = None, *, tires=None
+) -> ParameterAdaptionResult:
+    """Run the seed-000 §4 study on ``vehicle`` (default: built-in Tesla Model S 85D)."""
+    from ...params import load_vehicle
+
+    base_in = vehicle if vehicle is not None else load_vehicle(DEFAULT_VEHICLE)
+    t = targets or DesignTargets()
+    base_designed, _ = design_chassis(base_in, t, tires=tires)
+    configs: list[Configuration] = []
+    for name, mf, lam in VARIATIONS:
+        variant = vary_mass_and_split(base_in, mass_factor=mf, front_frac=lam) if name != "base" else base_in
+        adaptive, _ = design_chassis(variant, t, tires=tires)
+        fixed = with_chassis_of(variant, base_designed) if name != "base" else base_designed
+        configs.append(_configuration(name, True, adaptive, tires))
+        configs.append(_configuration(name, False, fixed, tires))
+    return ParameterAdaptionResult(base_in.id, tuple(configs), t)
+
+
+def understeer_gradient_deg_per_g(vehicle: Vehicle) -> float:
+    """Quasi-static linear-range understeer gradient of ``vehicle``, deg/g (helper for checks)."""
+    return math.degrees(steady_state_cornering(vehicle).understeer_gradient_rad_per_mps2) * G_MPS2
