@@ -305,7 +305,8 @@ def scores_from_adapted(adapted: Mapping[str, float]) -> dict[str, float]:
     if hi - lo <= 1e-12 * max(1.0, abs(hi)):
         return {k: SCORE_DEGENERATE for k in adapted}
     slope = (SCORE_MAX - SCORE_MIN) / (hi - lo)
-    return {k: SCORE_MIN + (a - lo) * slope for k, a in adapted.items()}
+    # clamp only against round-off: the min and max vehicle get exactly 0 and 100
+    return {k: min(SCORE_MAX, max(SCORE_MIN, SCORE_MIN + (a - lo) * slope)) for k, a in adapted.items()}
 
 
 @dataclass

@@ -1,0 +1,132 @@
+"""Benchmark HTML report (self-contained, renders in headless Chromium) and the ``evbench benchmark`` CLI."""
+
+from __future__ import annotations
+
+import json
+import re
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from evbench.evaluate.benchmark import run_benchmark
+from evbench.report.benchmark_report import plot_radar, render_html, write_report
+
+PRICES = {"tesla_m3_srp_2021": 42000.0, "peugeot_e208_2020": 31000.0, "renault_zoe_r135_ze50_2019": 33000.0,
+          "jaguar_ipace_ev400_2018": 78000.0}  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def result(fleet):
+    vehicles = [fleet[i].with_changes({"real.price_eur": p}) for i, p in PRICES.items()]
+    return run_benchmark(vehicles)
+
+
+def test_price_fit_r2(result):
+    fit = result.price_fit
+    assert fit is not None and fit["n"] == 4.0
+    assert 0.0 <= fit["r2"] <= 1.0
+    # R² by hand from the reported scores
+    import numpy as np
+
+    x = np.array([v.price_eur for v in result.vehicles])
+    y = np.array([v.engineering_score for v in result.vehicles])
+    r = np.corrcoef(x, y)[0, 1]
+    assert fit["r2"] == pytest.approx(r**2)
+
+
+def test_report_is_self_contained(result, tmp_path):
+    path = write_report(result, tmp_path)
+    text = path.read_text(encoding="utf-8")
+    assert (tmp_path / "ranking.csv").read_text().startswith("rank,id,")
+    # every image embedded, nothing fetched from outside
+    assert not re.search(r'(src|href)="(https?:|//|file:)', text)
+    n_img = text.count('src="data:image/png;base64,')
+    n_scored = len({c for v in result.vehicles for c in v.deviations_pct})
+    # ranking + radar per vehicle + deviation chart per scored criterion + price scatter + 2 cycles
+    assert n_img == 1 + len(result.vehicles) + n_scored + 1 + 2
+    for heading in (
+        "Ranking",
+        "radar",
+        "Deviations",
+        "price",
+        "Energy breakdown",
+        "Explanations",
+        "Skipped",
+        "Weights",
+    ):
+        assert heading in text
+    assert "R² of the linear trend" in text
+    for v in result.vehicles:
+        assert v.name in text
+    for s in result.skipped:
+        if s["vehicle"] is None:
+            assert s["reason"].split("(")[0].strip()[:30] in text.replace("&#x27;", "'")
+    assert not re.search(r"\$[a-z_]+", re.sub(r'data:image/png;base64,[^"]+', "", text))  # template filled
+
+
+def test_radar_plot_returns_fig_ax(result):
+    fig, ax = plot_radar(result, result.vehicles[0].id)
+    assert ax.name == "polar" and len(ax.get_xticks()) == len(result.weights)
+    fig2, ax2 = result.plot()
+    assert len(ax2.patches) == sum(1 for v in result.vehicles if v.engineering_score is not None)
+
+
+def _chromium() -> str | None:
+    for name in ("chromium", "chromium-browser", "google-chrome", "chrome"):
+        path = shutil.which(name)
+        if path:
+            return path
+    return None
+
+
+@pytest.mark.skipif(_chromium() is None, reason="no Chromium/Chrome installed (.ci/run installs Debian's chromium)")
+def test_report_renders_in_headless_chromium(result, tmp_path):
+    from PIL import Image
+
+    html = tmp_path / "report.html"
+    html.write_text(render_html(result), encoding="utf-8")
+    shot = tmp_path / "shot.png"
+    cmd = [_chromium(), "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+           "--disable-component-update", "--disable-sync", "--no-first-run", f"--user-data-dir={tmp_path / 'profile'}",
+           "--window-size=1280,1600", "--hide-scrollbars", f"--screenshot={shot}", html.as_uri()]  # fmt: skip
+    proc = subprocess.run(cmd, capture_output=True, timeout=120)
+    assert shot.exists(), proc.stderr.decode(errors="replace")[-2000:]
+    img = Image.open(shot).convert("RGB")
+    assert img.size == (1280, 1600)
+    # the page is drawn (not blank): many distinct colours from text, tables and embedded plots
+    colours = img.resize((320, 400)).getcolors(maxcolors=1_000_000)
+    assert colours is not None and len(colours) > 200
+
+
+def _cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "evbench", "benchmark", *args], capture_output=True, text=True,
+                          timeout=300)  # fmt: skip
+
+
+def test_cli_json_and_report(tmp_path):
+    proc = _cli("--json", "--report", str(tmp_path / "rep"), "--csv", str(tmp_path / "r.csv"))
+    assert proc.returncode == 0, proc.stderr
+    out = json.loads(proc.stdout)
+    assert set(out) >= {"vehicles", "weights", "explanations", "skipped"}
+    assert len(out["vehicles"]) == 9
+    v = out["vehicles"][0]
+    assert v["rank"] == 1 and {"id", "engineering_score", "scores", "deviations_pct"} <= set(v)
+    assert sum(out["weights"].values()) == pytest.approx(1.0)
+    assert set(out["explanations"]) == {x["id"] for x in out["vehicles"]}
+    assert (tmp_path / "rep" / "benchmark_report.html").stat().st_size > 10_000
+    assert (tmp_path / "r.csv").read_text().count("\n") == 10
+
+
+def test_cli_table_and_bad_input(tmp_path):
+    proc = _cli("--no-explain")
+    assert proc.returncode == 0, proc.stderr
+    assert "Engineering score ranking" in proc.stdout and "tesla_m3_srp_2021" in proc.stdout
+    bad = tmp_path / "w.yaml"
+    bad.write_text("weights: {acceleration: 1, warp: 2}\n")
+    proc = _cli("--weights", str(bad), "--no-explain")
+    assert proc.returncode == 2
+    assert proc.stderr.count("\n") == 1 and "warp" in proc.stderr and "Traceback" not in proc.stderr
+    proc = _cli("--missing", "guess")
+    assert proc.returncode == 2 and "exclude, median" in proc.stderr
