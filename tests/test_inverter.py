@@ -62,3 +62,13 @@ def test_pack_voltage_range_check():
         check_pack_voltage(180, 2.8, 4.2, SI_IGBT_400V, "x.yaml")
     with pytest.raises(InputError, match="v_dc_min_v"):
         type(SI_IGBT_400V)(**{**SI_IGBT_400V.__dict__, "v_dc_min_v": 500.0})
+
+
+def test_vehicle_battery_check():
+    from evbench.components.inverter import check_battery_voltage
+
+    v = evbench.load_vehicle("tesla_m3_srp_2021")
+    assert check_battery_voltage(v.battery) is SI_IGBT_400V
+    bad = v.with_changes({"battery.cells_series": 125, "battery.nominal_voltage_v": 460.0})
+    with pytest.raises(InputError, match="125 cells in series"):
+        check_battery_voltage(bad.battery, bad.id)

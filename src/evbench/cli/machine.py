@@ -70,6 +70,9 @@ def register(app: typer.Typer) -> None:
         if model not in MACHINE_MODELS:
             raise InputError(f"unknown machine model {model!r}; accepted: {', '.join(MACHINE_MODELS)}", field="--model")
         (v,) = select_vehicles([vehicle], False, specs)
+        from ..components.inverter import check_battery_voltage
+
+        check_battery_voltage(v.battery, v.id)
         units = [_unit_json(v, du, model) for du in v.drive_units]
         if plot:
             import matplotlib

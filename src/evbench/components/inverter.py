@@ -131,3 +131,16 @@ def check_pack_voltage(
             source=source or None,
             field="battery.cells_series",
         )
+
+
+def check_battery_voltage(battery, source: str = "") -> InverterParameters:
+    """Check the pack of a vehicle battery against its voltage-class inverter; returns that inverter.
+
+    Raises :class:`InputError` naming the series count and both voltage ranges if they do not fit.
+    """
+    from .battery import pack_ecm
+
+    e = pack_ecm(battery)
+    inv = inverter_for_voltage(battery.nominal_voltage_v)
+    check_pack_voltage(e.cells_series, e.v_cell_min, e.v_cell_max, inv, source)
+    return inv

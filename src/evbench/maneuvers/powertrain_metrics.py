@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+from ..components.inverter import check_battery_voltage
 from ..components.machine import machine_map_for
 from ..errors import SimulationError
 from ..models.longitudinal import LongitudinalSettings
@@ -19,6 +20,7 @@ def powertrain_metrics(vehicle: Vehicle, settings=None) -> dict[str, float]:
     ``motor_peak_efficiency`` (highest machine efficiency of the drive units, motoring, 0..1) and
     ``wltp_mean_drivetrain_efficiency`` (WLTC wheel traction energy / DC energy drawn for driving, 0..1).
     """
+    check_battery_voltage(vehicle.battery, vehicle.id)
     out: dict[str, float] = {"charge_10_80_min": charge_seed(vehicle).minutes}
     ecm = charge_ecm(vehicle)
     if ecm.status != "ok":
