@@ -15,3 +15,5 @@ ocv/lfp.csv: "graphite/LFP cell OCV(SOC) and R0(SOC) factor; representative curv
 ride/abubakar2014_ev_conversion.yaml: "seed 002 (Abu Bakar et al., EV conversion with SAS active suspension): actuator parameters §3.1, SAS gains §3.2, Table 4; vehicle masses/stiffnesses assumed (not printed in the seed)"
 cells.yaml: "cell database for packaging (cylindrical/pouch/prismatic): approximate public datasheet and teardown figures compiled by evbench (rounded, assumptions, not vendor-certified); densities computed from the listed dimensions, capacity, voltage, mass"
 packaging/vehicles.yaml: "package facts of the built-in vehicles (integration principle, second level, cell height) from public descriptions of the packs; evbench compilation, qualitative"
+benchmark/default.yaml: "benchmark definition of Rosenberger et al. (seed 004 §5.1 criteria, §5.3.2 Z/X scores, Table 2 weight factors from their 79-participant survey); YAML layout by evbench"
+benchmark/example_survey.yaml: "example survey ranking file for eq. 5 of seed 004; five made-up rankings written by evbench for illustration (not survey data)"
