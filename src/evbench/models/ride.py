@@ -538,15 +538,15 @@ def simulate_full_car_kernel(dt_s, zr, zrd, cp, bp, act_mode, gain, force_gain, 
 
 @njit(cache=True)
 def simulate_lti_kernel(A, B, u, dt_s):
-    """RK4 of dx/dt = A x + B u(t) with inputs u (n_u, n) sampled at the steps; returns x (n, n_x)."""
-    n = u.shape[1]
+    """RK4 of dx/dt = A x + B u(t) with inputs u (n, n_u) sampled at the steps; returns x (n, n_x)."""
+    n = u.shape[0]
     n_x = A.shape[0]
     xs = np.zeros((n, n_x))
     x = np.zeros(n_x)
     for step in range(n - 1):
         xs[step] = x
-        u0 = u[:, step]
-        u1 = u[:, step + 1]
+        u0 = u[step]
+        u1 = u[step + 1]
         um = 0.5 * (u0 + u1)
         k1 = A @ x + B @ u0
         k2 = A @ (x + 0.5 * dt_s * k1) + B @ um
@@ -560,7 +560,7 @@ def simulate_lti_kernel(A, B, u, dt_s):
 def simulate_quarter_car(p: QuarterCarParams, road_z_m: np.ndarray, road_dz_mps: np.ndarray, dt_s: float) -> dict:
     """Time response of the quarter car to a sampled road; returns named channels (SI)."""
     ss = quarter_car_state_space(p)
-    u = np.vstack([road_z_m, road_dz_mps]).astype(float)
+    u = np.ascontiguousarray(np.vstack([road_z_m, road_dz_mps]).T, dtype=float)
     xs = simulate_lti_kernel(ss.A, ss.B, u, float(dt_s))
-    y = xs @ ss.C.T + u.T @ ss.D.T
+    y = xs @ ss.C.T + u @ ss.D.T
     return {name: y[:, i] for i, name in enumerate(ss.output_names)}

@@ -1,0 +1,162 @@
+"""Ride runner, controllers, comparisons, provider and CLI (maneuvers/ride.py, control/active_suspension.py)."""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+import evbench
+from evbench.control import active_suspension as act
+from evbench.errors import InputError
+from evbench.maneuvers import ride as R
+from evbench.maneuvers.ride_metrics import ride_metrics
+from evbench.models import ride as rm
+
+ISSUE_KEYS = {
+    "body_vertical_accel_rms_mps2", "ride_weighted_accel_rms_mps2", "jerk_rms_mps3",
+    "body_vertical_displacement_rms_m", "roll_rate_rms_radps", "roll_angle_rms_rad", "pitch_rate_rms_radps",
+    "pitch_angle_rms_rad", "suspension_travel_rms_m", "dynamic_tire_load_ratio",
+}  # fmt: skip
+P40 = R.parameter_set("abubakar2014_ev_conversion", (40, 60))
+SHORT = R.RideScenario(duration_s=6.0, asymmetric_dampers=False, tire_liftoff=False)
+
+
+def test_passive_run_metrics_are_the_issue_keys_and_finite():
+    res = R.ride(P40, SHORT)
+    assert res.ok and set(res.metrics) == ISSUE_KEYS
+    assert all(math.isfinite(v) and v > 0 for v in res.metrics.values())
+    assert 0.1 < res.metrics["ride_weighted_accel_rms_mps2"] < 3.0
+    df = res.to_dataframe()
+    assert len(df) == res.time_s.size and "seat_accel_mps2" in df and "road_fl_m" in df
+    fig, axes = res.plot()
+    assert len(axes) == 6
+    assert res.comfort_category in [c[1] for c in evbench.components.iso2631.COMFORT_CATEGORIES]
+
+
+def test_sas_with_passive_equivalent_gains_never_adds_energy():
+    """K = B = 0, C_d = passive damping, ideal actuator: identical to passive and power <= 0 at every step."""
+    passive = R.ride(P40, SHORT)
+    g = act.passive_equivalent_sas_gains(P40)
+    active = R.ride(P40, replace(SHORT, suspension="sas", actuator="ideal"), sas_gains=g)
+    assert active.ok
+    for k, v in passive.metrics.items():
+        assert active.metrics[k] == pytest.approx(v, rel=1e-9), k
+    power = active.out[:, rm.O_ACT_POWER : rm.O_ACT_POWER + 4]
+    assert power.max() <= 1e-9 and power.min() < -1.0
+    # the hydraulic realisation of the same gains dissipates on average as well
+    hyd = R.ride(P40, replace(SHORT, suspension="sas", actuator="hydraulic"), sas_gains=g)
+    assert hyd.ok and hyd.details["actuator_mean_power_w"] < 0
+
+
+def test_semi_active_skyhook_is_dissipative_and_improves_comfort():
+    passive = R.ride(P40, SHORT)
+    sky = R.ride(P40, replace(SHORT, suspension="skyhook"))
+    assert sky.ok
+    assert sky.out[:, rm.O_ACT_POWER : rm.O_ACT_POWER + 4].max() <= 1e-9
+    assert sky.metrics["body_vertical_accel_rms_mps2"] < passive.metrics["body_vertical_accel_rms_mps2"]
+    ground = R.ride(P40, replace(SHORT, suspension="groundhook"))
+    assert ground.ok and ground.out[:, rm.O_ACT_POWER : rm.O_ACT_POWER + 4].max() <= 1e-9
+
+
+def test_seed002_sas_gains_improve_the_40_60_car():
+    s = replace(R.conversion_scenario(), duration_s=8.0)
+    passive = R.ride(P40, s)
+    active = R.ride(P40, replace(s, suspension="sas"), sas_gains=R.sas_gains_of_set("abubakar2014_ev_conversion"),
+                    actuator=R.actuator_of_set("abubakar2014_ev_conversion"))  # fmt: skip
+    assert active.ok
+    for key in ("body_vertical_accel_rms_mps2", "body_vertical_displacement_rms_m", "roll_angle_rms_rad",
+                "pitch_angle_rms_rad"):  # fmt: skip
+        assert active.metrics[key] < 0.5 * passive.metrics[key], key
+    assert active.details["actuator_force_peak_n"] > 0
+
+
+def test_unstable_controllers_are_detected_not_reported_as_results():
+    bad = act.SasGains.uniform(-5e5, 0.0, 0.0)  # negative stiffness feedback
+    res = R.ride(P40, replace(SHORT, suspension="sas", actuator="ideal"), sas_gains=bad)
+    assert res.status == "unstable" and res.metrics == {}
+    # the tuned gains with an 8 mm spool stroke limit make a growing limit cycle -> diverged
+    limited = R.HydraulicActuatorParams(spool_limit_m=0.008)
+    res = R.ride(P40, replace(R.conversion_scenario(), suspension="sas"), actuator=limited)
+    assert res.status == "diverged" and "diverged" in res.message and res.metrics == {}
+
+
+def test_bad_scenarios_are_input_errors():
+    with pytest.raises(InputError, match="speed"):
+        R.RideScenario(speed_mps=0.0)
+    with pytest.raises(InputError, match="suspension"):
+        R.RideScenario(suspension="magic")
+    with pytest.raises(InputError, match="A-H"):
+        R.ride(P40, R.RideScenario(road="iso8608:J", duration_s=3))
+    with pytest.raises(InputError):
+        R.parameter_set("no_such_set")
+
+
+def test_conversion_comparison_has_table4_form():
+    s = replace(R.conversion_scenario(), duration_s=6.0)
+    cmp_ = R.compare_conversion(scenario=s)
+    t = cmp_.table()
+    assert list(t.columns[:5]) == ["key", "passive_60_40", "passive_40_60", "active_40_60", "improvement_pct"]
+    assert len(t) == 7 and (t["improvement_pct"] > 0).all()
+    assert t.loc["Jerk (m/s^3)", "seed_passive_60_40"] == 248.4
+    assert math.isfinite(cmp_.metrics["improvement_mean_pct"])
+    fig, axes = cmp_.plot()
+    assert len(axes) == 2
+
+
+def test_in_wheel_mass_raises_body_acceleration_between_body_and_wheel_hop():
+    v = evbench.load_vehicle("tesla_m3_srp_2021")
+    cmp_ = R.compare_in_wheel(v, np.array([10, 20, 30, 60]) / 3.6)
+    df = cmp_.to_dataframe()
+    assert (df["body_accel_increase_pct"].iloc[:2] > 0).all()  # 3.5 and 7 Hz: more unsprung mass, more body motion
+    assert df["body_accel_increase_pct"].iloc[-1] < 0  # far above wheel hop the heavier wheel isolates better
+    same = R.compare_in_wheel(v, np.array([20.0]) / 3.6, added_unsprung_mass_kg=0.0).to_dataframe()
+    assert same["body_accel_increase_pct"].iloc[0] == pytest.approx(0.0, abs=1e-9)
+    # steady-state frequency response agrees with the time-domain run on the same sine road
+    p = R.full_car_from_vehicle(v)
+    speed = 20 / 3.6
+    fr = R.sine_road_response(p, np.array([speed]), 0.01, 0.8)["body_accel_rms_mps2"][0]
+    s = R.RideScenario(road="sine:0.01:0.8", speed_mps=speed, duration_s=8.0, asymmetric_dampers=False,
+                       tire_liftoff=False)  # fmt: skip
+    td = R.ride(p, s).metrics["body_vertical_accel_rms_mps2"]
+    assert td == pytest.approx(fr, rel=0.05)
+    with pytest.raises(InputError):
+        R.compare_in_wheel(v, added_unsprung_mass_kg=-1.0)
+
+
+def test_sas_tuning_grid_picks_a_finite_minimum():
+    s = replace(R.conversion_scenario(), duration_s=4.0)
+    tun = R.tune_sas(P40, s, k_values=(0.0, 1e4, 1e6), b_values=(0.0, 1e5), cd_values=(0.0, 500.0),
+                     p_values=(10.0, 18.0))  # fmt: skip
+    assert tun.outer.shape == (3, 2)
+    assert math.isfinite(tun.best_crms) and tun.best_crms < 1.0
+    assert tun.best.b_heave_ns_per_m == 1e5
+
+
+def test_provider_keys_for_every_builtin_vehicle():
+    for v in evbench.builtin_vehicles().values():
+        m = ride_metrics(v)
+        assert set(m) == {"ride_weighted_accel_rms_mps2", "ride_dynamic_tire_load_ratio", "body_bounce_hz",
+                          "wheel_hop_hz"}  # fmt: skip
+        assert all(math.isfinite(x) for x in m.values())
+        assert 0.9 < m["body_bounce_hz"] < 2.0 and 8.0 < m["wheel_hop_hz"] < 20.0
+
+
+def test_cli_ride_json_and_errors():
+    from evbench.cli import app
+
+    runner = CliRunner()
+    r = runner.invoke(app, ["ride", "tesla_m3_srp_2021", "--road", "iso8608:C", "--speed", "80", "--duration", "4",
+                            "--json"])  # fmt: skip
+    assert r.exit_code == 0, r.output
+    out = json.loads(r.stdout)
+    assert set(out["metrics"]) == ISSUE_KEYS
+    r = runner.invoke(app, ["ride", "tesla_m3_srp_2021", "--road", "iso8608:Q"])
+    assert r.exit_code != 0 and isinstance(r.exception, InputError)
+    r = runner.invoke(app, ["ride", "compare-in-wheel", "tesla_m3_srp_2021", "--step", "20", "--json"])
+    assert r.exit_code == 0, r.output
+    assert "body_accel_peak_increase_pct" in json.loads(r.stdout)["metrics"]

@@ -1,0 +1,135 @@
+"""Quarter car and 7-DOF full car (models/ride.py): closed forms, state space, time vs frequency domain."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from evbench.components.road import random_road, wheel_inputs
+from evbench.errors import InputError
+from evbench.maneuvers.ride import parameter_set
+from evbench.models import ride as rm
+
+QC = rm.QuarterCarParams(400.0, 40.0, 25e3, 1500.0, 200e3)
+
+
+def _undamped(p):
+    return rm.QuarterCarParams(p.sprung_mass_kg, p.unsprung_mass_kg, p.spring_n_per_m, 0.0, p.tire_stiffness_n_per_m)
+
+
+def test_quarter_car_natural_frequencies_closed_form():
+    f1, f2 = rm.quarter_car_natural_frequencies_hz(QC)
+    # classic approximations: body on the series rate, wheel on spring + tyre
+    kr = QC.spring_n_per_m * QC.tire_stiffness_n_per_m / (QC.spring_n_per_m + QC.tire_stiffness_n_per_m)
+    assert f1 == pytest.approx(math.sqrt(kr / QC.sprung_mass_kg) / (2 * math.pi), rel=0.02)
+    assert f2 == pytest.approx(math.sqrt((QC.spring_n_per_m + QC.tire_stiffness_n_per_m) / QC.unsprung_mass_kg)
+                               / (2 * math.pi), rel=0.05)  # fmt: skip
+    eig = np.sort(np.abs(rm.quarter_car_state_space(_undamped(QC)).eigenvalues().imag))[::2] / (2 * math.pi)
+    assert np.allclose(eig, [f1, f2], rtol=1e-9)
+
+
+def test_quarter_car_transmissibility_state_space_vs_closed_form():
+    f = np.geomspace(0.1, 40, 120)
+    for p in (QC, rm.QuarterCarParams(300.0, 55.0, 30e3, 2500.0, 250e3, 150.0)):
+        ss = rm.quarter_car_state_space(p)
+        h = ss.frequency_response(f)[:, ss.output_index("body_displacement_m")]
+        assert np.allclose(np.abs(h), rm.quarter_car_transmissibility(p, f), rtol=1e-8)
+    # the resonance of the undamped model sits at the closed-form body frequency
+    f1, _ = rm.quarter_car_natural_frequencies_hz(QC)
+    tr = rm.quarter_car_transmissibility(QC, f)
+    assert f[np.argmax(tr[f < 5])] == pytest.approx(f1, rel=0.1)
+    assert rm.quarter_car_transmissibility(QC, np.array([1e-3]))[0] == pytest.approx(1.0, rel=1e-4)
+
+
+def test_quarter_car_time_response_matches_frequency_response():
+    dt, f0, a = 1e-3, 3.0, 0.01
+    t = np.arange(0, 12, dt)
+    z = a * np.sin(2 * math.pi * f0 * t)
+    zd = a * 2 * math.pi * f0 * np.cos(2 * math.pi * f0 * t)
+    y = rm.simulate_quarter_car(QC, z, zd, dt)
+    ss = rm.quarter_car_state_space(QC)
+    h = np.abs(ss.frequency_response([f0])[0, ss.output_index("body_accel_mps2")])
+    tail = y["body_accel_mps2"][t > 8]
+    assert np.sqrt(np.mean(tail**2)) == pytest.approx(h * a / math.sqrt(2), rel=0.01)
+
+
+def test_full_car_matrices_and_modes():
+    p = parameter_set("abubakar2014_ev_conversion", (50, 50))
+    ss = rm.full_car_state_space(p)
+    assert ss.A.shape == (14, 14) and ss.B.shape == (14, 12) and ss.C.shape[0] == len(rm.FULL_CAR_OUTPUTS)
+    assert ss.is_stable()
+    bounce, hop = rm.body_bounce_and_wheel_hop_hz(p)
+    f1, f2 = rm.quarter_car_natural_frequencies_hz(p.quarter_car(rm.FL))
+    assert bounce == pytest.approx(f1, rel=0.01)  # symmetric 50:50 car: heave decouples into quarter cars
+    assert hop == pytest.approx(f2, rel=0.02)
+    # an anti-roll bar stiffens the roll mode only
+    roll = [m.frequency_hz for m in rm.natural_modes(p) if m.dominant == "roll_rad"][0]
+    p_arb = p.with_changes(anti_roll_bar_front_nm_per_rad=20e3, anti_roll_bar_rear_nm_per_rad=10e3)
+    roll_arb = [m.frequency_hz for m in rm.natural_modes(p_arb) if m.dominant == "roll_rad"][0]
+    assert roll_arb > roll * 1.1
+    assert rm.body_bounce_and_wheel_hop_hz(p_arb)[0] == pytest.approx(bounce, rel=1e-6)
+
+
+def _run_linear(p, zr, zrd, dt, liftoff=False, asymmetric=False):
+    out = np.zeros((zr.shape[1], rm.N_OUT))
+    n = rm.simulate_full_car_kernel(dt, np.ascontiguousarray(zr.T), np.ascontiguousarray(zrd.T), p.corner_array(),
+                                    p.body_array(), rm.ACT_NONE, np.zeros((4, 14)), 0.0, np.zeros((2, 4)),
+                                    np.ones(10), False, asymmetric, liftoff, out)  # fmt: skip
+    assert n == zr.shape[1]
+    return out
+
+
+def test_time_domain_variance_matches_state_space_psd():
+    """Parseval check: sum over tracks of |H_track|^2 x road PSD reproduces the simulated variances."""
+    p = parameter_set("abubakar2014_ev_conversion", (40, 60))
+    v, dt, T = 20.0, 1e-3, 60.0
+    road = random_road("C", v * T + 10, dx_m=0.02, seed=11, correlation=0.0)
+    t = np.arange(0, T, dt)
+    zr, zrd = wheel_inputs(road, v, p.wheelbase_m, t)
+    out = _run_linear(p, zr, zrd, dt)
+    ss = rm.full_car_state_space(p)
+    # the realised one-sided spectrum of each track in time: |FFT|^2 (random phases, exact amplitudes)
+    n0 = int(5 / dt)
+    seg = zr[:, n0:]
+    fft_f = np.fft.rfftfreq(seg.shape[1], dt)
+    sel = (fft_f > 0.05) & (fft_f < 60)
+    w = 2 * math.pi * fft_f[sel]
+    tau = p.wheelbase_m / v
+    for name, col in (("heave_accel_mps2", rm.O_HEAVE_ACC), ("roll_rate_radps", rm.O_ROLL_RATE),
+                      ("pitch_rad", rm.O_PITCH), ("tire_load_rl_n", rm.O_TIRE + 2)):  # fmt: skip
+        var = 0.0
+        for front, rear in ((0, 2), (1, 3)):
+            ph = np.zeros((w.size, 4), complex)
+            ph[:, front] = 1.0
+            ph[:, rear] = np.exp(-1j * w * tau)
+            h = ss.frequency_response(fft_f[sel], ph)[:, ss.output_index(name)]
+            spec = np.abs(np.fft.rfft(seg[front]))[sel] ** 2 * 2 / seg.shape[1] ** 2
+            var += np.sum(np.abs(h) ** 2 * spec)  # spec = A_k^2 / 2 per bin
+        sim_var = np.var(out[n0:, col])
+        assert sim_var == pytest.approx(var, rel=0.08), name
+
+
+def test_symmetric_road_gives_no_roll_and_zero_road_no_motion():
+    p = parameter_set("abubakar2014_ev_conversion", (40, 60))
+    road = random_road("C", 120.0, seed=2, correlation=1.0)
+    t = np.arange(0, 5, 1e-3)
+    zr, zrd = wheel_inputs(road, 20.0, p.wheelbase_m, t)
+    out = _run_linear(p, zr, zrd, 1e-3)
+    assert np.max(np.abs(out[:, rm.O_ROLL])) < 1e-9
+    assert np.max(np.abs(out[:, rm.O_HEAVE])) > 1e-3
+    still = _run_linear(p, np.zeros_like(zr), np.zeros_like(zrd), 1e-3, liftoff=True, asymmetric=True)
+    assert np.max(np.abs(still)) == 0.0
+
+
+def test_unphysical_parameters_are_rejected():
+    p = parameter_set("abubakar2014_ev_conversion")
+    with pytest.raises(InputError, match="spring_n_per_m"):
+        p.with_changes(spring_n_per_m=(-1.0, 2e4, 2e4, 2e4))
+    with pytest.raises(InputError, match="sprung_mass_kg"):
+        p.with_changes(sprung_mass_kg=0.0)
+    with pytest.raises(InputError, match="unsprung"):
+        rm.QuarterCarParams(400.0, 0.0, 2e4, 1e3, 2e5)
+    with pytest.raises(InputError, match="damper"):
+        rm.QuarterCarParams(400.0, 40.0, 2e4, -1.0, 2e5)
