@@ -117,11 +117,13 @@ def _features(v: Vehicle) -> dict[str, float]:
     return {"footprint_m2": v.dimensions.length_m * v.dimensions.width_m, "height_m": v.dimensions.height_m}
 
 
-def fit_mass_model(vehicles: Iterable[Vehicle], regressors: tuple[str, ...] = CANDIDATE_REGRESSORS) -> MassModelFit:
+def fit_mass_model(
+    vehicles: Iterable[Vehicle], regressors: tuple[str, ...] = CANDIDATE_REGRESSORS, eliminate: bool = True
+) -> MassModelFit:
     """Fit the body-and-rest regression on vehicles with a given curb mass (at least 5).
 
     Backward elimination: the regressor with the largest t-test p value above ``SIGNIFICANCE_ALPHA`` is
-    dropped and the model refitted, while more than one regressor is left.
+    dropped and the model refitted, while more than one regressor is left (``eliminate=False``: keep all).
     """
     rows, ys, ids, notes = [], [], [], []
     for v in vehicles:
@@ -149,7 +151,7 @@ def fit_mass_model(vehicles: Iterable[Vehicle], regressors: tuple[str, ...] = CA
         fit = _ols(kept, rows, ys, ids, notes, tuple(dropped))
         ps = fit.p_values[1:]
         worst = max(range(len(ps)), key=lambda i: ps[i])
-        if len(kept) > 1 and ps[worst] > SIGNIFICANCE_ALPHA:
+        if eliminate and len(kept) > 1 and ps[worst] > SIGNIFICANCE_ALPHA:
             dropped.append(kept.pop(worst))
             continue
         return fit

@@ -1,0 +1,108 @@
+"""Mass model (seed 004 §2.2.2): reproducible fit, statistics, elimination, iteration."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy import stats
+
+import evbench
+from evbench.design.mass_model import (
+    SECONDARY_MASS_SHARE,
+    SIGNIFICANCE_ALPHA,
+    battery_pack_mass_kg,
+    drive_units_mass_kg,
+    fit_mass_model,
+    predict_mass,
+    shipped_mass_model,
+)
+from evbench.errors import InputError
+
+FLEET = evbench.builtin_vehicles()
+
+
+def test_fit_is_reproducible_from_shipped_data():
+    fit = shipped_mass_model()
+    again = fit_mass_model(evbench.builtin_vehicles().values())
+    assert again.coefficients == pytest.approx(fit.coefficients)
+    used = [FLEET[i] for i in fit.vehicle_ids]
+    assert all("mass.curb_mass_kg" not in v.estimated for v in used)
+    # hand OLS on the kept regressors
+    y = np.array([(1 - SECONDARY_MASS_SHARE) * v.mass.curb_mass_kg
+                  - battery_pack_mass_kg(v.battery.gross_energy_j, v.battery.cell_format.value)
+                  - drive_units_mass_kg(v) for v in used])  # fmt: skip
+    feats = {"footprint_m2": lambda v: v.dimensions.length_m * v.dimensions.width_m,
+             "height_m": lambda v: v.dimensions.height_m}  # fmt: skip
+    x = np.column_stack([np.ones(len(used))] + [[feats[r](v) for v in used] for r in fit.regressors])
+    coef, *_ = np.linalg.lstsq(x, y, rcond=None)
+    assert tuple(coef) == pytest.approx(fit.coefficients)
+
+
+def test_statistics_are_consistent():
+    fit = shipped_mass_model()
+    k = len(fit.regressors)
+    dof = fit.n - k - 1
+    assert 0.0 <= fit.r2 <= 1.0 and fit.r2_adjusted <= fit.r2
+    for c, se, t, p in zip(fit.coefficients, fit.std_errors, fit.t_values, fit.p_values, strict=True):
+        assert t == pytest.approx(c / se)
+        assert p == pytest.approx(2 * stats.t.sf(abs(t), dof))
+    assert fit.f_value == pytest.approx((fit.r2 / k) / ((1 - fit.r2) / dof))
+    assert fit.f_p_value == pytest.approx(stats.f.sf(fit.f_value, k, dof))
+    assert sum(fit.residuals_kg) == pytest.approx(0.0, abs=1e-6)  # OLS with intercept
+    assert len(fit.table()) == k + 1
+
+
+def test_backward_elimination_drops_insignificant_regressors():
+    fit = shipped_mass_model()
+    assert set(fit.dropped) | set(fit.regressors) == {"footprint_m2", "height_m"}
+    assert all(p <= SIGNIFICANCE_ALPHA for p in fit.p_values[1:]) or len(fit.regressors) == 1
+    full = fit_mass_model(FLEET.values(), eliminate=False)
+    assert full.regressors == ("footprint_m2", "height_m") and full.dropped == ()
+    for name in fit.dropped:  # insignificant in the model that still contained it
+        assert full.p_values[1 + full.regressors.index(name)] > SIGNIFICANCE_ALPHA
+    one = fit_mass_model(FLEET.values(), regressors=("footprint_m2",))
+    assert one.regressors == ("footprint_m2",) and one.dropped == ()
+
+
+def test_fit_recovers_known_coefficients():
+    b0, b1 = 150.0, 120.0
+    synthetic = []
+    for v in FLEET.values():
+        m_b = battery_pack_mass_kg(v.battery.gross_energy_j, v.battery.cell_format.value)
+        body = b0 + b1 * v.dimensions.length_m * v.dimensions.width_m
+        m = (body + m_b + drive_units_mass_kg(v)) / (1 - SECONDARY_MASS_SHARE)
+        synthetic.append(v.with_changes({"mass.curb_mass_kg": m, "mass.test_mass_kg": m + 100}))
+    fit = fit_mass_model(synthetic, regressors=("footprint_m2",))
+    assert fit.coefficients == pytest.approx((b0, b1), rel=1e-9)
+    assert fit.r2 == pytest.approx(1.0)
+    # prediction closes the iteration on the synthetic truth
+    for v in synthetic:
+        assert predict_mass(v, fit=fit).curb_mass_kg == pytest.approx(v.mass.curb_mass_kg, abs=0.05)
+
+
+def test_iteration_converges_to_fixed_point():
+    v = FLEET["vw_id3_properf_2020"]
+    b = predict_mass(v)
+    assert b.curb_mass_kg == pytest.approx(
+        b.body_kg + b.battery_kg + b.drive_units_kg + SECONDARY_MASS_SHARE * b.curb_mass_kg, abs=0.02
+    )
+    assert b.iterations > 1
+    heavier = predict_mass(v, gross_energy_j=2 * v.battery.gross_energy_j)
+    # the extra battery mass is amplified by the mass-dependent share 1 / (1 - s)
+    extra = heavier.battery_kg - b.battery_kg
+    assert heavier.curb_mass_kg - b.curb_mass_kg == pytest.approx(extra / (1 - SECONDARY_MASS_SHARE), abs=0.05)
+
+
+def test_too_few_vehicles_and_unknown_regressor():
+    few = list(FLEET.values())[:3]
+    with pytest.raises(InputError, match="needs >= 5"):
+        fit_mass_model(few)
+    with pytest.raises(InputError, match="regressor"):
+        fit_mass_model(FLEET.values(), regressors=("wheel_count",))
+
+
+def test_fleet_prediction_is_reasonable():
+    fit = shipped_mass_model()
+    for vid in fit.vehicle_ids:
+        v = FLEET[vid]
+        assert abs(predict_mass(v).curb_mass_kg / v.mass.curb_mass_kg - 1) < 0.15
