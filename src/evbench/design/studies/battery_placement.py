@@ -1,0 +1,243 @@
+"""Seed 003 (Torres et al.): one central battery vs four packs near the wheels — lane change at 10 m/s.
+
+The design layer builds both concepts from the same car: the battery component of the mass roll-up is kept
+as one central box or split into four equal packs placed next to the wheels at the sill line (same height, so the CG is
+unchanged and, as in the seed, the difference is the mass distribution: larger roll, pitch and yaw
+inertia). Both get the chassis designed by the seed-000 adaption (it depends on mass and CG only, so the
+same chassis). The same open-loop steering signal (one sine period, amplitude chosen for a 3.5 m offset of
+the central-battery car) is applied to both.
+
+Model (labelled): linear single-track (``models.single_track.LinearSingleTrack`` matrices, cornering
+stiffness at the static loads) with a roll degree of freedom of the sprung mass about the roll axis,
+driven by the lateral acceleration: I_x,RA phi'' + d_phi phi' + (c_phi - m_s g h') phi = m_s h' a_y with the
+designed roll stiffness (tyre compliance in series) and damper roll damping d_phi = sum d t^2 / 2. The
+path follows from integrating the heading. Transient double-track runners replace it when they land.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...params.vehicle import Vehicle
+from ..chassis_adaption import DesignTargets, design_chassis, roll_stiffness_budget
+from ..mass_cg import Component, MassRollup, apply_rollup, mass_rollup
+from ._common import finite
+
+DEFAULT_VEHICLE = "renault_zoe_r135_ze50_2019"
+SPEED_MPS = 10.0  # seed 003 §3.2
+LANE_OFFSET_M = 3.5
+STEER_PERIOD_S = 3.0  # one sine period of steering (assumption)
+STEER_START_S = 1.0
+DURATION_S = 10.0
+DT_S = 0.002
+PACK_AXLE_GAP_M = 0.05  # gap between a pack and the wheel envelope (assumption)
+CASES = ("central", "four_packs")
+
+
+def four_pack_rollup(rollup: MassRollup, vehicle: Vehicle) -> MassRollup:
+    """Roll-up with the battery split into four equal packs next to the wheels at the sill line (same z)."""
+    bat = rollup.component("battery")
+    side = math.sqrt(bat.length_m * bat.width_m / 4.0)  # square footprint, same stack height
+    comps = [c for c in rollup.components if c.name != "battery"]
+    l = rollup.wheelbase_m  # noqa: E741
+    from ..mass_cg import BATTERY_SIDE_CLEARANCE_M
+
+    half_width = vehicle.dimensions.width_m / 2
+    for axle in ("front", "rear"):
+        r_wheel = getattr(vehicle.tires, axle).unloaded_radius_m
+        off = r_wheel + PACK_AXLE_GAP_M + side / 2  # just clear of the wheel, towards the cabin
+        x = off if axle == "front" else l - off
+        y = max(half_width - BATTERY_SIDE_CLEARANCE_M - side / 2, side / 2)  # outboard, at the sill line
+        for sgn, s in ((1, "left"), (-1, "right")):
+            comps.append(Component(f"battery_{axle}_{s}", bat.mass_kg / 4, x, bat.z_m, side, side, bat.height_m,
+                                   y_m=sgn * y))  # fmt: skip
+    # keep a zero-mass 'battery' placeholder so MassRollup.metrics works
+    comps.append(Component("battery", 1e-9, bat.x_m, bat.z_m, bat.length_m, bat.width_m, bat.height_m))
+    return MassRollup(tuple(comps), l, rollup.battery_x_bounds_m)
+
+
+@dataclass(frozen=True)
+class LaneChange:
+    """Time histories of one lane change (named channels, SI)."""
+
+    time_s: np.ndarray
+    steering_wheel_angle_rad: np.ndarray
+    x_m: np.ndarray
+    y_m: np.ndarray
+    yaw_rate_radps: np.ndarray
+    lateral_accel_mps2: np.ndarray
+    roll_angle_rad: np.ndarray
+
+    @property
+    def metrics(self) -> dict[str, float]:
+        """Peaks of roll angle, roll rate, yaw rate, lateral acceleration and the final lateral offset."""
+        roll_rate = np.gradient(self.roll_angle_rad, self.time_s)
+        return finite({
+            "peak_roll_angle_deg": float(np.degrees(np.abs(self.roll_angle_rad).max())),
+            "peak_roll_rate_degps": float(np.degrees(np.abs(roll_rate).max())),
+            "peak_yaw_rate_degps": float(np.degrees(np.abs(self.yaw_rate_radps).max())),
+            "peak_lateral_accel_mps2": float(np.abs(self.lateral_accel_mps2).max()),
+            "final_lateral_offset_m": float(self.y_m[-1]),
+        })  # fmt: skip
+
+    def to_dataframe(self):
+        """One row per time step."""
+        import pandas as pd
+
+        return pd.DataFrame({k: getattr(self, k) for k in ("time_s", "steering_wheel_angle_rad", "x_m", "y_m",
+                                                              "yaw_rate_radps", "lateral_accel_mps2",
+                                                              "roll_angle_rad")})  # fmt: skip
+
+
+def lane_change(vehicle: Vehicle, steering_amplitude_rad: float, speed_mps: float = SPEED_MPS) -> LaneChange:
+    """Open-loop single-sine lane change of the linear single-track + roll model (see module docstring)."""
+    from ...models.single_track import linear_single_track
+    from ...units import G_MPS2
+
+    lst = linear_single_track(vehicle)
+    A2, B2, _, _ = lst.state_space(speed_mps)
+    budget = roll_stiffness_budget(vehicle)
+    ch = vehicle.chassis
+    m = vehicle.mass.test_mass_kg
+    m_s = m - 2 * (ch.front.unsprung_mass_kg + ch.rear.unsprung_mass_kg)
+    arm = budget["roll_arm_m"]
+    i_ra = ch.roll_inertia_kgm2 + m_s * arm**2  # about the roll axis
+    k_eff = budget["total"] - m_s * G_MPS2 * arm
+    d_roll = sum(getattr(ch, ax).damper_mean_ns_per_m * getattr(vehicle.dimensions, f"track_{ax}_m") ** 2 / 2
+                 for ax in ("front", "rear"))  # fmt: skip
+    # states: v_y, r, phi, phi_dot; a_y = v_y' + v r
+    A = np.zeros((4, 4))
+    B = np.zeros(4)
+    A[:2, :2] = A2
+    B[:2] = B2[:, 0]
+    ay_row = A2[0] + np.array([0.0, speed_mps])
+    A[2, 3] = 1.0
+    A[3, :2] = m_s * arm * ay_row / i_ra
+    A[3, 2] = -k_eff / i_ra
+    A[3, 3] = -d_roll / i_ra
+    B[3] = m_s * arm * B2[0, 0] / i_ra
+    t = np.arange(0.0, DURATION_S + 1e-9, DT_S)
+    tau = t - STEER_START_S
+    sw = np.where((tau >= 0) & (tau <= STEER_PERIOD_S), steering_amplitude_rad * np.sin(2 * np.pi * tau / STEER_PERIOD_S),
+                  0.0)  # fmt: skip
+    delta = sw / lst.steering_ratio
+    # exact discretisation (zero-order hold) of the linear system
+    from scipy.linalg import expm
+
+    M = np.zeros((5, 5))
+    M[:4, :4] = A * DT_S
+    M[:4, 4] = B * DT_S
+    E = expm(M)
+    Ad, Bd = E[:4, :4], E[:4, 4]
+    x = np.zeros((t.size, 4))
+    for k in range(t.size - 1):
+        x[k + 1] = Ad @ x[k] + Bd * delta[k]
+    vy, r, phi = x[:, 0], x[:, 1], x[:, 2]
+    ay = vy * 0.0
+    ay[:] = (x[:, :2] @ A2[0]) + B2[0, 0] * delta + speed_mps * r
+    psi = np.concatenate([[0.0], np.cumsum(0.5 * (r[1:] + r[:-1]) * DT_S)])
+    vx_e = speed_mps * np.cos(psi) - vy * np.sin(psi)
+    vy_e = speed_mps * np.sin(psi) + vy * np.cos(psi)
+    X = np.concatenate([[0.0], np.cumsum(0.5 * (vx_e[1:] + vx_e[:-1]) * DT_S)])
+    Y = np.concatenate([[0.0], np.cumsum(0.5 * (vy_e[1:] + vy_e[:-1]) * DT_S)])
+    return LaneChange(t, sw, X, Y, r, ay, phi)
+
+
+@dataclass(frozen=True)
+class BatteryPlacementResult:
+    """Both concepts: vehicles, roll-ups, lane changes; table, plots, verdict."""
+
+    vehicles: dict
+    rollups: dict
+    runs: dict
+    steering_amplitude_rad: float
+    title: str = "Battery placement: one central pack vs four packs near the wheels (seed 003)"
+
+    def case_metrics(self, case: str) -> dict[str, float]:
+        """Inertias, CG and lane-change peaks of one case."""
+        r = self.rollups[case]
+        return finite({"roll_inertia_kgm2": r.roll_inertia_kgm2, "pitch_inertia_kgm2": r.pitch_inertia_kgm2,
+                       "yaw_inertia_kgm2": r.yaw_inertia_kgm2, "cg_height_m": r.cg_height_m,
+                       **self.runs[case].metrics})  # fmt: skip
+
+    def table(self):
+        """One row per case."""
+        import pandas as pd
+
+        return pd.DataFrame([{"case": c, **self.case_metrics(c)} for c in CASES])
+
+    def to_dataframe(self):
+        """Same as :meth:`table`."""
+        return self.table()
+
+    @property
+    def metrics(self) -> dict[str, float]:
+        """Changes of four packs vs central, %."""
+        a, b = self.case_metrics("central"), self.case_metrics("four_packs")
+        return finite({f"{k}_change_pct": 100 * (b[k] / a[k] - 1) for k in
+                       ("roll_inertia_kgm2", "yaw_inertia_kgm2", "peak_roll_angle_deg", "peak_roll_rate_degps",
+                        "peak_yaw_rate_degps", "peak_lateral_accel_mps2") if a.get(k)})  # fmt: skip
+
+    @property
+    def verdict(self) -> str:
+        """Short verdict."""
+        m = self.metrics
+        return (
+            f"Four packs near the wheels change the roll inertia by {m['roll_inertia_kgm2_change_pct']:+.0f} % and the "
+            f"yaw inertia by {m['yaw_inertia_kgm2_change_pct']:+.0f} % at an unchanged CG. In the 10 m/s lane change "
+            f"with the same steering signal the peak roll angle changes by {m['peak_roll_angle_deg_change_pct']:+.1f} %, "
+            f"the peak roll rate by {m['peak_roll_rate_degps_change_pct']:+.1f} % and the peak yaw rate by "
+            f"{m['peak_yaw_rate_degps_change_pct']:+.1f} %. Seed 003 reports less roll with four packs; here the "
+            f"steady-state roll is set by roll stiffness and CG height (unchanged), so only the transient differs. "
+            f"Model: linear single-track + roll DOF."
+        )  # fmt: skip
+
+    def to_json(self) -> dict:
+        """JSON-ready dict."""
+        return {"cases": [{"name": c, **self.case_metrics(c)} for c in CASES], "metrics": self.metrics,
+                "steering_amplitude_deg": math.degrees(self.steering_amplitude_rad), "verdict": self.verdict}  # fmt: skip
+
+    def plot(self):
+        """Path and roll angle of both concepts; returns (fig, axes)."""
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, axes = plt.subplots(1, 2, figsize=(12, 4))
+        for c in CASES:
+            run = self.runs[c]
+            axes[0].plot(run.x_m, run.y_m, label=c)
+            axes[1].plot(run.time_s, np.degrees(run.roll_angle_rad), label=c)
+        axes[0].set(xlabel="x (m)", ylabel="y (m)", title="path")
+        axes[1].set(xlabel="time (s)", ylabel="roll angle (deg)", title="sprung-mass roll angle")
+        for a in axes:
+            a.grid(alpha=0.3)
+            a.legend()
+        fig.suptitle(self.title, fontsize=10)
+        fig.tight_layout()
+        return fig, axes
+
+
+def run_battery_placement(
+    vehicle: Vehicle | None = None, targets: DesignTargets | None = None
+) -> BatteryPlacementResult:
+    """Run the seed-003 comparison on ``vehicle`` (default: built-in Renault Zoe, a small EV)."""
+    from ...params import load_vehicle
+
+    base = vehicle if vehicle is not None else load_vehicle(DEFAULT_VEHICLE)
+    t = targets or DesignTargets()
+    central_r = mass_rollup(base)
+    four_r = four_pack_rollup(central_r, base)
+    vehicles, runs = {}, {}
+    for case, r in (("central", central_r), ("four_packs", four_r)):
+        designed, _ = design_chassis(apply_rollup(base, r), t)
+        vehicles[case] = designed
+    unit = lane_change(vehicles["central"], 1.0)
+    amp = LANE_OFFSET_M / max(abs(unit.y_m[-1]), 1e-6)
+    for case in CASES:
+        runs[case] = lane_change(vehicles[case], amp)
+    return BatteryPlacementResult(vehicles, {"central": central_r, "four_packs": four_r}, runs, amp)

@@ -1,0 +1,286 @@
+"""Seed 001: on-board RWD (one central machine + differential) vs four in-wheel machines (Model 3 SR+).
+
+The in-wheel concept is derived from the on-board car by the design layer: the central drive unit leaves the
+body (its roll-up mass), four direct-drive in-wheel machines of the same total power and wheel torque are
+added to the wheels (scaled in-wheel reference, ``components/machine/scaled.py``: machine mass plus
+integration allowance = added unsprung mass per wheel); CG and inertias follow from the component roll-up
+and both concepts get a chassis designed for them (seed 000 adaption). Also shown: the in-wheel car on the
+on-board car's chassis (``in_wheel_fixed``).
+
+Evaluations (labelled models):
+
+* **cornering while accelerating** on a constant radius: for each lateral acceleration the largest
+  longitudinal acceleration before a tyre saturates (friction ellipse per wheel on the quasi-static
+  double-track loads incl. longitudinal load transfer; RWD with an open differential: equal rear torques;
+  in-wheel: drive force shared in proportion to the wheel loads, which independent machines allow), within
+  the machines' wheel torque;
+* **rollover indicators** in place of the NHTSA fishhook (the transient handling runner is not used here):
+  quasi-static roll gradient, lateral acceleration at inner-wheel lift, limit lateral acceleration;
+* **sine-wave road** (seed 001: body acceleration up to +56 % with in-wheel machines): r.m.s. body
+  acceleration and dynamic tyre load vs speed from the 7-DOF ride model (``maneuvers.ride``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...params.vehicle import DriveLayout, Vehicle
+from ...units import KMH_PER_MPS
+from ..chassis_adaption import DesignTargets, design_chassis
+from ..mass_cg import Component, MassRollup, apply_rollup, mass_rollup
+from ._common import finite, with_chassis_of
+from .quasi_static import steady_state_cornering
+
+DEFAULT_VEHICLE = "tesla_m3_srp_2021"
+RADIUS_M = 50.0  # constant radius of the cornering-while-accelerating test (assumption)
+LATERAL_ACCELS_MPS2 = (1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0)
+IN_WHEEL_GEARBOX_EFFICIENCY = 0.99  # direct drive: bearings only (assumption)
+SPEEDS_KMH = np.linspace(5.0, 120.0, 116)
+CASES = ("on_board", "in_wheel", "in_wheel_fixed")
+
+
+def in_wheel_variant(vehicle: Vehicle) -> Vehicle:
+    """Four in-wheel machines replacing the central drive unit(s): same total power and wheel torque, split
+    equally over the axles; roll-up mass/CG/inertias updated (not chassis-designed yet)."""
+    from ...components.machine.scaled import added_unsprung_mass_kg, scaled_machine_for
+    from ...params.vehicle import Axle, DriveUnit
+
+    power = sum(du.peak_power_w for du in vehicle.drive_units)
+    wheel_torque = sum(du.peak_torque_nm * du.gear_ratio for du in vehicle.drive_units)
+    r = min(vehicle.tires.front.dynamic_radius_m, vehicle.tires.rear.dynamic_radius_m)
+    w_max = vehicle.max_speed_mps / r * 1.02
+    ref = vehicle.drive_units[0]
+    units = []
+    for axle in (Axle.FRONT, Axle.REAR):
+        du = DriveUnit(axle=axle, motor_type=ref.motor_type, layout=DriveLayout.IN_WHEEL, peak_power_w=power / 2,
+                       peak_torque_nm=wheel_torque / 2, max_speed_radps=max(w_max, power / wheel_torque * 1.01),
+                       gear_ratio=1.0, gearbox_efficiency=IN_WHEEL_GEARBOX_EFFICIENCY,
+                       inverter_efficiency=ref.inverter_efficiency, rotor_inertia_kgm2=0.0)  # fmt: skip
+        m = scaled_machine_for(du)
+        units.append(du.model_copy(update={"rotor_inertia_kgm2": 2 * m.rotor_inertia_kgm2}))
+    added = {u.axle.value: added_unsprung_mass_kg(u) for u in units}
+    roll = mass_rollup(vehicle)
+    comps: list[Component] = []
+    for c in roll.components:
+        if c.name.startswith("drive_unit_"):
+            continue  # the central unit leaves the body
+        if c.name.startswith("wheel_"):
+            axle = c.name.split("_")[1]
+            c = Component(**{**c.__dict__, "mass_kg": c.mass_kg + added[axle]})
+        comps.append(c)
+    new = MassRollup(tuple(comps), roll.wheelbase_m, roll.battery_x_bounds_m)
+    dm = new.total_mass_kg - roll.total_mass_kg
+    changes = {
+        "drive_units": [u.model_dump() for u in units],
+        "mass.test_mass_kg": vehicle.mass.test_mass_kg + dm,
+        "mass.curb_mass_kg": vehicle.mass.curb_mass_kg + dm,
+        "chassis.front.unsprung_mass_kg": vehicle.chassis.front.unsprung_mass_kg + added["front"],
+        "chassis.rear.unsprung_mass_kg": vehicle.chassis.rear.unsprung_mass_kg + added["rear"],
+        "id": f"{vehicle.id}_in_wheel",
+        "name": f"{vehicle.name} (4 in-wheel machines)",
+    }
+    v = vehicle.with_changes(changes, note="in-wheel concept (design.studies.in_wheel)")
+    return apply_rollup(v, new)
+
+
+def _wheel_mu(tire, fz: np.ndarray) -> np.ndarray:
+    return np.array([tire.peak_friction(max(float(f), 200.0))[1] for f in fz])
+
+
+def accel_while_cornering(vehicle: Vehicle, lateral_accels_mps2=LATERAL_ACCELS_MPS2, radius_m: float = RADIUS_M):
+    """Largest longitudinal acceleration (m/s^2) at each lateral acceleration before a tyre saturates or the
+    machines run out of wheel torque/power (friction ellipse on the quasi-static loads)."""
+    from ...components.tire import tires_for_vehicle
+
+    tf, tr = (t.symmetric() for t in tires_for_vehicle(vehicle))
+    ay = np.asarray(lateral_accels_mps2, float)
+    curve = steady_state_cornering(vehicle, ay, radius_m=radius_m)
+    m = vehicle.mass.test_mass_kg
+    L = vehicle.dimensions.wheelbase_m
+    lam = vehicle.mass.front_axle_load_frac
+    h = vehicle.mass.cg_height_m
+    in_wheel = all(du.layout == DriveLayout.IN_WHEEL for du in vehicle.drive_units) and len(vehicle.drive_units) == 2
+    driven = {du.axle.value for du in vehicle.drive_units}
+    r = vehicle.tires.rear.dynamic_radius_m
+    wheel_torque = sum(du.peak_torque_nm * du.gear_ratio for du in vehicle.drive_units)
+    power = sum(du.peak_power_w for du in vehicle.drive_units)
+    out = np.zeros(ay.size)
+    for j in range(ay.size):
+        if j >= curve.lateral_accel_mps2.size:
+            out[j] = 0.0
+            continue
+        v = math.sqrt(ay[j] * radius_m)
+        ax_cap = min(wheel_torque / r / m, power / max(v, 1.0) / m)
+        fz0 = curve.wheel_load_n[j]  # FL(inner), FR(outer), RL(inner), RR(outer)
+        fy_axle = np.array([m * ay[j] * lam, m * ay[j] * (1 - lam)])
+
+        def utilisation(ax: float, fz0=fz0, fy_axle=fy_axle) -> float:
+            dfz = m * ax * h / L / 2
+            fz = np.maximum(fz0 + np.array([-dfz, -dfz, dfz, dfz]), 1.0)
+            fy = np.concatenate([fy_axle[0] * fz[:2] / fz[:2].sum(), fy_axle[1] * fz[2:] / fz[2:].sum()])
+            fx_total = m * ax
+            if in_wheel:
+                fx = fx_total * fz / fz.sum()
+            else:
+                fx = np.zeros(4)
+                idx = [i for i, ax_name in enumerate(("front", "front", "rear", "rear")) if ax_name in driven]
+                fx[idx] = fx_total / len(idx)
+            mu = np.concatenate([_wheel_mu(tf, fz[:2]), _wheel_mu(tr, fz[2:])])
+            return float(np.max(np.hypot(fx, fy) / (mu * fz)))
+
+        if utilisation(0.0) >= 1.0:
+            out[j] = 0.0
+            continue
+        lo, hi = 0.0, ax_cap
+        if utilisation(hi) <= 1.0:
+            out[j] = hi
+            continue
+        for _ in range(30):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if utilisation(mid) <= 1.0 else (lo, mid)
+        out[j] = lo
+    return ay, out, curve
+
+
+def wheel_lift_lateral_accel_mps2(curve) -> float:
+    """Lateral acceleration at which an inner wheel load first reaches zero (inf if never in the curve)."""
+    inner = np.minimum(curve.wheel_load_n[:, 0], curve.wheel_load_n[:, 2])
+    k = np.flatnonzero(inner <= 1.0)
+    return float(curve.lateral_accel_mps2[k[0]]) if k.size else math.inf
+
+
+@dataclass(frozen=True)
+class InWheelResult:
+    """Per case: vehicle, cornering-while-accelerating curve, steady-state curve, sine-road responses."""
+
+    vehicles: dict
+    accel: dict  # case -> (ay, ax_max)
+    curves: dict
+    sine: dict  # case -> dict of arrays vs speed
+    title: str = "In-wheel vs on-board machines (seed 001)"
+
+    def case_metrics(self, case: str) -> dict[str, float]:
+        """Metrics of one case."""
+        v = self.vehicles[case]
+        ay, ax = self.accel[case]
+        c = self.curves[case]
+        s = self.sine[case]
+        return finite({
+            "test_mass_kg": v.mass.test_mass_kg,
+            "unsprung_mass_front_kg": v.chassis.front.unsprung_mass_kg,
+            "unsprung_mass_rear_kg": v.chassis.rear.unsprung_mass_kg,
+            "front_axle_load_frac": v.mass.front_axle_load_frac,
+            **{f"accel_at_{a:g}_mps2_lateral_mps2": float(x) for a, x in zip(ay, ax, strict=True)},
+            **c.metrics,
+            "wheel_lift_lateral_accel_mps2": wheel_lift_lateral_accel_mps2(c),
+            "sine_body_accel_rms_peak_mps2": float(s["body_accel_rms_mps2"].max()),
+            "sine_tire_load_ratio_peak": float(max(s["tire_load_ratio_front"].max(), s["tire_load_ratio_rear"].max())),
+        })  # fmt: skip
+
+    def table(self):
+        """One row per case."""
+        import pandas as pd
+
+        return pd.DataFrame([{"case": c, **self.case_metrics(c)} for c in CASES])
+
+    def to_dataframe(self):
+        """Same as :meth:`table`."""
+        return self.table()
+
+    @property
+    def metrics(self) -> dict[str, float]:
+        """Headline comparisons in %."""
+        ob, iw = self.case_metrics("on_board"), self.case_metrics("in_wheel")
+        ax_ob, ax_iw = self.accel["on_board"][1], self.accel["in_wheel"][1]
+        k = int(np.argmin(np.abs(self.accel["on_board"][0] - 5.0)))
+        return finite({
+            "sine_body_accel_peak_increase_pct": 100 * (iw["sine_body_accel_rms_peak_mps2"] /
+                                                       ob["sine_body_accel_rms_peak_mps2"] - 1),
+            "sine_body_accel_max_increase_pct": float(np.max(100 * (self.sine["in_wheel"]["body_accel_rms_mps2"] /
+                                                                  self.sine["on_board"]["body_accel_rms_mps2"] - 1))),
+            "sine_tire_load_peak_increase_pct": 100 * (iw["sine_tire_load_ratio_peak"] /
+                                                      ob["sine_tire_load_ratio_peak"] - 1),
+            "accel_at_5_mps2_lateral_on_board_mps2": float(ax_ob[k]),
+            "accel_at_5_mps2_lateral_in_wheel_mps2": float(ax_iw[k]),
+            "max_lateral_accel_on_board_mps2": ob["max_lateral_accel_mps2"],
+            "max_lateral_accel_in_wheel_mps2": iw["max_lateral_accel_mps2"],
+        })  # fmt: skip
+
+    @property
+    def verdict(self) -> str:
+        """Short verdict."""
+        m = self.metrics
+        return (
+            f"Four in-wheel machines raise the unsprung mass by "
+            f"{self.case_metrics('in_wheel')['unsprung_mass_rear_kg'] - self.case_metrics('on_board')['unsprung_mass_rear_kg']:.1f} kg "
+            f"per wheel: on the sine road the peak body acceleration changes by "
+            f"{m['sine_body_accel_peak_increase_pct']:+.0f} % (up to {m['sine_body_accel_max_increase_pct']:+.0f} % at "
+            f"one speed; seed 001: up to +56 %) and the peak dynamic tyre load by "
+            f"{m['sine_tire_load_peak_increase_pct']:+.0f} %. Accelerating in a {RADIUS_M:g} m bend at 5 m/s^2 "
+            f"lateral, the in-wheel AWD reaches {m['accel_at_5_mps2_lateral_in_wheel_mps2']:.2f} m/s^2 vs "
+            f"{m['accel_at_5_mps2_lateral_on_board_mps2']:.2f} m/s^2 for the RWD on-board car (traction spread over "
+            f"four wheels). Models: quasi-static double track + friction ellipse; 7-DOF ride; fishhook replaced "
+            f"by quasi-static rollover indicators."
+        )  # fmt: skip
+
+    def to_json(self) -> dict:
+        """JSON-ready dict."""
+        return {"cases": [{"name": c, **self.case_metrics(c)} for c in CASES], "metrics": self.metrics,
+                "verdict": self.verdict}  # fmt: skip
+
+    def plot(self):
+        """Accel-while-cornering, steering vs a_y, sine-road body accel and tyre load; returns (fig, axes)."""
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, axes = plt.subplots(2, 2, figsize=(12, 8))
+        for c in CASES:
+            ay, ax = self.accel[c]
+            axes[0, 0].plot(ay, ax, "o-", label=c)
+            cv = self.curves[c]
+            axes[0, 1].plot(cv.lateral_accel_mps2, np.degrees(cv.steering_wheel_angle_rad), label=c)
+            s = self.sine[c]
+            axes[1, 0].plot(SPEEDS_KMH, s["body_accel_rms_mps2"], label=c)
+            axes[1, 1].plot(SPEEDS_KMH, np.maximum(s["tire_load_ratio_front"], s["tire_load_ratio_rear"]), label=c)
+        axes[0, 0].set(xlabel="lateral acceleration (m/s^2)", ylabel="max longitudinal acceleration (m/s^2)",
+                       title=f"accelerating on R = {RADIUS_M:g} m")  # fmt: skip
+        axes[0, 1].set(xlabel="lateral acceleration (m/s^2)", ylabel="steering-wheel angle (deg)",
+                       title="steady-state cornering")  # fmt: skip
+        axes[1, 0].set(xlabel="speed (km/h)", ylabel="body vertical accel r.m.s. (m/s^2)", title="sine road")
+        axes[1, 1].set(xlabel="speed (km/h)", ylabel="dynamic tyre load r.m.s. / static", title="sine road")
+        for a in axes.ravel():
+            a.grid(alpha=0.3)
+            a.legend(fontsize=8)
+        fig.suptitle(self.title)
+        fig.tight_layout()
+        return fig, axes
+
+
+def run_in_wheel(vehicle: Vehicle | None = None, targets: DesignTargets | None = None) -> InWheelResult:
+    """Run the seed-001 comparison on ``vehicle`` (default: built-in Tesla Model 3 SR+ RWD)."""
+    from ...maneuvers.ride import SINE_AMPLITUDE_M, SINE_WAVELENGTH_M, full_car_from_vehicle, sine_road_response
+    from ...params import load_vehicle
+
+    base = vehicle if vehicle is not None else load_vehicle(DEFAULT_VEHICLE)
+    t = targets or DesignTargets()
+    on_board, _ = design_chassis(base, t)
+    iw_shell = in_wheel_variant(base)
+    in_wheel, _ = design_chassis(iw_shell, t)
+    fixed = with_chassis_of(iw_shell, on_board)
+    vehicles = {"on_board": on_board, "in_wheel": in_wheel, "in_wheel_fixed": fixed}
+    accel, curves, sine = {}, {}, {}
+    speeds = SPEEDS_KMH / KMH_PER_MPS
+    for name, v in vehicles.items():
+        ay, ax, _ = accel_while_cornering(v)
+        accel[name] = (ay, ax)
+        curves[name] = steady_state_cornering(v, np.arange(0.25, 12.01, 0.25))
+        sine[name] = sine_road_response(full_car_from_vehicle(v), speeds, SINE_AMPLITUDE_M, SINE_WAVELENGTH_M)
+    return InWheelResult(vehicles, accel, curves, sine)
+
+
+__all__ = ["InWheelResult", "accel_while_cornering", "in_wheel_variant", "run_in_wheel"]
