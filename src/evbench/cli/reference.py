@@ -8,6 +8,18 @@ import typer
 
 from .common import console, fmt, print_json, select_vehicles
 
+WIDE_TABLE_CHARS = 130  # the comparison tables need more than 80 columns to stay readable
+
+
+def _wide():
+    """Console for the wide tables: the terminal's width, or 130 columns when not writing to a terminal."""
+    c = console()
+    if not c.is_terminal and c.width < WIDE_TABLE_CHARS:
+        from rich.console import Console
+
+        return Console(width=WIDE_TABLE_CHARS)
+    return c
+
 
 def _options(integration: str | None, width: str | None, second_level: bool | None):
     from ..design.packaging import PackagingOptions
@@ -139,7 +151,7 @@ def _print_assumptions(assumptions: dict[str, str]) -> None:
     t.add_column("value and source")
     for k, val in assumptions.items():
         t.add_row(k, val)
-    console().print(t)
+    _wide().print(t)
 
 
 def _print_one(rep) -> None:
@@ -150,7 +162,7 @@ def _print_one(rep) -> None:
         t.add_column(c, justify="right" if c in ("real", "reference", "deviation %") else "left")
     for r in rep.rows:
         t.add_row(r.quantity, r.unit, fmt(r.real, 1), fmt(r.reference, 1), fmt(r.deviation_pct, 1), r.real_note)
-    console().print(t)
+    _wide().print(t)
     d = Table(title="drive units (seed 004 eq. 1 scaling, two-stage gearbox)")
     for c in ("axle", "orientation", "lambda", "machine D x L mm", "machine kg", "gear stages", "gearbox kg"):
         d.add_column(c)
@@ -164,10 +176,14 @@ def _print_one(rep) -> None:
     _print_assumptions(rep.assumptions)
 
 
+def _star(row) -> str:
+    return "*" if row.real_note.startswith("estimated") else ""
+
+
 def _print_fleet(reports, summary: dict) -> None:
     from rich.table import Table
 
-    t = Table(title="real vs reference (deviation = (reference - real) / real)")
+    t = Table(title="real vs reference (dev = (reference - real) / real; H61/L50 in mm, reference only)")
     cols = ("vehicle", "mass kg real/ref", "dev %", "gross kWh real/ref", "dev %", "trunk l real/ref", "dev %",
             "H61-1", "H61-2", "L50-2")  # fmt: skip
     for c in cols:
@@ -176,11 +192,12 @@ def _print_fleet(reports, summary: dict) -> None:
         rows = {row.quantity: row for row in r.rows}
         mass, gross, trunk = rows["curb mass"], rows["battery gross energy"], rows["trunk volume"]
         mm = r.metrics
-        t.add_row(r.vehicle_id, f"{fmt(mass.real, 0)}/{fmt(mass.reference, 0)}", fmt(mass.deviation_pct, 1),
-                  f"{fmt(gross.real, 1)}/{fmt(gross.reference, 1)}", fmt(gross.deviation_pct, 1),
+        t.add_row(r.vehicle_id, f"{fmt(mass.real, 0)}{_star(mass)}/{fmt(mass.reference, 0)}", fmt(mass.deviation_pct, 1),
+                  f"{fmt(gross.real, 1)}{_star(gross)}/{fmt(gross.reference, 1)}", fmt(gross.deviation_pct, 1),
                   f"{fmt(trunk.real, 0)}/{fmt(trunk.reference, 0)}", fmt(trunk.deviation_pct, 1),
                   fmt(mm["h61_1_mm"], 0), fmt(mm["h61_2_mm"], 0), fmt(mm["l50_2_mm"], 0))  # fmt: skip
-    console().print(t)
+    _wide().print(t)
+    _wide().print("* real value estimated by the spec-sheet import: shown, not counted in the summary")
     for q, s in summary.items():
-        console().print(f"{q}: n={s['n']}, mean {s['mean_pct']:+.1f} %, mean |dev| {s['mean_abs_pct']:.1f} %, "
+        _wide().print(f"{q}: n={s['n']}, mean {s['mean_pct']:+.1f} %, mean |dev| {s['mean_abs_pct']:.1f} %, "
                         f"max |dev| {s['max_abs_pct']:.1f} % ({s['max_vehicle']})")  # fmt: skip
