@@ -55,6 +55,7 @@ from ..params.base import Frozen, PositiveFloat
 from ..params.vehicle import Vehicle
 from ..units import G_MPS2
 
+LARGE_ROLL_STEER_RAD_PER_M = 0.1  # |toe gain| above which the report warns (about 6 deg/m; assumption)
 DESIGNED_NOTE = "designed: seed 000 chassis adaption ({target})"
 
 
@@ -339,7 +340,7 @@ def design_chassis(
         ride[ax] = susp.ride_rate(kw, g.tire_rate[ax])
         got = quarter_car_body_frequency_hz(corner[ax], g.unsprung[ax], kw, g.tire_rate[ax])
         inter[f"body_frequency_{ax}_hz"] = got
-        vals.append(DesignedValue(f"chassis.{ax}.spring_rate_n_per_m", kw, "N/m", f"body frequency {ax} (eqs. 4-7)",
+        vals.append(DesignedValue(f"chassis.{ax}.spring_rate_n_per_m", kw, "N/m", f"body frequency {ax}, Hz",
                                   f_ax[ax], got, abs(got / f_ax[ax] - 1) < 1e-6, "eqs. 1-7"))  # fmt: skip
     f_tot = total_frequency_hz(inter["body_frequency_front_hz"], inter["body_frequency_rear_hz"], lam_s)
     inter["body_frequency_total_hz"] = f_tot
@@ -359,10 +360,10 @@ def design_chassis(
         ch[f"{ax}.damper_rebound_ns_per_m"] = 2 * d_mean * k / (1 + k)  # eq. 15
         inter[f"damping_ratio_{ax}"] = zeta[ax]
         vals.append(DesignedValue(f"chassis.{ax}.damper_bump_ns_per_m", ch[f"{ax}.damper_bump_ns_per_m"], "N s/m",
-                                  f"damping ratio {ax} (eqs. 8-11) and rebound/compression {k}", zeta[ax],
+                                  f"damping ratio {ax}", zeta[ax],
                                   zeta[ax], True, "eqs. 8-14"))  # fmt: skip
         vals.append(DesignedValue(f"chassis.{ax}.damper_rebound_ns_per_m", ch[f"{ax}.damper_rebound_ns_per_m"],
-                                  "N s/m", "rebound/compression ratio (eq. 12)", k,
+                                  "N s/m", "rebound/compression", k,
                                   ch[f"{ax}.damper_rebound_ns_per_m"] / ch[f"{ax}.damper_bump_ns_per_m"], True,
                                   "eqs. 12-15"))  # fmt: skip
     zeta_total = (d_axle["front"] + d_axle["rear"]) / (2 * math.sqrt(c_total * g.sprung_kg))  # eq. 8
@@ -372,7 +373,7 @@ def design_chassis(
     h_rc = t.roll_center_height_m
     for ax in ("front", "rear"):
         ch[f"{ax}.roll_center_height_m"] = h_rc
-        vals.append(DesignedValue(f"chassis.{ax}.roll_center_height_m", h_rc, "m", "roll centre height (§3.5)",
+        vals.append(DesignedValue(f"chassis.{ax}.roll_center_height_m", h_rc, "m", "roll centre height, m",
                                   h_rc, h_rc, True, "§3.5"))  # fmt: skip
     arm = g.sprung_cg_height_m - h_rc
     if arm <= 0.05:
@@ -409,7 +410,7 @@ def design_chassis(
               "arb_ratio_front_rear": ratio, "roll_gradient_deg_per_g": math.degrees(grad_got) * G_MPS2}  # fmt: skip
     for ax in ("front", "rear"):
         vals.append(DesignedValue(f"chassis.{ax}.anti_roll_bar_nm_per_rad", ch[f"{ax}.anti_roll_bar_nm_per_rad"],
-                                  "N m/rad", "roll gradient deg/(m/s^2) (eqs. 16-24), split eq. 25",
+                                  "N m/rad", "roll gradient, deg s^2/m",
                                   t.roll_gradient_deg_s2_per_m, math.degrees(grad_got), met_roll,
                                   "eqs. 16-27"))  # fmt: skip
 
@@ -420,7 +421,7 @@ def design_chassis(
         per_roll = gain_deg * g.track[ax] / 2  # camber change per unit body roll (deg/rad): track-independent
         ref = getattr(t, f"camber_gain_{ax}_deg_per_m") * t.reference_track_m / 2
         vals.append(DesignedValue(f"chassis.{ax}.camber_per_travel_rad_per_m", math.radians(gain_deg), "rad/m",
-                                  "camber change per roll angle as Table 2 at 1.7 m track, deg/rad", ref, per_roll,
+                                  "camber per roll (Table 2 at 1.7 m), deg/rad", ref, per_roll,
                                   abs(per_roll - ref) < 1e-9, "§3.6 Table 2"))  # fmt: skip
     inter["camber_static_front_deg"] = t.camber_static_front_deg
     inter["camber_static_rear_deg"] = t.camber_static_rear_deg
@@ -452,10 +453,14 @@ def design_chassis(
     inter["understeer_gradient_s2_per_m"] = ku_got
     inter["understeer_gradient_deg_per_g"] = math.degrees(ku_got) * G_MPS2
     vals.append(DesignedValue("chassis.front.toe_per_travel_rad_per_m", p1, "rad/m",
-                              f"reference understeer gradient ku1 s^2/m (eqs. 29-34, {t.understeer_model.value})",
+                              f"ku1 ({t.understeer_model.value}), s^2/m",
                               ku1, ku_got, abs(ku_got - ku1) <= 0.01 * abs(ku1) + 1e-7, "eqs. 29-34"))  # fmt: skip
-    vals.append(DesignedValue("chassis.rear.toe_per_travel_rad_per_m", 0.0, "rad/m", "no rear roll steer (§3.6)",
+    vals.append(DesignedValue("chassis.rear.toe_per_travel_rad_per_m", 0.0, "rad/m", "no rear roll steer",
                               0.0, 0.0, True, "§3.6"))  # fmt: skip
+    if abs(p1) > LARGE_ROLL_STEER_RAD_PER_M:
+        msgs.append(
+            f"large front roll steer {p1:+.3f} rad/m needed for ku1 (beyond {LARGE_ROLL_STEER_RAD_PER_M} rad/m)"
+        )
     if not met_roll:
         msgs.append(f"roll gradient {math.degrees(grad_got):.3f} deg/(m/s^2) instead of "
                     f"{t.roll_gradient_deg_s2_per_m:.3f}")  # fmt: skip
