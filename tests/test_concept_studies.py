@@ -1,0 +1,142 @@
+"""The four concept studies (seeds 000-003) and their CLI commands."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+import evbench
+from evbench.cli import app
+from evbench.design.studies import battery_placement, ev_conversion, in_wheel
+from evbench.design.studies.parameter_adaption import TOLERANCE_PCT, run_parameter_adaption
+from evbench.design.studies.quasi_static import steady_state_cornering
+
+runner = CliRunner()
+
+
+@pytest.fixture(scope="module")
+def adaption():
+    return run_parameter_adaption()
+
+
+def test_parameter_adaption_done_criterion(adaption):
+    """Adaptive understeer gradients of all five configurations within +-5 % of the base (seed 000 §4)."""
+    t = adaption.table()
+    base = t[(t.name == "base") & t.adaptive]["understeer_gradient_deg_per_g"].iloc[0]
+    ad = t[t.adaptive]
+    assert len(ad) == 5
+    assert np.all(np.abs(ad["understeer_gradient_deg_per_g"] - base) <= 0.05 * abs(base))
+    assert adaption.passed
+    # without adaption the load split moves the gradient far more than the criterion (seed Fig. 3)
+    fixed = t[~t.adaptive].set_index("name")["understeer_gradient_deg_per_g"]
+    assert fixed["front_60_40"] > base * (1 + TOLERANCE_PCT / 100) * 2
+    assert fixed["front_40_60"] < base
+    # mass changes matter less than the split (seed: "changes in weight do not affect the behaviour")
+    assert abs(fixed["mass_plus_10pct"] - base) < abs(fixed["front_60_40"] - base) / 5
+    assert adaption.metrics["max_adaptive_steer_spread_deg_linear"] < adaption.metrics[
+        "max_non_adaptive_steer_spread_deg_linear"]  # fmt: skip
+
+
+def test_parameter_adaption_bode_coincides_at_low_frequency(adaption):
+    gains = [abs(c.yaw_rate_response[0]) for c in adaption.configurations if c.adaptive]
+    fixed = [abs(c.yaw_rate_response[0]) for c in adaption.configurations if not c.adaptive]
+    assert max(gains) / min(gains) < 1.02
+    assert max(fixed) / min(fixed) > 1.2
+
+
+def test_parameter_adaption_plot_and_json(adaption):
+    fig, axes = adaption.plot()
+    assert len(axes) == 3 and len(axes[0].lines) >= 10
+    js = adaption.to_json()
+    assert list(js) == ["configurations"]
+    for c in js["configurations"]:
+        assert set(c) == {"name", "adaptive", "understeer_gradient_deg_per_g", "roll_gradient_deg_per_g"}
+        assert isinstance(c["adaptive"], bool) and math.isfinite(c["understeer_gradient_deg_per_g"])
+
+
+def test_cli_parameter_adaption_json_exact(tmp_path):
+    res = runner.invoke(app, ["study", "parameter-adaption", "--json", "--report", str(tmp_path)])
+    assert res.exit_code == 0, res.output
+    data = json.loads(res.stdout)
+    assert list(data) == ["configurations"]
+    assert {(c["name"], c["adaptive"]) for c in data["configurations"]} >= {("front_60_40", True), ("base", False)}
+    assert (tmp_path / "parameter_adaption.png").exists() and (tmp_path / "parameter_adaption.md").exists()
+
+
+def test_cli_design_and_bad_input():
+    res = runner.invoke(app, ["design", "tesla_m3_srp_2021", "--json"])
+    assert res.exit_code == 0, res.output
+    rep = json.loads(res.stdout)
+    assert rep["status"] == "ok" and any(v["path"].endswith("anti_roll_bar_nm_per_rad") for v in rep["values"])
+    from evbench.cli.concept_studies import _targets
+    from evbench.errors import InputError
+
+    with pytest.raises(InputError):
+        _targets(["no_such_target=1"])
+    with pytest.raises(InputError):
+        _targets(["damping_ratio=abc"])
+    assert _targets(["body_frequency_hz=1.2"]).body_frequency_hz == 1.2
+
+
+def test_in_wheel_study():
+    r = in_wheel.run_in_wheel()
+    ob, iw = r.case_metrics("on_board"), r.case_metrics("in_wheel")
+    assert iw["unsprung_mass_rear_kg"] > ob["unsprung_mass_rear_kg"] + 5
+    v = r.vehicles["in_wheel"]
+    assert v.drive == "AWD" and all(du.layout.value == "in_wheel" for du in v.drive_units)
+    # four driven wheels: more longitudinal acceleration available in the bend
+    assert r.metrics["accel_at_5_mps2_lateral_in_wheel_mps2"] > r.metrics["accel_at_5_mps2_lateral_on_board_mps2"]
+    # heavier wheels: larger dynamic tyre load on the sine road (seed 001)
+    assert r.metrics["sine_tire_load_peak_increase_pct"] > 0
+    assert r.metrics["sine_body_accel_max_increase_pct"] > 0
+    fig, axes = r.plot()
+    assert axes.shape == (2, 2)
+    assert "in-wheel" in r.verdict and all(math.isfinite(x) for x in r.metrics.values())
+
+
+def test_battery_placement_study():
+    r = battery_placement.run_battery_placement()
+    c, f = r.case_metrics("central"), r.case_metrics("four_packs")
+    assert f["cg_height_m"] == pytest.approx(c["cg_height_m"])
+    assert f["yaw_inertia_kgm2"] > c["yaw_inertia_kgm2"]
+    assert f["roll_inertia_kgm2"] > c["roll_inertia_kgm2"]
+    assert c["final_lateral_offset_m"] == pytest.approx(battery_placement.LANE_OFFSET_M, rel=1e-3)
+    assert c["peak_roll_angle_deg"] > 0.1
+    fig, axes = r.plot()
+    assert len(axes) == 2
+
+
+def test_lane_change_steady_roll_matches_design_gradient():
+    """Long constant steer of the lane-change model settles at the designed roll gradient."""
+    from evbench.design.chassis_adaption import design_chassis, roll_stiffness_budget
+
+    v, _ = design_chassis(evbench.load_vehicle("renault_zoe_r135_ze50_2019"))
+    run = battery_placement.lane_change(v, 0.5)
+    assert np.all(np.isfinite(run.roll_angle_rad))
+    grad = roll_stiffness_budget(v)["roll_gradient_rad_per_mps2"]
+    k = int(np.argmax(np.abs(run.lateral_accel_mps2)))
+    # quasi-static roll near the peak of a slow manoeuvre: within 25 % of grad * a_y
+    assert abs(run.roll_angle_rad[k]) == pytest.approx(grad * abs(run.lateral_accel_mps2[k]), rel=0.25)
+
+
+def test_ev_conversion_study(monkeypatch):
+    monkeypatch.setattr(ev_conversion, "DURATION_S", 4.0)
+    r = ev_conversion.run_ev_conversion()
+    assert not r.failed
+    t = r.table().set_index("response")
+    assert t.loc["pitch_angle_rms_rad", "passive_40_60"] != pytest.approx(t.loc["pitch_angle_rms_rad", "passive_60_40"])
+    # active suspension improves the body responses of the converted car
+    assert t.loc["body_vertical_accel_rms_mps2", "active_40_60_improvement_pct"] > 10
+    assert all(math.isfinite(x) for x in r.metrics.values())
+    assert "SAS" in r.verdict
+
+
+def test_quasi_static_limit_is_reported_not_nan():
+    v = evbench.load_vehicle("peugeot_e208_2020")
+    c = steady_state_cornering(v, np.arange(0.5, 20.0, 0.5))
+    assert c.status == "limit reached" and 5.0 < c.max_lateral_accel_mps2 < 12.0
+    assert np.all(np.isfinite(c.steering_wheel_angle_rad))
