@@ -1,0 +1,64 @@
+"""CLI of the powertrain: ``evbench machine show`` and ``evbench charge`` (JSON keys, plots, exit code 2)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+from typer.testing import CliRunner
+
+from evbench.cli import app
+
+
+class _Out:
+    def __init__(self, returncode: int, stdout: str) -> None:
+        self.returncode, self.stdout, self.stderr = returncode, stdout, ""
+
+
+def run(*args: str) -> _Out:
+    """In-process run (fast); bad input is checked through the real entry point below."""
+    r = CliRunner().invoke(app, list(args), catch_exceptions=False)
+    return _Out(r.exit_code, r.stdout)
+
+
+def run_process(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "evbench", *args], capture_output=True, text=True, timeout=300)
+
+
+def test_machine_show_json_and_plot(tmp_path):
+    png = tmp_path / "m.png"
+    p = run("machine", "show", "audi_etron55_2019", "--json", "--plot", str(png))
+    assert p.returncode == 0, p.stderr
+    out = json.loads(p.stdout)
+    assert out["id"] == "audi_etron55_2019"
+    assert [u["axle"] for u in out["drive_units"]] == ["front", "rear"]
+    for u in out["drive_units"]:
+        env = u["envelope"]
+        assert len(env["speed_rpm"]) == len(env["max_torque_nm"])
+        assert max(env["max_torque_nm"]) == pytest.approx(u["peak_torque_nm"], rel=1e-6)
+        assert 0.9 < u["peak_efficiency"] < 0.99 and u["machine_mass_kg"] > 10
+    assert png.stat().st_size > 10_000
+
+
+def test_machine_show_table_and_bad_model():
+    p = run("machine", "show", "tesla_m3_srp_2021", "--model", "ipm")
+    assert p.returncode == 0, p.stderr
+    assert "tesla_m3_srp_2021" in p.stdout
+    bad = run_process("machine", "show", "tesla_m3_srp_2021", "--model", "foo")
+    assert bad.returncode == 2
+    assert len(bad.stderr.strip().splitlines()) == 1 and "accepted" in bad.stderr
+
+
+def test_charge_all_json_has_both_times_and_mean_deviation():
+    p = run("charge", "--all", "--json")
+    assert p.returncode == 0, p.stderr
+    out = json.loads(p.stdout)
+    assert len(out["vehicles"]) == 9
+    for v in out["vehicles"]:
+        assert v["charge_10_80_min"] > 0 and v["charge_10_80_min_ecm"] > 0
+        assert "real_dc_charge_10_80_min" in v
+    assert out["n_with_real"] >= 1 and out["mean_deviation_seed"] is not None
+    t = run("charge", "hyundai_ioniq5_726_awd_2021")
+    assert t.returncode == 0 and "mean deviation" in t.stdout
