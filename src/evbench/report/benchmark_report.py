@@ -93,10 +93,12 @@ def plot_radar(result, vehicle_id: str, ax=None):
     angles = np.linspace(0, 2 * np.pi, len(keys), endpoint=False)
     vals = np.array([v.scores.get(k, np.nan) for k in keys])
     have = np.isfinite(vals)
-    closed = np.append(angles, angles[0])
-    ax.plot(closed, np.append(np.where(have, vals, 0.0), vals[0] if have[0] else 0.0), color="#2b6cb0", lw=1.5)
-    ax.fill(closed, np.append(np.where(have, vals, 0.0), vals[0] if have[0] else 0.0), color="#2b6cb0", alpha=0.2)
-    ax.plot(angles[have], vals[have], "o", color="#2b6cb0", ms=4)
+    # polygon through the scored axes only (a missing criterion is not a zero score)
+    ang, val = angles[have], vals[have]
+    if len(ang):
+        ax.plot(np.append(ang, ang[0]), np.append(val, val[0]), color="#2b6cb0", lw=1.5)
+        ax.fill(np.append(ang, ang[0]), np.append(val, val[0]), color="#2b6cb0", alpha=0.2)
+        ax.plot(ang, val, "o", color="#2b6cb0", ms=4)
     ax.plot(angles[~have], np.zeros((~have).sum()), "o", mfc="white", mec=NEUTRAL, ms=4)
     ax.set_xticks(angles, [lab + ("" if h else "\n(n/a)") for lab, h in zip(labels, have, strict=True)], fontsize=7)
     ax.set_ylim(0, 100)
@@ -251,7 +253,8 @@ def _explanations(result) -> str:
             )
         for n in v.notes + ex.get("notes", []):
             body.append(f"<div class='note'>{_esc(n)}</div>")
-        parts.append(f"<details><summary>{_esc(v.name)} ({_esc(v.id)})</summary>{''.join(body)}</details>")
+        opened = " open" if not parts else ""  # the first (best ranked) vehicle is shown unfolded
+        parts.append(f"<details{opened}><summary>{_esc(v.name)} ({_esc(v.id)})</summary>{''.join(body)}</details>")
     return "".join(parts) or "<p>No explanations computed.</p>"
 
 

@@ -65,7 +65,7 @@ criteria:
     direction: higher_is_better
     weight_key: head_space
     group: comfort
-    provider: packaging
+    provider: reference
   - name: h61_2
     label: "head room H61-2"
     unit: mm
@@ -74,7 +74,7 @@ criteria:
     direction: higher_is_better
     weight_key: head_space
     group: comfort
-    provider: packaging
+    provider: reference
   - name: l50_2
     label: "leg room L50-2"
     unit: mm
@@ -83,7 +83,7 @@ criteria:
     direction: higher_is_better
     weight_key: leg_space
     group: comfort
-    provider: packaging
+    provider: reference
   - name: trunk
     label: "trunk volume"
     unit: l
@@ -92,7 +92,7 @@ criteria:
     direction: higher_is_better
     weight_key: trunk
     group: comfort
-    provider: packaging
+    provider: reference
 
 weight_labels:
   acceleration: "acceleration time"
