@@ -133,3 +133,14 @@ def test_every_builtin_drive_unit_has_a_scaled_machine():
             assert 0.5 < sm.scale_factor < 2.0
             assert 10.0 < sm.mass_kg < 150.0
             assert math.isfinite(sm.volume_m3) and sm.volume_m3 > 0
+
+
+def test_envelope_at_lower_voltage_moves_the_corner():
+    m = scale_reference("PMSM", 300.0, 150e3, 1600.0).machine_map()
+    corner = 150e3 / 300.0
+    t_full, _ = m.envelope_at_voltage(1.2 * corner, 1.0)
+    t_low, _ = m.envelope_at_voltage(1.2 * corner, 0.8)
+    assert float(t_full) == pytest.approx(300.0 / 1.2, rel=0.02)
+    assert float(t_low) == pytest.approx(0.8 * 300.0 / 1.2, rel=0.02)  # constant power scales with V
+    t0, _ = m.envelope_at_voltage(0.5 * corner, 0.8)
+    assert float(t0) == pytest.approx(300.0)

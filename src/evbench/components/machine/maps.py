@@ -64,6 +64,16 @@ class MachineMap:
         s = np.asarray(speed_radps, float)
         return np.interp(s, self.speed_radps, self.max_torque_nm), np.interp(s, self.speed_radps, self.min_torque_nm)
 
+    def envelope_at_voltage(self, speed_radps, voltage_ratio: float) -> tuple[np.ndarray, np.ndarray]:
+        """(max, min) torque at speed when the DC voltage is ``voltage_ratio`` x the map's voltage, N m.
+
+        Field weakening starts where the back-EMF reaches the voltage limit, so the envelope's speed axis
+        scales with the voltage: T(omega, V) = T(omega V_map / V, V_map) (the rule of the ECM-mode kernel;
+        exact for the constant-power part of a machine whose flux is voltage-limited, ratio clamped to <= 1).
+        """
+        r = min(max(float(voltage_ratio), 1e-6), 1.0)
+        return self.envelope(np.asarray(speed_radps, float) / r)
+
     def efficiency(self, speed_radps, torque_nm) -> np.ndarray:
         """Efficiency (motoring: P_mech/P_el, generating: P_el/P_mech); NaN where undefined (T*w = 0)."""
         s, t = np.broadcast_arrays(np.asarray(speed_radps, float), np.asarray(torque_nm, float))
