@@ -23,6 +23,7 @@ _LAZY = {
     "evaluate_vehicle": "evbench.evaluate.evaluation",
     "iso2631_weighting": "evbench.components.iso2631",
     "iso8608_road": "evbench.components.road",
+    "load_tire": "evbench.components.tire",
 }
 
 

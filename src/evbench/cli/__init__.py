@@ -13,7 +13,7 @@ import typer
 
 from ..errors import InputError, SimulationError
 
-COMMAND_MODULES = ("vehicles", "drive", "evaluate", "study", "concept_studies", "machine", "charge", "benchmark", "ride", "reference")
+COMMAND_MODULES = ("vehicles", "drive", "evaluate", "study", "concept_studies", "machine", "charge", "benchmark", "ride", "reference", "maneuver")
 
 app = typer.Typer(
     name="evbench",

@@ -22,6 +22,7 @@ PROVIDERS: dict[str, str] = {
     "powertrain": "evbench.maneuvers.powertrain_metrics:powertrain_metrics",
     "ride": "evbench.maneuvers.ride_metrics:ride_metrics",
     "reference": "evbench.design.reference_metrics:reference_metrics",
+    "handling": "evbench.maneuvers.handling_metrics:handling_metrics",
 }
 
 

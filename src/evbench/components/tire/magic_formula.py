@@ -46,7 +46,7 @@ def _mf_cos(b: float, c: float, e: float, x: float) -> float:
     return math.cos(c * math.atan(bx - e * (bx - math.atan(bx))))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def mf_forces(c, fz_n, kappa, alpha_rad, gamma_rad, vx_mps, mirror, with_moments):
     """Combined-slip Fx, Fy, Mz, Mx, My (N, N m) of tyre ``c`` (an MFCoefficients tuple), ISO W-axis.
 
@@ -111,16 +111,22 @@ def mf_forces(c, fz_n, kappa, alpha_rad, gamma_rad, vx_mps, mirror, with_moments
     cxa = c.RCX1
     exa = min(c.REX1 + c.REX2 * dfz, 1.0)
     shxa = c.RHX1
-    gxa = _mf_cos(bxa, cxa, exa, alpha + shxa) / _mf_cos(bxa, cxa, exa, shxa)
+    gxa = _mf_cos(bxa, cxa, exa, alpha + shxa)
+    if shxa != 0.0:
+        gxa /= _mf_cos(bxa, cxa, exa, shxa)
     fx = gxa * fx0
 
     byk = (c.RBY1 + c.RBY4 * gs * gs) * c.LYKA / math.sqrt(1.0 + (c.RBY2 * (alpha - c.RBY3)) ** 2)
     cyk = c.RCY1
     eyk = min(c.REY1 + c.REY2 * dfz, 1.0)
     shyk = c.RHY1 + c.RHY2 * dfz
-    gyk = _mf_cos(byk, cyk, eyk, kappa + shyk) / _mf_cos(byk, cyk, eyk, shyk)
-    dvyk = muy * fz * (c.RVY1 + c.RVY2 * dfz + c.RVY3 * gs) / math.sqrt(1.0 + (c.RVY4 * alpha) ** 2)
-    svyk = dvyk * math.sin(c.RVY5 * math.atan(c.RVY6 * kappa)) * c.LVYKA
+    gyk = _mf_cos(byk, cyk, eyk, kappa + shyk)
+    if shyk != 0.0:
+        gyk /= _mf_cos(byk, cyk, eyk, shyk)
+    dvyk = muy * fz * (c.RVY1 + c.RVY2 * dfz + c.RVY3 * gs)
+    svyk = 0.0
+    if dvyk != 0.0:
+        svyk = dvyk / math.sqrt(1.0 + (c.RVY4 * alpha) ** 2) * math.sin(c.RVY5 * math.atan(c.RVY6 * kappa)) * c.LVYKA
     fy = gyk * fy0 + svyk
 
     mz = 0.0

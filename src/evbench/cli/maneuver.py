@@ -1,0 +1,126 @@
+"""``evbench maneuver NAME VEHICLE... [--speed KMH] [--search] [--set key=value] [--json] [--plot FILE]``
+and ``evbench maneuver list``."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+
+from .common import console, fmt, print_json
+
+_SPEED_FIELD = {"constant-radius": "start_speed_kmh", "accel-cornering": "start_speed_kmh"}
+_SEARCHABLE = ("slalom", "lane-change")
+
+
+def _parse_set(items: list[str] | None) -> dict:
+    from ..errors import InputError
+
+    out: dict = {}
+    for item in items or []:
+        if "=" not in item:
+            raise InputError(f"--set {item!r}: expected key=value", field="--set")
+        k, v = item.split("=", 1)
+        try:
+            out[k.strip()] = int(v) if v.strip().lstrip("-").isdigit() else float(v)
+        except ValueError:
+            out[k.strip()] = v.strip()
+    return out
+
+
+def _make_command(name: str):
+    def command(
+        vehicles: Annotated[list[str] | None, typer.Argument(help="built-in ids or YAML paths")] = None,
+        all_: Annotated[bool, typer.Option("--all", help="every built-in vehicle")] = False,
+        specs: Annotated[str | None, typer.Option(help="spec sheet the ids refer to")] = None,
+        speed: Annotated[float | None, typer.Option("--speed", help="test speed, km/h")] = None,
+        search: Annotated[bool, typer.Option("--search", help="slalom/lane-change: highest passing speed")] = False,
+        set_: Annotated[list[str] | None, typer.Option("--set", help="manoeuvre parameter key=value")] = None,
+        json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
+        plot: Annotated[
+            str | None, typer.Option("--plot", help="write a figure (PNG/SVG); id added for several")
+        ] = None,
+    ) -> None:
+        from pathlib import Path
+
+        from ..errors import InputError
+        from ..maneuvers.handling import maneuver_from_dict
+        from .common import select_vehicles
+
+        params = _parse_set(set_)
+        if speed is not None:
+            if not 5.0 <= speed <= 250.0:
+                raise InputError(f"--speed {speed} outside 5-250 km/h", field="--speed")
+            params[_SPEED_FIELD.get(name, "speed_kmh")] = speed
+        if search and name not in _SEARCHABLE:
+            raise InputError(f"--search works for {', '.join(_SEARCHABLE)} only", field="--search")
+        man = maneuver_from_dict({"maneuver": name, **params})
+        fleet = select_vehicles(vehicles, all_, specs)
+        results = []
+        for v in fleet:
+            if search:
+                best_speed, res, runs = man.max_speed(v)
+                res.notes.append(f"bisection: {runs} runs")
+                if best_speed is None:
+                    res.fail("no passing speed in the search range", res.failed_at_s or 0.0)
+                else:
+                    res.metrics["max_passing_speed_kmh"] = float(best_speed)
+            else:
+                res = man.run(v)
+            results.append(res)
+            if plot:
+                p = Path(plot)
+                out = p if len(fleet) == 1 else p.with_name(f"{p.stem}_{v.id}{p.suffix or '.png'}")
+                fig, _ = res.plot(str(out))
+                import matplotlib.pyplot as plt
+
+                plt.close(fig)
+        if json_:
+            print_json({"maneuver": name, "results": [r.summary() for r in results]})
+            return
+        from rich.table import Table
+
+        keys = sorted({k for r in results for k in r.metrics})
+        t = Table(title=f"maneuver {name}")
+        for c in ("vehicle", "status", *keys):
+            t.add_column(c)
+        for r in results:
+            status = r.status if r.ok else f"{r.status} at {r.failed_at_s:.2f} s"
+            t.add_row(r.vehicle_id, status, *(fmt(r.metrics.get(k), 3) for k in keys))
+        console().print(t)
+
+    command.__doc__ = None
+    return command
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``evbench maneuver`` (one subcommand per manoeuvre, plus ``list``)."""
+    from ..maneuvers.handling import DESCRIPTIONS
+
+    man_app = typer.Typer(help="Handling manoeuvres (ISO 4138, ISO 7401, ISO 3888-2, NHTSA fishhook, 18 m slalom).",
+                          no_args_is_help=True)  # fmt: skip
+    app.add_typer(man_app, name="maneuver")
+
+    @man_app.command("list")
+    def list_cmd(json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False) -> None:
+        """List the manoeuvres and their parameters."""
+        from dataclasses import fields
+
+        from ..maneuvers.handling import MANEUVERS
+
+        rows = {n: {"description": DESCRIPTIONS[n], "parameters": {f.name: f.default for f in fields(c)}}
+                for n, c in MANEUVERS.items()}  # fmt: skip
+        if json_:
+            print_json({"maneuvers": rows})
+            return
+        from rich.table import Table
+
+        t = Table(title="manoeuvres")
+        for c in ("name", "description", "parameters (--set key=value)"):
+            t.add_column(c)
+        for n, r in rows.items():
+            t.add_row(n, r["description"], ", ".join(f"{k}={v}" for k, v in r["parameters"].items()))
+        console().print(t)
+
+    for name, desc in DESCRIPTIONS.items():
+        man_app.command(name, help=desc)(_make_command(name))

@@ -1,0 +1,60 @@
+"""Handling manoeuvres as data (frozen dataclasses) with runners returning :class:`HandlingResult`.
+
+``MANEUVERS`` maps the CLI names to the classes; ``maneuver_from_dict({"maneuver": "slalom", ...})``
+builds one from YAML/JSON data. Every runner accepts a ``Vehicle`` or a prepared :class:`HandlingSetup`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import fields
+
+from ...errors import InputError
+from .course import AcceleratingCornering, DoubleLaneChange, Fishhook, Slalom
+from .result import HandlingResult
+from .setup import HandlingSetup, as_setup, setup_for
+from .steady_state import ConstantRadius, RampSteer
+from .transient import FrequencyResponseResult, RandomSteer, SineSweep, StepSteer
+
+MANEUVERS = {
+    "ramp-steer": RampSteer,
+    "constant-radius": ConstantRadius,
+    "step-steer": StepSteer,
+    "sine-sweep": SineSweep,
+    "random-steer": RandomSteer,
+    "lane-change": DoubleLaneChange,
+    "fishhook": Fishhook,
+    "accel-cornering": AcceleratingCornering,
+    "slalom": Slalom,
+}
+DESCRIPTIONS = {
+    "ramp-steer": "ISO 4138 steady-state circular, constant speed + slow steering ramp: gradients, max a_y",
+    "constant-radius": "ISO 4138 steady-state circular on a fixed radius, slowly increasing speed",
+    "step-steer": "ISO 7401 step steer: response times, overshoot",
+    "sine-sweep": "ISO 7401 sine sweep: yaw-rate / a_y frequency response (Bode)",
+    "random-steer": "ISO 7401 random steer: frequency response",
+    "lane-change": "ISO 3888-2 double lane change: pass/fail (--search: max passing speed)",
+    "fishhook": "NHTSA fishhook with roll-rate feedback: peak roll, two-wheel lift",
+    "accel-cornering": "constant-radius cornering while accelerating (seed 001): slips, steering",
+    "slalom": "18 m slalom, 10 cones: pass/fail (--search: highest mean speed by bisection)",
+}
+
+
+def maneuver_from_dict(data: dict):
+    """Manoeuvre object from ``{"maneuver": name, **parameters}`` (unknown keys are rejected)."""
+    data = dict(data)
+    name = data.pop("maneuver", None)
+    if name not in MANEUVERS:
+        raise InputError(f"unknown maneuver {name!r}; accepted: {', '.join(MANEUVERS)}", field="maneuver")
+    cls = MANEUVERS[name]
+    known = {f.name for f in fields(cls)}
+    for k in data:
+        if k not in known:
+            raise InputError(f"unknown parameter {k!r} of {name}; accepted: {', '.join(sorted(known))}", field=k)
+    return cls(**data)
+
+
+__all__ = [
+    "DESCRIPTIONS", "MANEUVERS", "AcceleratingCornering", "ConstantRadius", "DoubleLaneChange", "Fishhook",
+    "FrequencyResponseResult", "HandlingResult", "HandlingSetup", "RampSteer", "RandomSteer", "SineSweep",
+    "Slalom", "StepSteer", "as_setup", "maneuver_from_dict", "setup_for",
+]  # fmt: skip

@@ -1,0 +1,81 @@
+"""Helpers shared by the manoeuvre runners: kernel inputs and the run call."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ...models.double_track import initial_state
+from .setup import HandlingSetup
+from .simulate import (
+    SPEED_COAST,
+    SPEED_TRACK,
+    STEER_FISHHOOK,
+    STEER_PATH,
+    STEER_TABLE,
+    SpeedInput,
+    SteerInput,
+    simulate,
+)
+
+_D = np.zeros(1)
+
+
+def steer_table(t_s, sw_rad) -> SteerInput:
+    """Open-loop steering-wheel angle table."""
+    return SteerInput(STEER_TABLE, np.asarray(t_s, float), np.asarray(sw_rad, float), _D, _D, _D, _D, _D,
+                      0.0, 0.0, 0.0, 0.0, 1.0)  # fmt: skip
+
+
+def steer_path(path_x, path_y, path_s, path_psi, path_kappa) -> SteerInput:
+    """Preview driver on a path (arrays from :func:`evbench.control.driver.path_from_points`)."""
+    f = [np.ascontiguousarray(a, dtype=float) for a in (path_x, path_y, path_s, path_psi, path_kappa)]
+    return SteerInput(STEER_PATH, _D, _D, *f, 0.0, 0.0, 0.0, 0.0, 1.0)
+
+
+def steer_fishhook(amplitude_rad, rate_radps, roll_rate_radps, hold_s, direction) -> SteerInput:
+    """NHTSA fishhook programme (roll-rate feedback)."""
+    return SteerInput(STEER_FISHHOOK, _D, _D, _D, _D, _D, _D, _D, float(amplitude_rad), float(rate_radps),
+                      float(roll_rate_radps), float(hold_s), float(direction))  # fmt: skip
+
+
+def speed_coast() -> SpeedInput:
+    """No wheel torque (throttle released)."""
+    return SpeedInput(SPEED_COAST, np.zeros(2), np.zeros(2))
+
+
+def speed_track(t_s, v_mps) -> SpeedInput:
+    """PI speed driver on a reference table."""
+    return SpeedInput(SPEED_TRACK, np.asarray(t_s, float), np.asarray(v_mps, float))
+
+
+def speed_constant(v_mps: float) -> SpeedInput:
+    """PI speed driver holding one speed."""
+    return speed_track([0.0, 1e6], [v_mps, v_mps])
+
+
+def run(setup: HandlingSetup, duration_s: float, steer: SteerInput, speed: SpeedInput, v0_mps: float,
+        x0: np.ndarray | None = None):  # fmt: skip
+    """Run the closed-loop kernel; returns the raw kernel tuple."""
+    n = max(int(round(duration_s / setup.dt_s)), 1)
+    x = initial_state(setup.params, float(v0_mps)) if x0 is None else x0
+    cf, sf, cr, sr = setup.tire_args
+    return simulate(x, setup.params, cf, sf, cr, sr, float(setup.dt_s), n, steer, speed, setup.driver,
+                    setup.drivetrain, setup.limits, float(setup.wheelbase_m), float(setup.steering_ratio))  # fmt: skip
+
+
+def linear_fit(x: np.ndarray, y: np.ndarray, lo: float, hi: float) -> tuple[float, int]:
+    """Slope of y over x for lo <= x <= hi (least squares) and the number of points used (nan if < 10)."""
+    m = (x >= lo) & (x <= hi)
+    if m.sum() < 10:
+        return math.nan, int(m.sum())
+    return float(np.polyfit(x[m], y[m], 1)[0]), int(m.sum())
+
+
+def moving_average(y: np.ndarray, n: int) -> np.ndarray:
+    """Centred moving average over n samples (edges shortened)."""
+    if n <= 1 or y.size < n:
+        return y.copy()
+    k = np.ones(n) / n
+    return np.convolve(y, k, mode="same")

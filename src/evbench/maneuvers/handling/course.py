@@ -1,0 +1,321 @@
+"""Course manoeuvres: ISO 3888-2 double lane change, 18 m slalom, NHTSA fishhook, accelerating cornering.
+
+Course geometry is generated from the vehicle (ISO 3888-2 lane widths from the vehicle width). Cone or
+lane-boundary contact is checked on the body rectangle (length x width, overhangs split equally front and
+rear: assumption) at every time step.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...control.driver import path_from_points
+from ...units import KMH_PER_MPS
+from .common import run, speed_coast, speed_constant, speed_track, steer_fishhook, steer_path, steer_table
+from .result import HandlingResult
+from .setup import as_setup
+
+CONE_RADIUS_M = 0.15
+
+
+def _body_corners(setup, ch) -> np.ndarray:
+    """(n, 4, 2) global corner positions of the body rectangle."""
+    v = setup.vehicle
+    over = 0.5 * (v.dimensions.length_m - v.dimensions.wheelbase_m)
+    front, rear = setup.params.a_m + over, -(setup.params.b_m + over)
+    half_w = 0.5 * v.dimensions.width_m
+    local = np.array([[front, half_w], [front, -half_w], [rear, half_w], [rear, -half_w]])
+    c, s = np.cos(ch["yaw_rad"]), np.sin(ch["yaw_rad"])
+    gx = ch["x_m"][:, None] + c[:, None] * local[None, :, 0] - s[:, None] * local[None, :, 1]
+    gy = ch["y_m"][:, None] + s[:, None] * local[None, :, 0] + c[:, None] * local[None, :, 1]
+    return np.stack([gx, gy], axis=-1)
+
+
+def _cone_hits(setup, ch, cones: np.ndarray) -> int | None:
+    """First time index at which a cone lies inside the body rectangle (grown by the cone radius)."""
+    v = setup.vehicle
+    over = 0.5 * (v.dimensions.length_m - v.dimensions.wheelbase_m)
+    front, rear = setup.params.a_m + over + CONE_RADIUS_M, -(setup.params.b_m + over + CONE_RADIUS_M)
+    half_w = 0.5 * v.dimensions.width_m + CONE_RADIUS_M
+    c, s = np.cos(ch["yaw_rad"]), np.sin(ch["yaw_rad"])
+    first = None
+    for cx, cy in cones:
+        dx, dy = cx - ch["x_m"], cy - ch["y_m"]
+        xl = c * dx + s * dy
+        yl = -s * dx + c * dy
+        hit = np.nonzero((xl < front) & (xl > rear) & (np.abs(yl) < half_w))[0]
+        if hit.size and (first is None or hit[0] < first):
+            first = int(hit[0])
+    return first
+
+
+def _blend(x, x0, x1, y0, y1):
+    w = np.clip((x - x0) / (x1 - x0), 0.0, 1.0)
+    return y0 + (y1 - y0) * (0.5 - 0.5 * np.cos(math.pi * w))
+
+
+@dataclass(frozen=True)
+class DoubleLaneChange:
+    """ISO 3888-2 obstacle avoidance at ``speed_kmh`` (throttle released at entry); pass/fail.
+
+    Lanes: 1 (12 m, 1.1 W + 0.25), gap 13.5 m, 2 (11 m, W + 1, offset 1 m to the left), gap 12.5 m,
+    3 (12 m, 1.3 W + 0.25 but >= 3 m, right edges of lanes 1 and 3 aligned).
+    """
+
+    speed_kmh: float = 50.0
+    run_up_m: float = 30.0
+    cones_per_side: int = 3  # per lane boundary: start, middle, end (assumed layout)
+    path_transitions_m: tuple[float, float, float, float] = (11.0, 28.0, 35.0, 47.0)  # driver line blends (m)
+
+    name = "lane-change"
+
+    def lanes(self, width_m: float) -> list[tuple[float, float, float, float]]:
+        """(x_start, x_end, y_right, y_left) of the three lanes, m."""
+        w1 = 1.1 * width_m + 0.25
+        w3 = width_m + 1.0
+        w5 = max(1.3 * width_m + 0.25, 3.0)
+        r3 = 0.5 * w1 + 1.0
+        return [(0.0, 12.0, -0.5 * w1, 0.5 * w1), (25.5, 36.5, r3, r3 + w3), (49.0, 61.0, -0.5 * w1, -0.5 * w1 + w5)]
+
+    def run(self, vehicle_or_setup) -> HandlingResult:
+        """Run once; status 'ok' when no cone (at the lane boundaries) touched the body."""
+        setup = as_setup(vehicle_or_setup)
+        v = self.speed_kmh / KMH_PER_MPS
+        lanes = self.lanes(setup.vehicle.dimensions.width_m)
+        yc = [0.5 * (lo + hi) for _, _, lo, hi in lanes]
+        xs = np.arange(-self.run_up_m, 100.0, 0.25)
+        # driver path: lane centres, cosine transitions through the gaps, a little lead into each gap
+        x1, x2, x3, x4 = self.path_transitions_m
+        ys = np.where(xs < 0.5 * (x2 + x3), _blend(xs, x1, x2, yc[0], yc[1]), _blend(xs, x3, x4, yc[1], yc[2]))
+        path = path_from_points(xs, ys)
+        from ...models.double_track import S, initial_state
+
+        x0 = initial_state(setup.params, v)
+        x0[S.X] = -self.run_up_m
+        dur = (self.run_up_m + 75.0) / v
+        raw = run(setup, dur, steer_path(*path), speed_coast(), v, x0=x0)
+        res = HandlingResult.from_kernel(self.name, setup, raw)
+        res.extra["overlays"] = {"path": (xs, ys)}
+        cones = []
+        for x_a, x_b, lo, hi in lanes:
+            for xx in np.linspace(x_a, x_b, self.cones_per_side):
+                cones += [(xx, lo - CONE_RADIUS_M), (xx, hi + CONE_RADIUS_M)]
+        cones_arr = np.array(cones)
+        res.extra["overlays"]["cones"] = (cones_arr[:, 0], cones_arr[:, 1])
+        ch = res.channels
+        hit = _cone_hits(setup, ch, cones_arr)
+        if hit is not None:
+            res.fail("hit a cone", hit * res.dt_s)
+        entry = np.nonzero(ch["x_m"] >= 0.0)[0]
+        if entry.size:
+            res.set_metric("entry_speed_kmh", ch["vx_mps"][entry[0]] * KMH_PER_MPS)
+        res.set_metric("max_lateral_accel_mps2", float(np.max(np.abs(ch["lateral_accel_mps2"]))))
+        res.set_metric("max_steering_wheel_deg", math.degrees(float(np.max(np.abs(ch["steering_wheel_rad"])))))
+        res.set_metric("passed", 1.0 if res.ok else 0.0)
+        return res
+
+    def max_speed(self, vehicle_or_setup, lo_kmh: float = 40.0, hi_kmh: float = 120.0, tol_kmh: float = 0.5):
+        """Highest passing entry speed by bisection: (entry speed km/h or None, that run, runs)."""
+        return _max_speed(self, vehicle_or_setup, lo_kmh, hi_kmh, tol_kmh, "entry_speed_kmh")
+
+
+@dataclass(frozen=True)
+class Slalom:
+    """18 m slalom: ``n_cones`` cones on a line, ``spacing_m`` apart, passed alternately at constant speed."""
+
+    speed_kmh: float = 60.0
+    n_cones: int = 10
+    spacing_m: float = 18.0
+    path_clearance_m: float = 0.35  # driver line passes each cone this far beyond half the vehicle width
+    run_up_m: float = 60.0
+    spin_sideslip_deg: float = 12.0
+
+    name = "slalom"
+
+    def cones(self) -> np.ndarray:
+        """Cone positions (x, y), m."""
+        return np.array([[k * self.spacing_m, 0.0] for k in range(self.n_cones)])
+
+    def run(self, vehicle_or_setup) -> HandlingResult:
+        """Run once at ``speed_kmh``; fails on a cone hit, a spin (sideslip limit) or leaving the line."""
+        from ...models.double_track import S, initial_state
+
+        setup = as_setup(vehicle_or_setup)
+        v = self.speed_kmh / KMH_PER_MPS
+        amp = 0.5 * setup.vehicle.dimensions.width_m + self.path_clearance_m
+        sp = self.spacing_m
+        end = (self.n_cones - 1) * sp
+        xs = np.arange(-self.run_up_m, end + 3.0 * sp, 0.25)
+        # driver line: cosine weave through the cones (A at odd/even cones alternately, zero slope there),
+        # with a cosine lead-in over one spacing before the first cone and a lead-out after the last
+        weave = amp * np.cos(math.pi * xs / sp)
+        ys = np.where(xs < -sp, _blend(xs, -2 * sp, -sp, 0.0, -amp), weave)
+        x_out = end + sp
+        ys = np.where(xs > x_out, _blend(xs, x_out, x_out + sp, amp * math.cos(math.pi * x_out / sp), 0.0), ys)
+        path = path_from_points(xs, ys)
+        x0 = initial_state(setup.params, v)
+        x0[S.X] = -self.run_up_m
+        dur = (self.run_up_m + end + 10.0) / v
+        raw = run(setup, dur, steer_path(*path), speed_constant(v), v, x0=x0)
+        res = HandlingResult.from_kernel(self.name, setup, raw)
+        ch = res.channels
+        res.extra["overlays"] = {"path": (xs, ys), "cones": (self.cones()[:, 0], self.cones()[:, 1])}
+        hit = _cone_hits(setup, ch, self.cones())
+        if hit is not None:
+            res.fail("hit a cone", hit * res.dt_s)
+        spin = np.nonzero(np.abs(ch["sideslip_rad"]) > math.radians(self.spin_sideslip_deg))[0]
+        if spin.size:
+            res.fail("spun (sideslip above limit)", spin[0] * res.dt_s)
+        t = ch["time_s"]
+        i0 = np.nonzero(ch["x_m"] >= 0.0)[0]
+        i1 = np.nonzero(ch["x_m"] >= end)[0]
+        if res.ok and i0.size and i1.size:
+            res.set_metric("mean_speed_kmh", end / (t[i1[0]] - t[i0[0]]) * KMH_PER_MPS)
+        elif res.ok:
+            res.fail("did not complete the course", t[-1])
+        res.set_metric("max_lateral_accel_mps2", float(np.max(np.abs(ch["lateral_accel_mps2"]))))
+        res.set_metric("max_sideslip_deg", math.degrees(float(np.max(np.abs(ch["sideslip_rad"])))))
+        return res
+
+    def max_speed(self, vehicle_or_setup, lo_kmh: float = 30.0, hi_kmh: float = 110.0, tol_kmh: float = 0.5):
+        """Highest passing speed by bisection: (mean speed km/h or None, fastest passing run, runs)."""
+        return _max_speed(self, vehicle_or_setup, lo_kmh, hi_kmh, tol_kmh, "mean_speed_kmh")
+
+
+@dataclass(frozen=True)
+class Fishhook:
+    """NHTSA fishhook: steer to A = 6.5 x delta_H(0.3 g) at 720 deg/s, dwell until the roll rate falls to
+    1.5 deg/s, counter-steer to -A, hold 3 s, return; throttle released. delta_H(0.3 g) from a slowly
+    increasing steer (13.5 deg/s) at the same speed."""
+
+    speed_kmh: float = 80.0
+    amplitude_factor: float = 6.5
+    steer_rate_deg_s: float = 720.0
+    roll_rate_threshold_deg_s: float = 1.5
+    hold_s: float = 3.0
+    direction: str = "left-right"
+
+    name = "fishhook"
+
+    def steer_at_03g(self, setup) -> float:
+        """Steering-wheel angle at 0.3 g from the slowly increasing steer (rad)."""
+        v = self.speed_kmh / KMH_PER_MPS
+        rate = math.radians(13.5)
+        t = [0.0, 0.5, 0.5 + 8.0]
+        raw = run(setup, 8.5, steer_table(t, [0.0, 0.0, rate * 8.0]), speed_constant(v), v)
+        r = HandlingResult.from_kernel("sis", setup, raw)
+        ay = r.channels["lateral_accel_mps2"]
+        idx = np.nonzero(ay >= 0.3 * 9.80665)[0]
+        if not idx.size:
+            return math.nan
+        return float(r.steering_wheel_rad[idx[0]])
+
+    def run(self, vehicle_or_setup) -> HandlingResult:
+        """Run; metrics: peak roll angle, two-wheel lift (0/1), minimum wheel load, peak lateral accel."""
+        setup = as_setup(vehicle_or_setup)
+        v = self.speed_kmh / KMH_PER_MPS
+        d03 = self.steer_at_03g(setup)
+        if not math.isfinite(d03):
+            res = HandlingResult(self.name, setup.vehicle.id, setup.dt_s, np.zeros((1, 26)), np.zeros((1, 35)),
+                                 np.zeros((1, 5)), np.zeros(1), setup.steering_ratio)  # fmt: skip
+            res.fail("0.3 g not reached in the slowly increasing steer", 0.0)
+            return res
+        sign = 1.0 if self.direction == "left-right" else -1.0
+        amp = self.amplitude_factor * d03
+        steer = steer_fishhook(amp, math.radians(self.steer_rate_deg_s), math.radians(self.roll_rate_threshold_deg_s),
+                               self.hold_s, sign)  # fmt: skip
+        raw = run(setup, 1.0 + 2.0 + self.hold_s + 2.0, steer, speed_coast(), v)
+        res = HandlingResult.from_kernel(self.name, setup, raw)
+        ch = res.channels
+        fz = np.stack([ch[f"fz_{w}_n"] for w in ("fl", "fr", "rl", "rr")], axis=1)
+        lift_left = (fz[:, 0] <= 1.0) & (fz[:, 2] <= 1.0)
+        lift_right = (fz[:, 1] <= 1.0) & (fz[:, 3] <= 1.0)
+        lift = np.nonzero(lift_left | lift_right)[0]
+        res.set_metric("fishhook_peak_roll_deg", math.degrees(float(np.max(np.abs(ch["roll_rad"])))))
+        res.set_metric("two_wheel_lift", 1.0 if lift.size else 0.0)
+        if lift.size:
+            res.notes.append(f"two-wheel lift at {lift[0] * res.dt_s:.2f} s")
+        res.set_metric("min_wheel_load_n", float(np.min(fz)))
+        res.set_metric("peak_lateral_accel_mps2", float(np.max(np.abs(ch["lateral_accel_mps2"]))))
+        res.set_metric("steering_wheel_amplitude_deg", math.degrees(amp))
+        res.set_metric("peak_roll_rate_deg_s", math.degrees(float(np.max(np.abs(ch["roll_rate_radps"])))))
+        return res
+
+
+@dataclass(frozen=True)
+class AcceleratingCornering:
+    """Seed 001 constant-radius cornering with acceleration: steady circle at ``start_speed_kmh``, then a
+    longitudinal acceleration to ``end_speed_kmh`` while the driver holds the radius."""
+
+    radius_m: float = 40.0
+    start_speed_kmh: float = 30.0
+    end_speed_kmh: float = 60.0
+    accel_mps2: float = 1.5
+    steady_s: float = 4.0
+    path_tolerance_m: float = 1.5
+
+    name = "accel-cornering"
+
+    def run(self, vehicle_or_setup) -> HandlingResult:
+        """Run; metrics: steering before/after, per-axle max slip ratio and slip angle, path deviation."""
+        setup = as_setup(vehicle_or_setup)
+        R = self.radius_m
+        v0, v1 = self.start_speed_kmh / KMH_PER_MPS, self.end_speed_kmh / KMH_PER_MPS
+        t_acc = 2.0 + self.steady_s
+        t_end = t_acc + (v1 - v0) / self.accel_mps2 + 1.0
+        th = np.linspace(-math.pi / 2, -math.pi / 2 + 2 * math.pi * 3, 4000)
+        px = np.concatenate([[-v0 * 2.0], R * np.cos(th)])
+        py = np.concatenate([[0.0], R + R * np.sin(th)])
+        raw = run(setup, t_end, steer_path(*path_from_points(px, py)),
+                  speed_track([0.0, t_acc, t_end - 1.0], [v0, v0, v1]), v0)  # fmt: skip
+        res = HandlingResult.from_kernel(self.name, setup, raw)
+        res.extra["overlays"] = {"circle": (px, py)}
+        ch = res.channels
+        t = ch["time_s"]
+        err = np.hypot(ch["x_m"], ch["y_m"] - R) - R
+        on = (t > 2.0) & (ch["x_m"] > 0)
+        dev = float(np.max(np.abs(err[on]))) if on.any() else 0.0
+        res.set_metric("max_path_deviation_m", dev)
+        if dev > self.path_tolerance_m and res.ok:
+            bad = np.nonzero(on & (np.abs(err) > self.path_tolerance_m))[0][0]
+            res.fail("could not hold the radius (path deviation above tolerance)", t[bad])
+        i_before = int(np.searchsorted(t, t_acc - 0.2))
+        res.set_metric("steering_wheel_steady_deg", math.degrees(float(ch["steering_wheel_rad"][i_before])))
+        res.set_metric("steering_wheel_end_deg", math.degrees(float(ch["steering_wheel_rad"][-1])))
+        acc = t >= t_acc
+        for ax, wheels in (("front", ("fl", "fr")), ("rear", ("rl", "rr"))):
+            res.set_metric(
+                f"max_slip_ratio_{ax}", float(max(np.max(np.abs(ch[f"slip_ratio_{w}"][acc])) for w in wheels))
+            )
+            res.set_metric(f"max_slip_angle_{ax}_deg",
+                           math.degrees(float(max(np.max(np.abs(ch[f"slip_angle_{w}_rad"][acc])) for w in wheels))))  # fmt: skip
+        res.set_metric("end_lateral_accel_mps2", float(ch["lateral_accel_mps2"][-1]))
+        return res
+
+
+def _max_speed(man, vehicle_or_setup, lo_kmh: float, hi_kmh: float, tol_kmh: float, key: str):
+    """Bisection on ``speed_kmh``: (metric ``key`` of the fastest passing run or None, that run, runs)."""
+    from dataclasses import replace
+
+    setup = as_setup(vehicle_or_setup)
+    first = replace(man, speed_kmh=lo_kmh).run(setup)
+    runs = 1
+    if not first.ok:
+        return None, first, runs
+    top = replace(man, speed_kmh=hi_kmh).run(setup)
+    runs += 1
+    if top.ok:
+        return top.metrics.get(key, hi_kmh), top, runs
+    best = first
+    while hi_kmh - lo_kmh > tol_kmh:
+        mid = 0.5 * (lo_kmh + hi_kmh)
+        r = replace(man, speed_kmh=mid).run(setup)
+        runs += 1
+        if r.ok:
+            lo_kmh, best = mid, r
+        else:
+            hi_kmh = mid
+    return best.metrics.get(key, lo_kmh), best, runs

@@ -1,0 +1,88 @@
+"""Everything a handling run needs from a vehicle: model parameters, tyres, drivetrain limits, driver."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from ...control.driver import DEFAULT_DRIVER, DriverParams
+from ...models.double_track import DoubleTrackParams, double_track_params
+from .simulate import Drivetrain, Limits
+
+BRAKE_FRONT_SHARE = 0.7  # friction brake balance (assumption: typical passenger car)
+DEFAULT_LIMITS = Limits(beta_max_rad=math.radians(20.0), roll_max_rad=math.radians(20.0), v_min_mps=1.0)
+
+
+@dataclass(frozen=True)
+class HandlingSetup:
+    """Model parameters of one vehicle for the handling manoeuvres (reusable across runs)."""
+
+    vehicle: object
+    params: DoubleTrackParams
+    tire_args: tuple
+    tires: tuple
+    drivetrain: Drivetrain
+    driver: DriverParams = DEFAULT_DRIVER
+    limits: Limits = DEFAULT_LIMITS
+    dt_s: float = 1e-3
+    notes: tuple[str, ...] = field(default_factory=tuple)
+
+    @property
+    def wheelbase_m(self) -> float:
+        """Wheelbase, m."""
+        return self.params.a_m + self.params.b_m
+
+    @property
+    def steering_ratio(self) -> float:
+        """Steering-wheel angle / road-wheel angle."""
+        return float(self.vehicle.chassis.steering_ratio)
+
+    def linear_model(self):
+        """Linear single-track model with the same tyres (axle stiffness at static load)."""
+        from ...models.single_track import linear_single_track
+
+        return linear_single_track(self.vehicle, self.tires)
+
+
+def drivetrain_for(vehicle) -> Drivetrain:
+    """Axle torque/power limits at the wheels from the drive units; AWD demand split by wheel torque."""
+    t = {"front": 0.0, "rear": 0.0}
+    pw = {"front": 0.0, "rear": 0.0}
+    for du in vehicle.drive_units:
+        t[du.axle.value] = du.peak_torque_nm * du.gear_ratio * du.gearbox_efficiency
+        pw[du.axle.value] = du.peak_power_w * du.gearbox_efficiency
+    share = t["front"] / (t["front"] + t["rear"])
+    return Drivetrain(share, t["front"], pw["front"], t["rear"], pw["rear"], BRAKE_FRONT_SHARE,
+                      vehicle.tires.rear.dynamic_radius_m)  # fmt: skip
+
+
+def setup_for(vehicle, tires=None, *, dt_s: float = 1e-3, driver: DriverParams = DEFAULT_DRIVER,
+              with_mz: bool = True, rolling_resistance: float | None = None) -> HandlingSetup:  # fmt: skip
+    """Handling setup of ``vehicle`` (tyres default to its ISO sizes scaled from the 245/40 R18 file)."""
+    from ...components.tire import tires_for_vehicle
+    from ...errors import InputError
+
+    if not 1e-4 <= dt_s <= 5e-3:
+        raise InputError(f"time step {dt_s} s outside 0.0001-0.005 s", field="dt_s")
+    tyres = tires if tires is not None else tires_for_vehicle(vehicle)
+    p, args = double_track_params(vehicle, tyres, with_mz=with_mz, rolling_resistance=rolling_resistance)
+    notes = tuple(f"tyre {ax}: {t.name}" for ax, t in zip(("front", "rear"), tyres, strict=True))
+    s = HandlingSetup(vehicle, p, args, tuple(tyres), drivetrain_for(vehicle), driver, DEFAULT_LIMITS, dt_s, notes)
+    if driver.understeer_gradient_rad_per_mps2 == 0.0:  # the driver knows the car: linear-model gradient
+        eg = s.linear_model().understeer_gradient_rad_per_mps2()
+        s = replace(s, driver=driver._replace(understeer_gradient_rad_per_mps2=eg))
+    return s
+
+
+def as_setup(vehicle_or_setup, **kwargs) -> HandlingSetup:
+    """Accept a Vehicle or a HandlingSetup."""
+    if isinstance(vehicle_or_setup, HandlingSetup):
+        return vehicle_or_setup
+    return setup_for(vehicle_or_setup, **kwargs)
+
+
+def dummy() -> np.ndarray:
+    """A length-1 array for unused kernel inputs."""
+    return np.zeros(1)

@@ -1,0 +1,217 @@
+"""Closed-loop simulation kernel: double-track model + driver + drivetrain torque allocation (numba).
+
+Steering modes: :data:`STEER_TABLE` (open-loop steering-wheel angle vs time), :data:`STEER_PATH` (preview
+driver on a path), :data:`STEER_FISHHOOK` (NHTSA fishhook with roll-rate feedback). Speed modes:
+:data:`SPEED_COAST` (no wheel torque: "throttle released") and :data:`SPEED_TRACK` (PI driver on a speed
+reference with feed-forward). Status codes: :data:`STATUS_NAMES`.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit
+
+from ...control.driver import preview_steer, speed_pi, steer_actuate, table_value
+from ...models.double_track import (
+    A_BETA,
+    A_N,
+    S_N,
+    S_OMEGA,
+    S_PSI,
+    S_ROLL,
+    S_ROLLD,
+    S_VX,
+    S_VY,
+    S_X,
+    S_Y,
+    U_DELTA,
+    U_N,
+    U_TORQUE,
+    derivatives_into,
+    rk4_step,
+    rk4_workspace,
+)  # fmt: skip
+from ...units import G_MPS2
+
+STEER_TABLE, STEER_PATH, STEER_FISHHOOK = 0, 1, 2
+SPEED_COAST, SPEED_TRACK = 0, 1
+STATUS_OK, STATUS_SPIN, STATUS_ROLLOVER, STATUS_DIVERGED, STATUS_STOPPED = 0, 1, 2, 3, 4
+STATUS_NAMES = {0: "ok", 1: "spun (sideslip limit exceeded)", 2: "roll limit exceeded (rollover)",
+                3: "diverged (non-finite state)", 4: "stopped (speed below limit)"}  # fmt: skip
+
+
+class SteerInput(NamedTuple):
+    """Steering programme (arrays may be length-1 dummies when unused)."""
+
+    mode: int
+    table_t_s: np.ndarray
+    table_sw_rad: np.ndarray  # steering-wheel angle
+    path_x_m: np.ndarray
+    path_y_m: np.ndarray
+    path_s_m: np.ndarray
+    path_psi_rad: np.ndarray
+    path_kappa_per_m: np.ndarray
+    fish_amplitude_rad: float  # steering-wheel
+    fish_rate_radps: float
+    fish_roll_rate_radps: float
+    fish_hold_s: float
+    fish_direction: float  # +1 left first
+
+
+class SpeedInput(NamedTuple):
+    """Speed programme: reference speed table (PI mode)."""
+
+    mode: int
+    table_t_s: np.ndarray
+    table_v_mps: np.ndarray
+
+
+class Drivetrain(NamedTuple):
+    """Axle torque limits at the wheels and the split of a total torque demand (SI)."""
+
+    drive_front_share: float
+    torque_max_front_nm: float  # axle, at the wheels
+    power_max_front_w: float
+    torque_max_rear_nm: float
+    power_max_rear_w: float
+    brake_front_share: float
+    wheel_radius_m: float
+
+
+class Limits(NamedTuple):
+    """Stop criteria."""
+
+    beta_max_rad: float
+    roll_max_rad: float
+    v_min_mps: float
+
+
+@njit(cache=True)
+def _axle_torque(demand, t_max, p_max, omega):
+    if demand <= 0.0:
+        return demand
+    lim = t_max
+    if omega > 1.0:
+        lim = min(lim, p_max / omega)
+    return min(demand, lim)
+
+
+@njit(cache=True)
+def wheel_torques(total_nm, x, tr):
+    """Per-wheel torques FL, FR, RL, RR from a total demand: drive split by axle (equal left/right, open
+    differential or two in-wheel machines), limited by each axle's torque/power envelope; braking split by
+    ``brake_front_share`` (friction brakes, unlimited)."""
+    out = np.zeros(4)
+    if total_nm >= 0.0:
+        wf = 0.5 * (x[S_OMEGA] + x[S_OMEGA + 1])
+        wr = 0.5 * (x[S_OMEGA + 2] + x[S_OMEGA + 3])
+        tf = _axle_torque(total_nm * tr.drive_front_share, tr.torque_max_front_nm, tr.power_max_front_w, wf)
+        trr = _axle_torque(total_nm * (1.0 - tr.drive_front_share), tr.torque_max_rear_nm, tr.power_max_rear_w, wr)
+    else:
+        tf = total_nm * tr.brake_front_share
+        trr = total_nm * (1.0 - tr.brake_front_share)
+    out[0] = out[1] = 0.5 * tf
+    out[2] = out[3] = 0.5 * trr
+    return out
+
+
+@njit(cache=True)
+def simulate(x0, p, cf, sf, cr, sr, dt_s, n_steps, steer, speed, drv, tr, lim, wheelbase_m, steering_ratio):
+    """Run ``n_steps`` of RK4; returns (states, aux, inputs, steering-wheel angle, status, last step).
+
+    Arrays have ``n_steps + 1`` rows; rows after a failure are copies of the last valid row.
+    """
+    xs = np.empty((n_steps + 1, S_N))
+    auxs = np.zeros((n_steps + 1, A_N))
+    us = np.zeros((n_steps + 1, U_N))
+    sw = np.zeros(n_steps + 1)
+    x = x0.copy()
+    u = np.zeros(U_N)
+    work, aux_scratch = rk4_workspace()
+    dx = np.zeros(S_N)
+    dh = 0.0
+    if steer.mode == STEER_TABLE:
+        dh = table_value(0.0, steer.table_t_s, steer.table_sw_rad)
+    idx = 0
+    integral = 0.0
+    phase = 0
+    t_phase = 0.0
+    status = STATUS_OK
+    last = n_steps
+    for k in range(n_steps):
+        t = k * dt_s
+        # ---- steering
+        if steer.mode == STEER_TABLE:
+            dh = table_value(t, steer.table_t_s, steer.table_sw_rad)
+        elif steer.mode == STEER_PATH:
+            course = x[S_PSI] + math.atan2(x[S_VY], max(abs(x[S_VX]), 0.1))
+            cmd, idx, _e = preview_steer(x[S_X], x[S_Y], x[S_PSI], course, x[S_VX], steer.path_x_m, steer.path_y_m,
+                                         steer.path_s_m, steer.path_psi_rad, steer.path_kappa_per_m, idx, drv,
+                                         wheelbase_m)  # fmt: skip
+            dh = steer_actuate(dh, cmd * steering_ratio, dt_s, drv)
+        else:  # NHTSA fishhook with roll-rate feedback
+            amp = steer.fish_amplitude_rad * steer.fish_direction
+            step = steer.fish_rate_radps * dt_s
+            if phase == 0:
+                dh = min(dh + step, amp) if amp > 0 else max(dh - step, amp)
+                if dh == amp:
+                    phase = 1
+            elif phase == 1:
+                rr = x[S_ROLLD] * steer.fish_direction
+                if rr <= steer.fish_roll_rate_radps and abs(x[S_ROLL]) > 1e-3:
+                    phase = 2
+            elif phase == 2:
+                dh = max(dh - step, -amp) if amp > 0 else min(dh + step, -amp)
+                if dh == -amp:
+                    phase = 3
+                    t_phase = t
+            elif phase == 3:
+                if t - t_phase >= steer.fish_hold_s:
+                    phase = 4
+            else:
+                dh = max(dh - step, 0.0) if dh > 0 else min(dh + step, 0.0)
+        u[U_DELTA] = dh / steering_ratio
+        # ---- speed
+        total = 0.0
+        if speed.mode == SPEED_TRACK:
+            v_ref = table_value(t, speed.table_t_s, speed.table_v_mps)
+            a_ref = (table_value(t + dt_s, speed.table_t_s, speed.table_v_mps) - v_ref) / dt_s
+            a_cmd, integral = speed_pi(v_ref, x[S_VX], integral, dt_s, drv)
+            f_res = 0.5 * p.air_density_kgpm3 * p.cda_m2 * x[S_VX] ** 2 + p.rolling_resistance * p.mass_kg * G_MPS2
+            total = (p.mass_kg * (a_cmd + a_ref) + f_res) * tr.wheel_radius_m
+        tq = wheel_torques(total, x, tr)
+        for j in range(4):
+            u[U_TORQUE + j] = tq[j]
+        us[k] = u
+        sw[k] = dh
+        xs[k] = x
+        rk4_step(x, u, dt_s, p, cf, sf, cr, sr, auxs[k], work, aux_scratch)
+        # ---- checks
+        finite = True
+        for j in range(S_N):
+            if not math.isfinite(x[j]):
+                finite = False
+        if not finite:
+            status = STATUS_DIVERGED
+        elif abs(auxs[k, A_BETA]) > lim.beta_max_rad:
+            status = STATUS_SPIN
+        elif abs(x[S_ROLL]) > lim.roll_max_rad:
+            status = STATUS_ROLLOVER
+        elif x[S_VX] < lim.v_min_mps:
+            status = STATUS_STOPPED
+        if status != STATUS_OK:
+            last = k
+            for kk in range(k + 1, n_steps + 1):
+                xs[kk] = xs[k]
+                auxs[kk] = auxs[k]
+                us[kk] = us[k]
+                sw[kk] = sw[k]
+            return xs, auxs, us, sw, status, last
+    xs[n_steps] = x
+    derivatives_into(x, u, p, cf, sf, cr, sr, auxs[n_steps], dx)
+    us[n_steps] = u
+    sw[n_steps] = dh
+    return xs, auxs, us, sw, status, last

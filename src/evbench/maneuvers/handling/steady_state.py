@@ -1,0 +1,128 @@
+"""ISO 4138 steady-state circular driving: constant-speed ramp steer and constant radius.
+
+Understeer gradient (deg/g) = d(delta_H / i_s)/d(a_y) minus the Ackermann part (L/v^2 at constant speed,
+zero at constant radius), fitted over the linear range 0.5-4 m/s^2 (ISO 4138 reports gradients in the
+range up to 4 m/s^2); roll and sideslip gradients over the same range; maximum lateral acceleration =
+highest 0.5 s-averaged a_y reached.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...control.driver import path_from_points
+from ...units import G_MPS2, KMH_PER_MPS
+from .common import linear_fit, moving_average, run, speed_constant, speed_track, steer_path, steer_table
+from .result import HandlingResult
+from .setup import as_setup
+
+LINEAR_RANGE_MPS2 = (0.5, 4.0)
+
+
+def _gradients(res: HandlingResult, ackermann_rad_per_mps2, range_mps2=LINEAR_RANGE_MPS2) -> None:
+    ch = res.channels
+    n = max(int(0.5 / res.dt_s), 1)
+    ay = moving_average(ch["lateral_accel_mps2"], n)
+    delta = moving_average(ch["road_wheel_rad"], n)
+    roll = moving_average(ch["roll_rad"], n)
+    beta = moving_average(ch["sideslip_rad"], n)
+    sel = slice(n, max(ay.size - n, n + 1))
+    ay, delta, roll, beta = ay[sel], delta[sel], roll[sel], beta[sel]
+    sd, npts = linear_fit(ay, delta, *range_mps2)
+    if npts < 10:
+        res.notes.append(f"linear range {range_mps2} m/s^2 not reached: no gradients")
+    if isinstance(ackermann_rad_per_mps2, np.ndarray):
+        m = (ay >= range_mps2[0]) & (ay <= range_mps2[1])
+        ack = float(np.mean(ackermann_rad_per_mps2[sel][m])) if m.any() else math.nan
+    else:
+        ack = ackermann_rad_per_mps2
+    res.set_metric("understeer_gradient_deg_per_g", math.degrees(sd - ack) * G_MPS2)
+    res.set_metric("roll_gradient_deg_per_g", math.degrees(linear_fit(ay, roll, *range_mps2)[0]) * G_MPS2)
+    res.set_metric("sideslip_gradient_deg_per_g", math.degrees(linear_fit(ay, beta, *range_mps2)[0]) * G_MPS2)
+    res.set_metric("max_lateral_accel_mps2", float(np.max(ay)) if ay.size else math.nan)
+    res.extra["curves"] = {"ay_mps2": ay, "road_wheel_rad": delta, "roll_rad": roll, "sideslip_rad": beta}
+
+
+@dataclass(frozen=True)
+class RampSteer:
+    """ISO 4138 constant-speed method: slow steering ramp at constant speed up to the handling limit."""
+
+    speed_kmh: float = 100.0
+    ramp_duration_s: float = 20.0
+    settle_s: float = 1.0
+    final_lateral_accel_mps2: float = 13.0  # steering end point from the linear model (beyond the limit)
+
+    name = "ramp-steer"
+
+    def run(self, vehicle_or_setup) -> HandlingResult:
+        """Run the ramp; metrics: understeer/roll/sideslip gradients, max lateral acceleration."""
+        setup = as_setup(vehicle_or_setup)
+        v = self.speed_kmh / KMH_PER_MPS
+        lin = setup.linear_model()
+        L = setup.wheelbase_m
+        sw_end = (
+            setup.steering_ratio
+            * (L / v**2 + abs(lin.understeer_gradient_rad_per_mps2()))
+            * self.final_lateral_accel_mps2
+        )
+        t = [0.0, self.settle_s, self.settle_s + self.ramp_duration_s]
+        raw = run(setup, t[-1], steer_table(t, [0.0, 0.0, sw_end]), speed_constant(v), v)
+        res = HandlingResult.from_kernel(self.name, setup, raw)
+        ch = res.channels
+        ack = L / np.maximum(ch["vx_mps"], 1.0) ** 2
+        if not res.ok:  # the ramp ends at the limit: a spin after the linear range is the expected end
+            res.notes.append(f"ramp ended at the handling limit: {res.status} at {res.failed_at_s:.2f} s")
+            res.status, res.failed_at_s = "ok", None
+        _gradients(res, ack)
+        if "understeer_gradient_deg_per_g" not in res.metrics:
+            res.fail("did not reach the linear range (spun or diverged too early)", len(ch["time_s"]) * res.dt_s)
+        return res
+
+
+@dataclass(frozen=True)
+class ConstantRadius:
+    """ISO 4138 constant-radius method: path-following driver on a circle, speed increased slowly."""
+
+    radius_m: float = 100.0
+    start_speed_kmh: float = 20.0
+    accel_mps2: float = 0.4
+    max_lateral_accel_mps2: float = 12.0
+    path_tolerance_m: float = 2.0
+
+    name = "constant-radius"
+
+    def run(self, vehicle_or_setup) -> HandlingResult:
+        """Run the circle; metrics as :class:`RampSteer` (Ackermann part constant)."""
+        setup = as_setup(vehicle_or_setup)
+        R = self.radius_m
+        v0 = self.start_speed_kmh / KMH_PER_MPS
+        v1 = math.sqrt(self.max_lateral_accel_mps2 * R)
+        t_acc = 2.0 + (v1 - v0) / self.accel_mps2
+        th = np.linspace(-math.pi / 2, -math.pi / 2 + 2 * math.pi * 3, 6000)
+        cx, cy = 0.0, R
+        px = np.concatenate([[-20.0], cx + R * np.cos(th)])
+        py = np.concatenate([[0.0], cy + R * np.sin(th)])
+        path = path_from_points(px, py)
+        raw = run(setup, t_acc, steer_path(*path), speed_track([0.0, 2.0, t_acc], [v0, v0, v1]), v0)
+        res = HandlingResult.from_kernel(self.name, setup, raw)
+        ch = res.channels
+        err = np.hypot(ch["x_m"] - cx, ch["y_m"] - cy) - R
+        on_circle = ch["x_m"] > 0.0
+        bad = np.nonzero(on_circle & (np.abs(err) > self.path_tolerance_m) & (ch["time_s"] > 4.0))[0]
+        if res.ok and bad.size:
+            res.notes.append(f"left the circle (>{self.path_tolerance_m} m) at {bad[0] * res.dt_s:.2f} s: limit")
+        if not res.ok:
+            res.notes.append(f"ended at the handling limit: {res.status} at {res.failed_at_s:.2f} s")
+            res.status, res.failed_at_s = "ok", None
+        end = bad[0] if bad.size else len(err)
+        res.states, res.aux = res.states[:end], res.aux[:end]
+        res.inputs, res.steering_wheel_rad = res.inputs[:end], res.steering_wheel_rad[:end]
+        res.__dict__.pop("channels", None)
+        _gradients(res, 0.0)
+        res.extra["overlays"] = {"circle": (px, py)}
+        if "understeer_gradient_deg_per_g" not in res.metrics:
+            res.fail("did not reach the linear range", end * res.dt_s)
+        return res

@@ -1,0 +1,196 @@
+"""ISO 7401 transient response: step steer, sine sweep and random steer (frequency response, Bode plot).
+
+Step steer: response time = time from 50 % of the steering input to 90 % of the steady-state response;
+peak response time = from 50 % input to the first peak; overshoot = peak / steady - 1 (ISO 7401 §8).
+Frequency response: H1 estimator (cross-spectrum / input auto-spectrum, Welch, Hann window) of yaw rate
+and lateral acceleration over steering-wheel angle; gain in 1/s resp. m/s^2/rad, phase in deg.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+
+import numpy as np
+
+from ...units import KMH_PER_MPS
+from .common import run, speed_constant, steer_table
+from .result import HandlingResult
+from .setup import as_setup
+
+
+def _sw_for_ay(setup, v_mps: float, ay_mps2: float) -> float:
+    lin = setup.linear_model()
+    return setup.steering_ratio * (setup.wheelbase_m / v_mps**2 + lin.understeer_gradient_rad_per_mps2()) * ay_mps2
+
+
+@dataclass(frozen=True)
+class StepSteer:
+    """ISO 7401 step steer at constant speed; amplitude for ``lateral_accel_mps2`` from the linear model."""
+
+    speed_kmh: float = 80.0
+    lateral_accel_mps2: float = 4.0
+    steer_rate_deg_s: float = 400.0
+    settle_s: float = 1.0
+    duration_s: float = 5.0
+
+    name = "step-steer"
+
+    def run(self, vehicle_or_setup) -> HandlingResult:
+        """Run the step; metrics: response times, overshoot, steady gains."""
+        setup = as_setup(vehicle_or_setup)
+        v = self.speed_kmh / KMH_PER_MPS
+        amp = _sw_for_ay(setup, v, self.lateral_accel_mps2)
+        t_ramp = abs(amp) / math.radians(self.steer_rate_deg_s)
+        t = [0.0, self.settle_s, self.settle_s + t_ramp]
+        raw = run(setup, self.settle_s + self.duration_s, steer_table(t, [0.0, 0.0, amp]), speed_constant(v), v)
+        res = HandlingResult.from_kernel(self.name, setup, raw)
+        if not res.ok:
+            return res
+        ch = res.channels
+        tt = ch["time_s"]
+        t50 = self.settle_s + 0.5 * t_ramp
+        tail = tt > tt[-1] - 1.0
+        for key, sig in (("yaw_rate", ch["yaw_rate_radps"]), ("lateral_accel", ch["lateral_accel_mps2"])):
+            ss = float(np.mean(sig[tail]))
+            after = tt >= t50
+            if abs(ss) < 1e-9:
+                continue
+            i90 = np.nonzero(after & (sig / ss >= 0.9))[0]
+            if i90.size:
+                res.set_metric(f"{key}_response_time_s", tt[i90[0]] - t50)
+            k = np.nonzero(after)[0]
+            ipk = k[np.argmax(sig[k] / ss)]
+            res.set_metric(f"{key}_peak_response_time_s", tt[ipk] - t50)
+            res.set_metric(f"{key}_overshoot_pct", 100.0 * (sig[ipk] / ss - 1.0))
+        res.set_metric("steady_yaw_rate_gain_per_s", float(np.mean(ch["yaw_rate_radps"][tail])) / amp)
+        res.set_metric("steady_lateral_accel_mps2", float(np.mean(ch["lateral_accel_mps2"][tail])))
+        res.set_metric("steering_wheel_amplitude_deg", math.degrees(amp))
+        return res
+
+
+class FrequencyResponseResult(HandlingResult):
+    """Handling result with a frequency response (``extra['frequency_hz']``, ``extra['yaw_rate']``...)."""
+
+    def plot(self, path: str | None = None):
+        """Bode plot of yaw rate and lateral acceleration per steering-wheel angle; returns (fig, axes)."""
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        f = self.extra["frequency_hz"]
+        fig, axes = plt.subplots(2, 2, figsize=(11, 7), constrained_layout=True)
+        for j, (key, unit) in enumerate((("yaw_rate", "1/s"), ("lateral_accel", "m/s² per rad"))):
+            h = self.extra[key]
+            axes[0, j].semilogx(f, np.abs(h))
+            axes[0, j].set_ylabel(f"|{key} / steering wheel| / {unit}")
+            axes[1, j].semilogx(f, np.degrees(np.unwrap(np.angle(h))))
+            axes[1, j].set_ylabel("phase / deg")
+            axes[1, j].set_xlabel("frequency / Hz")
+        if "linear_yaw_rate" in self.extra:
+            axes[0, 0].semilogx(f, np.abs(self.extra["linear_yaw_rate"]), "--", label="linear single track")
+            axes[0, 0].legend()
+        fig.suptitle(f"{self.maneuver} - {self.vehicle_id} - {self.status}")
+        if path:
+            fig.savefig(path, dpi=110)
+        return fig, axes
+
+
+def _frequency_response(res: HandlingResult, f_lo: float, f_hi: float, segment_s: float) -> None:
+    from scipy import signal
+
+    ch = res.channels
+    fs = 1.0 / res.dt_s
+    sw = ch["steering_wheel_rad"]
+    nper = int(segment_s * fs)
+    out = {}
+    for key, y in (("yaw_rate", ch["yaw_rate_radps"]), ("lateral_accel", ch["lateral_accel_mps2"])):
+        f, pxy = signal.csd(sw, y, fs=fs, nperseg=nper, noverlap=nper * 3 // 4, detrend="constant")
+        _, pxx = signal.welch(sw, fs=fs, nperseg=nper, noverlap=nper * 3 // 4, detrend="constant")
+        m = (f >= f_lo) & (f <= f_hi) & (pxx > 1e-12 * pxx.max())
+        out[key] = pxy[m] / pxx[m]
+        out["frequency_hz"] = f[m]
+    res.extra.update(out)
+    f = out["frequency_hz"]
+    if f.size < 3:
+        res.notes.append("frequency response: too few frequency points")
+        return
+    g = np.abs(out["yaw_rate"])
+    low = f <= f[0] + 0.15
+    res.set_metric("yaw_rate_gain_per_s", float(np.mean(g[low])))
+    res.set_metric("yaw_resonance_hz", float(f[np.argmax(g)]))
+    res.set_metric("yaw_rate_peak_gain_ratio", float(np.max(g) / np.mean(g[low])))
+    i1 = int(np.argmin(np.abs(f - 1.0)))
+    res.set_metric("yaw_rate_phase_1hz_deg", math.degrees(float(np.angle(out["yaw_rate"][i1]))))
+    res.set_metric("lateral_accel_phase_1hz_deg", math.degrees(float(np.angle(out["lateral_accel"][i1]))))
+    res.set_metric("lateral_accel_gain_low_mps2_per_rad", float(np.mean(np.abs(out["lateral_accel"])[low])))
+
+
+@dataclass(frozen=True)
+class SineSweep:
+    """ISO 7401 continuous sinusoidal input: exponential chirp from ``f_start_hz`` to ``f_end_hz``."""
+
+    speed_kmh: float = 100.0
+    lateral_accel_mps2: float = 2.0
+    f_start_hz: float = 0.2
+    f_end_hz: float = 3.0
+    sweep_s: float = 24.0
+    settle_s: float = 1.0
+
+    name = "sine-sweep"
+
+    def run(self, vehicle_or_setup) -> FrequencyResponseResult:
+        """Run the chirp; metrics: low-frequency yaw gain, resonance, phases at 1 Hz."""
+        setup = as_setup(vehicle_or_setup)
+        v = self.speed_kmh / KMH_PER_MPS
+        amp = _sw_for_ay(setup, v, self.lateral_accel_mps2)
+        t = np.arange(0.0, self.settle_s + self.sweep_s, 0.005)
+        tau = np.clip(t - self.settle_s, 0.0, None)
+        k = math.log(self.f_end_hz / self.f_start_hz) / self.sweep_s
+        phase = 2 * math.pi * self.f_start_hz * (np.exp(k * tau) - 1.0) / k
+        sw = amp * np.sin(phase) * (t >= self.settle_s)
+        raw = run(setup, t[-1], steer_table(t, sw), speed_constant(v), v)
+        base = HandlingResult.from_kernel(self.name, setup, raw)
+        res = FrequencyResponseResult(**{f.name: getattr(base, f.name) for f in fields(HandlingResult)})
+        if res.ok:
+            _frequency_response(res, self.f_start_hz, self.f_end_hz, segment_s=4.0)
+            if "frequency_hz" in res.extra:
+                lin = setup.linear_model().frequency_response(
+                    float(np.mean(res.channels["vx_mps"])), res.extra["frequency_hz"]
+                )
+                res.extra["linear_yaw_rate"] = lin["yaw_rate"]
+        return res
+
+
+@dataclass(frozen=True)
+class RandomSteer:
+    """ISO 7401 random input: band-limited (Butterworth low-pass) Gaussian steering, seeded."""
+
+    speed_kmh: float = 100.0
+    lateral_accel_mps2: float = 2.0
+    bandwidth_hz: float = 3.0
+    duration_s: float = 40.0
+    seed: int = 1
+
+    name = "random-steer"
+
+    def run(self, vehicle_or_setup) -> FrequencyResponseResult:
+        """Run the random steer; metrics as :class:`SineSweep`."""
+        from scipy import signal
+
+        setup = as_setup(vehicle_or_setup)
+        v = self.speed_kmh / KMH_PER_MPS
+        amp = _sw_for_ay(setup, v, self.lateral_accel_mps2)
+        rng = np.random.default_rng(self.seed)
+        t = np.arange(0.0, self.duration_s, 0.005)
+        b, a = signal.butter(4, self.bandwidth_hz, fs=200.0)
+        sw = signal.filtfilt(b, a, rng.standard_normal(t.size))
+        sw *= amp / np.std(sw)
+        sw *= np.clip(t / 1.0, 0.0, 1.0)
+        raw = run(setup, t[-1], steer_table(t, sw), speed_constant(v), v)
+        base = HandlingResult.from_kernel(self.name, setup, raw)
+        res = FrequencyResponseResult(**{f.name: getattr(base, f.name) for f in fields(HandlingResult)})
+        if res.ok:
+            _frequency_response(res, 0.1, self.bandwidth_hz, segment_s=5.0)
+        return res

@@ -1,0 +1,31 @@
+"""Evaluate provider ``handling``: steady-state, frequency response, 18 m slalom and fishhook metrics.
+
+Keys: ``understeer_gradient_deg_per_g``, ``roll_gradient_deg_per_g``, ``max_lateral_accel_mps2`` (ISO 4138
+ramp steer at 100 km/h), ``yaw_rate_gain_per_s``, ``yaw_resonance_hz`` (ISO 7401 sine sweep at 100 km/h,
+steering-wheel basis), ``slalom_18m_kmh`` (bisection, 1 km/h resolution), ``fishhook_peak_roll_deg``
+(NHTSA fishhook at 80 km/h). A manoeuvre that fails leaves its keys as None (reported as failures).
+"""
+
+from __future__ import annotations
+
+from .handling import Fishhook, RampSteer, SineSweep, Slalom, setup_for
+
+KEYS = ("understeer_gradient_deg_per_g", "roll_gradient_deg_per_g", "max_lateral_accel_mps2",
+        "yaw_rate_gain_per_s", "yaw_resonance_hz", "slalom_18m_kmh", "fishhook_peak_roll_deg")  # fmt: skip
+
+
+def handling_metrics(vehicle, settings=None) -> dict[str, float | None]:
+    """Handling metrics of ``vehicle`` (default tyres scaled from its ISO sizes, estimated chassis)."""
+    setup = setup_for(vehicle)
+    out: dict[str, float | None] = dict.fromkeys(KEYS)
+    ramp = RampSteer().run(setup)
+    for k in KEYS[:3]:
+        out[k] = ramp.metrics.get(k)
+    sweep = SineSweep(sweep_s=16.0).run(setup)
+    out["yaw_rate_gain_per_s"] = sweep.metrics.get("yaw_rate_gain_per_s")
+    out["yaw_resonance_hz"] = sweep.metrics.get("yaw_resonance_hz")
+    speed, _best, _n = Slalom().max_speed(setup, lo_kmh=30.0, hi_kmh=100.0, tol_kmh=1.0)
+    out["slalom_18m_kmh"] = speed
+    fish = Fishhook().run(setup)
+    out["fishhook_peak_roll_deg"] = fish.metrics.get("fishhook_peak_roll_deg")
+    return out
