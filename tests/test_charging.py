@@ -122,3 +122,19 @@ def test_powertrain_provider_keys():
     assert all(math.isfinite(x) for x in out.values())
     assert 0.9 < out["motor_peak_efficiency"] < 0.99
     assert 0.6 < out["wltp_mean_drivetrain_efficiency"] < 0.95
+
+
+def test_optional_bms_taper_lengthens_a_current_limited_charge():
+    from evbench.components.charging import BmsTaper
+
+    v = evbench.load_vehicle("hyundai_ioniq5_726_awd_2021")
+    pure = charge_ecm(v)
+    tapered = charge_ecm(v, taper=True)
+    assert tapered.status == "ok" and tapered.minutes > pure.minutes
+    pack = battery_pack(v.battery)
+    soc_gross = pack.gross_soc(tapered.channels["soc"])
+    c_rate = tapered.channels["current_a"] / pack.capacity_ah
+    limit = np.where(soc_gross > 0.5, 3.0 + (0.5 - 3.0) * (soc_gross - 0.5) / 0.5, 3.0)
+    assert np.all(c_rate <= limit + 1e-6)
+    with pytest.raises(InputError, match="knee_soc"):
+        BmsTaper(knee_soc=1.5)

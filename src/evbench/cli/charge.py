@@ -18,6 +18,7 @@ def register(app: typer.Typer) -> None:
         all_: Annotated[bool, typer.Option("--all", help="every built-in vehicle (or every --specs row)")] = False,
         specs: Annotated[str | None, typer.Option(help="spec sheet (CSV/xlsx) the ids refer to")] = None,
         max_c_rate: Annotated[float | None, typer.Option(help="ECM run: cell charge current limit, 1/h")] = None,
+        taper: Annotated[bool, typer.Option("--taper", help="ECM run: BMS current taper above 50 % SOC")] = False,
         json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
         plot: Annotated[str | None, typer.Option(help="write the charging curves of the first vehicle here")] = None,
     ) -> None:  # fmt: skip
@@ -27,7 +28,7 @@ def register(app: typer.Typer) -> None:
         from ..maneuvers.charging import charge_fleet
 
         vehicles = select_vehicles(vehicle, all_, specs)
-        fleet = charge_fleet(vehicles, max_c_rate=max_c_rate)
+        fleet = charge_fleet(vehicles, max_c_rate=max_c_rate, taper=taper)
         if plot:
             fig, _ = fleet.rows[0].plot()
             fig.savefig(plot, dpi=120)

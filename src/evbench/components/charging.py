@@ -98,7 +98,7 @@ def seed_charge_time_s(
 
 @njit(cache=True)
 def _cccv(soc0, soc_end, dt, t_max, p_max_cell, c_max, v_max, soc_grid, ocv, r0_tab, r1, tau1, r2, tau2, q_c,
-          c_cutoff, out):  # fmt: skip
+          c_cutoff, knee, c_end, out):  # fmt: skip
     """Charge one cell from soc0 to soc_end. out columns: time, soc, current (charge +), v_t, power, loss.
 
     Returns (number of rows, reached).
@@ -116,6 +116,8 @@ def _cccv(soc0, soc_end, dt, t_max, p_max_cell, c_max, v_max, soc_grid, ocv, r0_
         c_cv = (v_max - e) / r0
         c_p = (-e + math.sqrt(e * e + 4.0 * r0 * p_max_cell)) / (2.0 * r0)
         c = c_max
+        if soc > knee:  # optional BMS taper of the current limit above the knee SOC
+            c = c_max + (c_end - c_max) * (soc - knee) / (1.0 - knee)
         if c_p < c:
             c = c_p
         if c_cv < c:
@@ -152,6 +154,28 @@ def _cccv(soc0, soc_end, dt, t_max, p_max_cell, c_max, v_max, soc_grid, ocv, r0_
 
 
 @dataclass(frozen=True)
+class BmsTaper:
+    """Optional BMS charge-current taper (lithium-plating avoidance, multi-stage CC protocols).
+
+    Above ``knee_soc`` (gross) the cell current limit falls linearly from the max C-rate to
+    ``end_c_rate`` at 100 % SOC. DEFAULT_TAPER values are an assumption typical of 2020 fast-charge
+    protocols of graphite-anode cells, not fitted to the fleet.
+    """
+
+    knee_soc: float = 0.5
+    end_c_rate: float = 0.5
+
+    def __post_init__(self) -> None:
+        if not 0.0 < self.knee_soc < 1.0:
+            raise InputError(f"taper knee_soc {self.knee_soc} outside 0-1", field="knee_soc")
+        if not self.end_c_rate > 0.0:
+            raise InputError(f"taper end_c_rate {self.end_c_rate} must be > 0", field="end_c_rate")
+
+
+DEFAULT_TAPER = BmsTaper()
+
+
+@dataclass(frozen=True)
 class CcCvTrace:
     """Pack-level trace of a CC-CV charge: time s, gross SOC, current A, terminal voltage V, power W, loss W."""
 
@@ -173,11 +197,13 @@ def cccv_charge(
     v_cell_max: float | None = None,
     dt_s: float = 1.0,
     max_time_s: float = 6 * 3600.0,
+    taper: BmsTaper | None = None,
 ) -> CcCvTrace:
     """CC-CV / power-limited charge of the pack between two gross SOCs (pack-level trace).
 
     max_c_rate: cell current limit in 1/h (default: the chemistry's ``i_cell_max_charge_a``);
-    v_cell_max: cell voltage limit, V (default: chemistry's); max_power_w: terminal power limit, W.
+    v_cell_max: cell voltage limit, V (default: chemistry's); max_power_w: terminal power limit, W;
+    taper: optional BMS current taper above a knee SOC (default none: the pure physical limits).
     """
     if not 0.0 <= soc_from < soc_to <= 1.0:
         raise InputError(f"SOC window {soc_from}-{soc_to} invalid; accepted 0 <= from < to <= 1", field="soc")
@@ -196,7 +222,8 @@ def cccv_charge(
     n, reached = _cccv(
         float(soc_from), float(soc_to), float(dt_s), float(max_time_s), max_power_w / n_cells, float(c_max),
         v_max, ecm.soc_grid, ecm.ocv_cell_v, ecm.r0_cell_ohm, ecm.r1_cell_ohm, ecm.tau1_s, ecm.r2_cell_ohm,
-        ecm.tau2_s, ecm.capacity_cell_c, 0.02 * q_ah, out,
+        ecm.tau2_s, ecm.capacity_cell_c, 0.02 * q_ah, 2.0 if taper is None else taper.knee_soc,
+        0.0 if taper is None else min(taper.end_c_rate * q_ah, c_max), out,
     )  # fmt: skip
     o = out[:n]
     return CcCvTrace(

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..components.battery import battery_pack
-from ..components.charging import SEED_CHARGING_EFFICIENCY, cccv_charge, seed_charge_time_s
+from ..components.charging import DEFAULT_TAPER, SEED_CHARGING_EFFICIENCY, BmsTaper, cccv_charge, seed_charge_time_s
 from ..params.vehicle import Vehicle
 
 SOC_FROM = 0.10
@@ -109,11 +109,19 @@ def charge_ecm(
     max_c_rate: float | None = None,
     v_cell_max: float | None = None,
     dt_s: float = 1.0,
+    taper: BmsTaper | bool | None = None,
 ) -> ChargeResult:
-    """CC-CV / power-limited charge of the pack ECM from displayed ``soc_from`` to ``soc_to``."""
+    """CC-CV / power-limited charge of the pack ECM from displayed ``soc_from`` to ``soc_to``.
+
+    ``taper``: None/False = pure physical limits (default); True = DEFAULT_TAPER; or a :class:`BmsTaper`.
+    """
+    if taper is True:
+        taper = DEFAULT_TAPER
+    elif taper is False:
+        taper = None
     pack = battery_pack(vehicle.battery)
     g0, g1 = (float(x) for x in pack.gross_soc([soc_from, soc_to]))
-    tr = cccv_charge(pack.ecm, g0, g1, vehicle.charging.dc_max_power_w, max_c_rate, v_cell_max, dt_s)
+    tr = cccv_charge(pack.ecm, g0, g1, vehicle.charging.dc_max_power_w, max_c_rate, v_cell_max, dt_s, taper=taper)
     disp = (tr.soc - pack.soc_min) / (pack.soc_max - pack.soc_min)
     ch = {"time_s": tr.time_s, "soc": disp, "power_w": tr.power_w, "current_a": tr.current_a,
           "voltage_v": tr.voltage_v, "loss_w": tr.loss_w}  # fmt: skip
