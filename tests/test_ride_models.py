@@ -7,10 +7,13 @@ import math
 import numpy as np
 import pytest
 
+from evbench.components.hydraulic_actuator import HydraulicActuatorParams
 from evbench.components.road import random_road, wheel_inputs
 from evbench.errors import InputError
 from evbench.maneuvers.ride import parameter_set
 from evbench.models import ride as rm
+
+R_ACT = HydraulicActuatorParams()
 
 QC = rm.QuarterCarParams(400.0, 40.0, 25e3, 1500.0, 200e3)
 
@@ -76,7 +79,7 @@ def _run_linear(p, zr, zrd, dt, liftoff=False, asymmetric=False):
     out = np.zeros((zr.shape[1], rm.N_OUT))
     n = rm.simulate_full_car_kernel(dt, np.ascontiguousarray(zr.T), np.ascontiguousarray(zrd.T), p.corner_array(),
                                     p.body_array(), rm.ACT_NONE, np.zeros((4, 14)), 0.0, np.zeros((2, 4)),
-                                    np.ones(10), False, asymmetric, liftoff, out)  # fmt: skip
+                                    R_ACT.as_array(), False, asymmetric, liftoff, out)  # fmt: skip
     assert n == zr.shape[1]
     return out
 

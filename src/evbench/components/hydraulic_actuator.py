@@ -61,7 +61,8 @@ class HydraulicActuatorParams:
         return np.array([self.piston_area_m2, self.alpha_n_per_m5, self.discharge_coefficient,
                          self.spool_area_gradient_m, self.supply_pressure_pa, self.fluid_density_kg_per_m3,
                          self.leakage_coefficient_m5_per_ns, self.valve_time_constant_s, self.valve_gain_m_per_n,
-                         self.spool_limit_m])  # fmt: skip
+                         self.spool_limit_m, 1.0 / self.piston_area_m2, 1.0 / self.fluid_density_kg_per_m3,
+                         1.0 / self.valve_time_constant_s])  # fmt: skip
 
     @classmethod
     def from_yaml(cls, path: str | Path) -> HydraulicActuatorParams:
@@ -77,6 +78,7 @@ class HydraulicActuatorParams:
 
 # indices of HydraulicActuatorParams.as_array()
 HA_AREA, HA_ALPHA, HA_CD, HA_W, HA_PS, HA_RHO, HA_CTM, HA_TAU, HA_KV, HA_UMAX = range(10)
+HA_INV_AREA, HA_INV_RHO, HA_INV_TAU = 10, 11, 12  # precomputed reciprocals (no divisions in the kernel)
 
 
 @njit(cache=True, inline="always")
@@ -84,13 +86,13 @@ def actuator_force_rate(force_n: float, spool_m: float, rod_velocity_mps: float,
     """dF_A/dt of seed 002 eq. 30 (N/s); ``rod_velocity_mps`` = body minus wheel velocity at the corner."""
     area = p[HA_AREA]
     ps = p[HA_PS]
-    pl = force_n / area
+    pl = force_n * p[HA_INV_AREA]
     if pl > ps:
         pl = ps
     elif pl < -ps:
         pl = -ps
     sgn = 1.0 if spool_m >= 0.0 else -1.0
-    arg = (ps - sgn * pl) / p[HA_RHO]
+    arg = (ps - sgn * pl) * p[HA_INV_RHO]
     if arg < 0.0:
         arg = 0.0
     flow = p[HA_CD] * p[HA_W] * spool_m * math.sqrt(arg)
@@ -106,4 +108,4 @@ def spool_rate(spool_m: float, command: float, p: np.ndarray) -> float:
         target = umax
     elif target < -umax:
         target = -umax
-    return (target - spool_m) / p[HA_TAU]
+    return (target - spool_m) * p[HA_INV_TAU]

@@ -39,8 +39,9 @@ N_STATE = 2 * N_Q + 8
 STATE_NAMES = ("heave_m", "roll_rad", "pitch_rad", "wheel_fl_m", "wheel_fr_m", "wheel_rl_m", "wheel_rr_m")
 
 # rows of the packed corner-parameter array and entries of the packed body array
-CP_KS, CP_CB, CP_CR, CP_KT, CP_CT, CP_MU, CP_X, CP_Y, CP_FZ0 = range(9)
-BP_MS, BP_IXX, BP_IYY, BP_ARB_F, BP_ARB_R, BP_TF, BP_TR, BP_SEAT_X, BP_SEAT_Y = range(9)
+# (inverse masses and k_arb / t^2 are precomputed: divisions dominate the kernel's cost otherwise)
+CP_KS, CP_CB, CP_CR, CP_KT, CP_CT, CP_INV_MU, CP_X, CP_Y, CP_FZ0 = range(9)
+BP_INV_MS, BP_INV_IXX, BP_INV_IYY, BP_ARB_F, BP_ARB_R, BP_SEAT_X, BP_SEAT_Y = range(7)
 
 # actuator modes of the kernel
 ACT_NONE, ACT_IDEAL, ACT_HYDRAULIC, ACT_SEMI_ACTIVE = 0, 1, 2, 3
@@ -171,14 +172,15 @@ class FullCarParams:
     def corner_array(self) -> np.ndarray:
         """Packed per-corner parameters for the kernel (rows ``CP_*``)."""
         return np.array([self.spring_n_per_m, self.damper_bump_ns_per_m, self.damper_rebound_ns_per_m,
-                         self.tire_stiffness_n_per_m, self.tire_damping_ns_per_m, self.unsprung_mass_kg,
+                         self.tire_stiffness_n_per_m, self.tire_damping_ns_per_m, 1.0 / np.array(self.unsprung_mass_kg),
                          self.corner_x_m, self.corner_y_m, self.static_tire_load_n], dtype=float)  # fmt: skip
 
     def body_array(self) -> np.ndarray:
         """Packed body parameters for the kernel (entries ``BP_*``)."""
-        return np.array([self.sprung_mass_kg, self.roll_inertia_kgm2, self.pitch_inertia_kgm2,
-                         self.anti_roll_bar_front_nm_per_rad, self.anti_roll_bar_rear_nm_per_rad,
-                         self.track_front_m, self.track_rear_m, self.seat_x_from_cg_m, self.seat_y_m])  # fmt: skip
+        return np.array([1.0 / self.sprung_mass_kg, 1.0 / self.roll_inertia_kgm2, 1.0 / self.pitch_inertia_kgm2,
+                         self.anti_roll_bar_front_nm_per_rad / self.track_front_m**2,
+                         self.anti_roll_bar_rear_nm_per_rad / self.track_rear_m**2,
+                         self.seat_x_from_cg_m, self.seat_y_m])  # fmt: skip
 
     def quarter_car(self, corner: int = FL) -> QuarterCarParams:
         """Quarter car of one corner (static sprung share, mean damping)."""
@@ -383,7 +385,7 @@ def body_bounce_and_wheel_hop_hz(p: FullCarParams) -> tuple[float, float]:
 # ----------------------------------------------------------------------------------------------------------
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _corner_forces(x, zr, zrd, cp, bp, act_mode, gain, force_gain, semi_c, remove_damper, asymmetric, liftoff,
                    fsusp, ftire, fact, fdes):  # fmt: skip
     """Suspension force on the body, tyre force on the wheel, actuator force and desired force per corner."""
@@ -408,19 +410,19 @@ def _corner_forces(x, zr, zrd, cp, bp, act_mode, gain, force_gain, semi_c, remov
     # anti-roll bars: roll moment k_arb (delta_l - delta_r) / t^2 as equal and opposite corner forces
     for ax in range(2):
         l, r = 2 * ax, 2 * ax + 1
-        k_arb = bp[BP_ARB_F] if ax == 0 else bp[BP_ARB_R]
-        t = bp[BP_TF] if ax == 0 else bp[BP_TR]
-        if k_arb > 0.0:
+        k_arb_t2 = bp[BP_ARB_F] if ax == 0 else bp[BP_ARB_R]  # k_arb / t^2
+        if k_arb_t2 > 0.0:
             dl = x[S_POS + Q_WHEEL + l] - (x[S_POS] + cp[CP_Y, l] * x[S_POS + 1] - cp[CP_X, l] * x[S_POS + 2])
             dr = x[S_POS + Q_WHEEL + r] - (x[S_POS] + cp[CP_Y, r] * x[S_POS + 1] - cp[CP_X, r] * x[S_POS + 2])
-            f_arb = k_arb / (t * t) * (dl - dr)
+            f_arb = k_arb_t2 * (dl - dr)
             fsusp[l] += f_arb
             fsusp[r] -= f_arb
     # desired actuator forces: linear state feedback u_d = -G x_mech (controller built in control/)
     for i in range(4):
         s = 0.0
-        for j in range(2 * N_Q):
-            s -= gain[i, j] * x[j]
+        if act_mode != ACT_NONE:
+            for j in range(2 * N_Q):
+                s -= gain[i, j] * x[j]
         fdes[i] = s
     for i in range(4):
         if act_mode == ACT_NONE:
@@ -440,7 +442,7 @@ def _corner_forces(x, zr, zrd, cp, bp, act_mode, gain, force_gain, semi_c, remov
             fact[i] = c_var * rel_v
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _derivatives(x, zr, zrd, cp, bp, act_mode, gain, force_gain, semi_c, act_p, remove_damper, asymmetric,
                  liftoff, dx, fsusp, ftire, fact, fdes):  # fmt: skip
     _corner_forces(x, zr, zrd, cp, bp, act_mode, gain, force_gain, semi_c, remove_damper, asymmetric, liftoff,
@@ -453,10 +455,10 @@ def _derivatives(x, zr, zrd, cp, bp, act_mode, gain, force_gain, semi_c, act_p, 
         fz += fb
         mx += cp[CP_Y, i] * fb  # seed 002 eq. 22
         my -= cp[CP_X, i] * fb  # seed 002 eq. 23 (theta + nose down)
-        dx[S_VEL + Q_WHEEL + i] = (ftire[i] - fb) / cp[CP_MU, i]  # eqs. 24-27
-    dx[S_VEL + Q_HEAVE] = fz / bp[BP_MS]  # eq. 21
-    dx[S_VEL + Q_ROLL] = mx / bp[BP_IXX]
-    dx[S_VEL + Q_PITCH] = my / bp[BP_IYY]
+        dx[S_VEL + Q_WHEEL + i] = (ftire[i] - fb) * cp[CP_INV_MU, i]  # eqs. 24-27
+    dx[S_VEL + Q_HEAVE] = fz * bp[BP_INV_MS]  # eq. 21
+    dx[S_VEL + Q_ROLL] = mx * bp[BP_INV_IXX]
+    dx[S_VEL + Q_PITCH] = my * bp[BP_INV_IYY]
     for j in range(N_Q):
         dx[S_POS + j] = x[S_VEL + j]
     for i in range(4):
@@ -471,7 +473,7 @@ def _derivatives(x, zr, zrd, cp, bp, act_mode, gain, force_gain, semi_c, act_p, 
             dx[S_SPOOL + i] = 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def simulate_full_car_kernel(dt_s, zr, zrd, cp, bp, act_mode, gain, force_gain, semi_c, act_p, remove_damper,
                              asymmetric, liftoff, out):  # fmt: skip
     """RK4 integration with step dt over the road samples zr, zrd (n, 4); fills ``out`` (n, N_OUT).
