@@ -256,3 +256,33 @@ def test_cell_database_and_provenance():
         assert 100 * 3600 < c.gravimetric_density_j_per_kg < 320 * 3600  # 100-320 Wh/kg
     prov = provenance()
     assert "cells.yaml" in prov and "packaging/vehicles.yaml" in prov
+
+
+def test_in_wheel_drive_frees_the_rear_package():
+    v = FLEET["vw_id3_properf_2020"]
+    hub = v.with_changes({"drive_units.0.layout": "in_wheel", "drive_units.0.gear_ratio": 1.0})
+    central, inwheel = package(v), package(hub)
+    assert "rear" in central.drive_units and not inwheel.drive_units
+    assert "in-wheel" in inwheel.assumptions["drive_units.rear"]
+    assert inwheel.concept.h252_m < central.concept.h252_m  # no rear unit under the trunk floor
+    assert inwheel.trunk.volume_m3 > central.trunk.volume_m3
+
+
+def test_fallback_machine_scaling_follows_eq1():
+    from evbench.design.packaging.drive_unit import REFERENCE_MACHINES, fallback_machine_geometry
+
+    ref = REFERENCE_MACHINES["IM"]["torque_nm"]
+    g = fallback_machine_geometry("IM", 8 * ref)
+    assert g.scale_factor == pytest.approx(2.0)  # lambda = (8)^(1/3)
+    assert g.mass_kg > fallback_machine_geometry("IM", ref).mass_kg
+    assert g.volume_m3 == pytest.approx(math.pi / 4 * g.diameter_m**2 * g.length_m)
+
+
+def test_given_factor_fit_is_used():
+    from dataclasses import replace
+
+    v = FLEET["vw_id3_properf_2020"]
+    fit = shipped_package_factors()
+    tighter = replace(fit, by_format={"pouch": 1.3})
+    assert package(v, factors=tighter).fill.package_factor == pytest.approx(1.3)
+    assert package(v, factors=tighter).gross_energy_j > package(v).gross_energy_j

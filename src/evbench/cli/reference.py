@@ -40,6 +40,7 @@ def register(app: typer.Typer) -> None:
         integration: Annotated[str | None, typer.Option(help="highfloor | lowfloor | mixedfloor (default: per vehicle)")] = None,
         battery_width: Annotated[str | None, typer.Option(help="Fig. 5 variant: inside | flush | wide")] = None,
         second_level: Annotated[bool | None, typer.Option("--second-level/--no-second-level", help="cells above the underbody under the rear seat")] = None,
+        refit: Annotated[bool, typer.Option("--refit", help="refit mass model and package factors on the selected vehicles")] = False,
     ) -> None:  # fmt: skip
         """State-of-the-art reference model (seed 004): real vs reference mass, battery, interior, trunk."""
         from pathlib import Path
@@ -49,10 +50,16 @@ def register(app: typer.Typer) -> None:
 
         vehicles = select_vehicles(vehicle, all_, specs)
         opts = _options(integration, battery_width, second_level)
+        mass_fit = factors = None
+        if refit:
+            from ..design.mass_model import fit_mass_model
+            from ..design.packaging import fit_package_factors
+
+            mass_fit, factors = fit_mass_model(vehicles), fit_package_factors(vehicles)
         reports, failures = [], {}
         for v in vehicles:
             try:
-                _, rep = reference_vehicle(v, opts)
+                _, rep = reference_vehicle(v, opts, mass_fit=mass_fit, factors=factors)
             except InputError as exc:
                 if len(vehicles) == 1:
                     raise

@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 from ..params.vehicle import Vehicle
 from ..units import J_PER_KWH
 from .mass_model import MassBreakdown, MassModelFit, predict_mass, shipped_mass_model
+from .packaging.calibration import PackageFactorFit
 from .packaging.layout import Package, PackagingOptions, package
 
 #: metric keys of the evaluate provider (stable JSON keys, issue 6)
@@ -141,12 +142,16 @@ def reference_vehicle(
     options: PackagingOptions | None = None,
     mass_fit: MassModelFit | None = None,
     package_factor: float | None = None,
+    factors: PackageFactorFit | None = None,
 ) -> tuple[Vehicle, ReferenceReport]:
     """Build the state-of-the-art reference of ``vehicle`` (same size and topology) and the comparison report.
 
-    Raises :class:`~evbench.errors.InputError` when the package geometry does not close.
+    ``mass_fit`` and ``factors`` replace the shipped-fleet mass model and package factors (refits on a user's
+    fleet: :func:`~evbench.design.mass_model.fit_mass_model`,
+    :func:`~evbench.design.packaging.fit_package_factors`). Raises :class:`~evbench.errors.InputError` when
+    the package geometry does not close.
     """  # fmt: skip
-    pkg = package(vehicle, options, package_factor=package_factor)
+    pkg = package(vehicle, options, package_factor=package_factor, factors=factors)
     fit = mass_fit or shipped_mass_model()
     mass = predict_mass(vehicle, pkg.gross_energy_j, fit)
     m_ref = mass.curb_mass_kg

@@ -19,6 +19,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, fields, replace
 from functools import cache
+from typing import TYPE_CHECKING
 
 import yaml
 
@@ -40,7 +41,16 @@ from .battery_space import (
     wheel_arch,
 )
 from .cells import CellFill, FillArea, fill_cells, format_statistics
-from .drive_unit import DriveUnitPackage, gearbox_geometry, machine_geometry, place_drive_unit
+
+if TYPE_CHECKING:
+    from .calibration import PackageFactorFit
+from .drive_unit import (
+    INVERTER_MASS_PER_KW_KG,
+    DriveUnitPackage,
+    gearbox_geometry,
+    machine_geometry,
+    place_drive_unit,
+)
 from .interior import SeatRow, Trunk, l115_2_m, seat_row, trunk
 from .sae import DimensionalConcept, Manikin95
 
@@ -200,10 +210,12 @@ def package(
     options: PackagingOptions | None = None,
     package_factor: float | None = None,
     net_over_gross: float | None = None,
+    factors: PackageFactorFit | None = None,
 ) -> Package:
     """Run the packaging simulation of seed 004 §3 on ``vehicle`` (see the module docstring).
 
-    ``package_factor`` (cell pitch / cell size) and ``net_over_gross`` default to the shipped-fleet fits.
+    ``package_factor`` (cell pitch / cell size) and ``net_over_gross`` default to the shipped-fleet fits;
+    ``factors`` replaces the shipped package-factor fit (e.g. one refitted on a user's fleet).
     Geometry that does not close raises :class:`~evbench.errors.InputError` naming the chain.
     """  # fmt: skip
     opts = options or PackagingOptions()
@@ -213,7 +225,7 @@ def package(
     if package_factor is None:
         from .calibration import shipped_package_factors
 
-        fit = shipped_package_factors()
+        fit = factors or shipped_package_factors()
         package_factor = fit.factor_for(fmt)
         a["package_factor"] = f"{package_factor:.3f} ({fit.note_for(fmt)})"
     else:
@@ -272,19 +284,16 @@ def _space(v: Vehicle, opts: PackagingOptions) -> dict:
         axle_x = 0.0 if du.axle == Axle.FRONT else l101
         axle_z = zc_f if du.axle == Axle.FRONT else zc_r
         if du.layout == DriveLayout.IN_WHEEL:
-            m = machine_geometry(du.motor_type.value, du.peak_torque_nm / 2, layout="in_wheel")
             a[f"drive_units.{ax}"] = "in-wheel: no central unit in the package, machines in the wheels"
             continue
         default_or = "front" if du.axle == Axle.FRONT else "rear"
         key = f"machine_orientation_{ax}"
         orient = _option(key, getattr(opts, key), vdata, key, default_or,
                          "default: machine away from the cabin, battery-maximising", a)  # fmt: skip
-        m = machine_geometry(du.motor_type.value, du.peak_torque_nm)
-        g = gearbox_geometry(du.peak_torque_nm, du.gear_ratio)
-        from .drive_unit import INVERTER_MASS_PER_KW_KG
-
-        units[ax] = place_drive_unit(ax, orient, axle_x, axle_z, m, g, INVERTER_MASS_PER_KW_KG * du.peak_power_w / 1e3)
-        del m
+        machine = machine_geometry(du.motor_type.value, du.peak_torque_nm)
+        gearbox = gearbox_geometry(du.peak_torque_nm, du.gear_ratio)
+        inverter_kg = INVERTER_MASS_PER_KW_KG * du.peak_power_w / 1e3
+        units[ax] = place_drive_unit(ax, orient, axle_x, axle_z, machine, gearbox, inverter_kg)
 
     # --- wheel arches and battery limits (§3.1.2-3.1.3) ---
     d_turn = opts.turning_circle_m
@@ -339,6 +348,8 @@ def _space(v: Vehicle, opts: PackagingOptions) -> dict:
                     f"default for {body}", a)  # fmt: skip
     h30_2 = _option("H30-2", opts.h30_2_m, vdata, "h30_2_m", d.H30_2_DEFAULT_M.get(body, d.H30_2_OTHER_M),
                     f"default for {body}", a)  # fmt: skip
+    a["H30-1"] = f"{h30_1 * 1e3:.0f} mm " + a["H30-1"].split(" ", 1)[1]
+    a["H30-2"] = f"{h30_2 * 1e3:.0f} mm " + a["H30-2"].split(" ", 1)[1]
     glass = bool(_option("glass_roof", opts.glass_roof, vdata, "glass_roof", False, "default: metal roof", a))
     roof = d.GLASS_ROOF_THICKNESS_M if glass else d.ROOF_THICKNESS_M
     drop_r = d.ROOF_DROP_REAR_M.get(body, d.ROOF_DROP_REAR_OTHER_M)
