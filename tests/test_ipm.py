@@ -6,6 +6,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from evbench.components.machine.ipm import (
     IpmParameters,
@@ -124,3 +126,26 @@ def test_bad_machines_are_reported():
         ipm_map(p, 2.0 * p.max_speed_radps)
     with pytest.raises(InputError, match="dc_voltage_v"):
         ipm_from_rating(300.0, 150e3, 1500.0, -1.0)
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    ld=st.floats(2e-5, 5e-4),
+    saliency=st.floats(1.0, 4.0),
+    psi=st.floats(0.02, 0.15),
+    i_max=st.floats(100.0, 1500.0),
+    v_dc=st.floats(200.0, 900.0),
+    r=st.floats(0.0, 0.03),
+)
+def test_envelope_within_limits_for_random_machines(ld, saliency, psi, i_max, v_dc, r):
+    p = IpmParameters(r, ld, saliency * ld, psi, 4, i_max, v_dc)
+    w_top = min(p.max_speed_radps, 6.0 * base_speed_radps(p))
+    w = np.linspace(0.0, 0.98 * w_top, 25)
+    tmax, tmin = torque_envelope(p, w)
+    assert np.all(tmax >= 0) and np.all(tmin <= 0)
+    assert np.all(np.diff(tmax) <= 1e-6 * tmax[0])  # never rises with speed
+    op = operating_points(p, w, tmax)
+    ok = op.feasible
+    assert ok[np.abs(tmax) > 0].all()
+    assert np.all(np.hypot(op.id_a, op.iq_a)[ok] <= i_max * (1 + 1e-6))
+    assert np.all(np.hypot(op.vd_v, op.vq_v)[ok] <= p.voltage_max_v * (1 + 1e-6))
