@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import evbench
 from evbench.data.registry import provenance
@@ -286,3 +288,37 @@ def test_given_factor_fit_is_used():
     tighter = replace(fit, by_format={"pouch": 1.3})
     assert package(v, factors=tighter).fill.package_factor == pytest.approx(1.3)
     assert package(v, factors=tighter).gross_energy_j > package(v).gross_energy_j
+
+
+def test_battery_space_that_does_not_close_names_the_chain():
+    from evbench.design.packaging.battery_space import battery_limits
+
+    arches = (wheel_arch("front", 0.0, 1.5, 0.33, 0.2, math.radians(35)), wheel_arch("rear", 1.0, 1.5, 0.33, 0.2))
+    with pytest.raises(InputError, match="does not close: L101 1000 mm: front bound .* rear bound"):
+        battery_limits(1.0, 1.4, arches, None, None, True, True, 0.13)
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    st.lists(st.tuples(st.floats(0.2, 2.5), st.floats(0.1, 1.6)), min_size=1, max_size=4),
+    st.integers(1, 600),
+    st.sampled_from(["cylindrical", "pouch", "prismatic"]),
+    st.floats(1.0, 2.0),
+)
+def test_fill_properties(dims, n, fmt, factor):
+    from evbench.design.packaging.cells import _count
+
+    areas = [FillArea(f"a{i}", a, b) for i, (a, b) in enumerate(dims)]
+    try:
+        fill = fill_cells(areas, n, fmt, 0.1, factor)
+    except InputError:
+        return  # too many cells for the space: diagnosed, never a negative or partial fill
+    assert sum(fill.cells_per_area.values()) == n
+    assert fill.gross_energy_j > 0
+    pl, pw = factor * fill.cell_length_m, factor * fill.cell_width_m
+    assert _count(areas, pl, pw) >= n
+    if fmt == "cylindrical":
+        assert (
+            _count(areas, pl * 1.001, pw * 1.001) < n
+            or fill.cell_length_m >= max(max(a, b) for a, b in dims) / factor - 1e-9
+        )
