@@ -128,7 +128,7 @@ def charge_ecm(
     t = float(tr.time_s[-1])
     e_kwh = float(np.trapezoid(tr.power_w, tr.time_s) / 3.6e6) if len(tr.time_s) > 1 else 0.0
     loss_kwh = float(np.trapezoid(tr.loss_w, tr.time_s) / 3.6e6) if len(tr.time_s) > 1 else 0.0
-    info = {"mean_power_kw": e_kwh / (t / 3600.0) / 1.0 if t > 0 else 0.0, "energy_kwh": e_kwh,
+    info = {"mean_power_kw": e_kwh / (t / 3600.0) if t > 0 else 0.0, "energy_kwh": e_kwh,
             "loss_kwh": loss_kwh, "peak_power_kw": float(tr.power_w.max() / 1e3),
             "peak_c_rate": float(tr.current_a.max() / pack.capacity_ah)}  # fmt: skip
     if not tr.reached:

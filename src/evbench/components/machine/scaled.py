@@ -300,6 +300,7 @@ def scale_reference(
     d_out = d + 2.0 * wall
     l_out = length + 2.0 * (ref.end_winding_factor * d + ref.end_shield_m)
     volume = math.pi / 4.0 * d_out**2 * l_out
+    # cylindrical shell + two end shields, each half solid (ribs, bearing seats; assumption)
     shell = math.pi / 4.0 * (d_out**2 - d**2) * l_out + 2.0 * math.pi / 4.0 * d_out**2 * ref.end_shield_m * 0.5
     housing_mass = ALUMINIUM_DENSITY_KGPM3 * shell
     active_mass = ref.active_mass_kg * lam**3
