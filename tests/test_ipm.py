@@ -149,3 +149,24 @@ def test_envelope_within_limits_for_random_machines(ld, saliency, psi, i_max, v_
     assert ok[np.abs(tmax) > 0].all()
     assert np.all(np.hypot(op.id_a, op.iq_a)[ok] <= i_max * (1 + 1e-6))
     assert np.all(np.hypot(op.vd_v, op.vq_v)[ok] <= p.voltage_max_v * (1 + 1e-6))
+
+
+def test_drive_map_adds_inverter_losses():
+    from evbench.components.inverter import SI_IGBT_400V, inverter_loss_w
+    from evbench.components.machine.ipm import ipm_drive_map
+
+    w_max = 12000 * RPM
+    p = ipm_from_rating(300.0, 150e3, w_max, 380.0)
+    m = ipm_map(p, w_max, 31, 41, power_limit_w=150e3)
+    d = ipm_drive_map(p, w_max, SI_IGBT_400V, 31, 41, power_limit_w=150e3)
+    np.testing.assert_array_equal(d.max_torque_nm, m.max_torque_nm)
+    extra = d.loss_w - m.loss_w
+    assert np.all(extra >= SI_IGBT_400V.fixed_loss_w - 1e-9)
+    # at one grid point: the extra loss is the inverter loss at that point's current, modulation and power factor
+    w, t = m.speed_radps[15], m.torque_nm[30]
+    op = operating_points(p, w, t)
+    i, v = float(np.hypot(op.id_a, op.iq_a)), float(np.hypot(op.vd_v, op.vq_v))
+    pf = float(op.vd_v * op.id_a + op.vq_v * op.iq_a) / (i * v)
+    assert bool(op.feasible) and 0.3 < pf <= 1.0
+    assert extra[15, 30] == pytest.approx(float(inverter_loss_w(SI_IGBT_400V, i, 380.0, v / 190.0, pf)))
+    assert 0.003 < m.peak_efficiency() - d.peak_efficiency() < 0.04

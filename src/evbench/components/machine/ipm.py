@@ -436,3 +436,36 @@ def ipm_from_rating(
     return IpmParameters(
         r, ld, saliency * ld, psi, int(pole_pairs), i_max, float(dc_voltage_v), 0.95, kh, ke, c_fr, c_wi
     )
+
+
+def ipm_drive_map(
+    params: IpmParameters,
+    max_speed_radps: float,
+    inverter,
+    n_speed: int = STANDARD_SPEED_POINTS,
+    n_torque: int = STANDARD_TORQUE_POINTS,
+    power_limit_w: float | None = None,
+) -> MachineMap:
+    """Machine + inverter map (seed 001 Fig. 2: overall efficiency of the electric drive) of one IPM.
+
+    The inverter loss (``components.inverter.inverter_loss_w``) is evaluated with the dq point's
+    current amplitude, modulation index m = |v| / (V_dc/2) and power factor cos(angle(v) - angle(i)).
+    Note: the longitudinal kernel applies a constant inverter efficiency on top of the machine map;
+    use this map where the inverter loss is wanted inside the map (then set inverter_efficiency to 1).
+    """
+    from ..inverter import inverter_loss_w
+
+    base = ipm_map(params, max_speed_radps, n_speed, n_torque, power_limit_w)
+    S, T = np.meshgrid(base.speed_radps, base.torque_nm, indexing="ij")
+    tmax = base.max_torque_nm[:, None]
+    tmin = base.min_torque_nm[:, None]
+    tq = np.clip(T, tmin, tmax)  # inverter loss of points outside the envelope: at the envelope (fill only)
+    op = operating_points(params, S, tq)
+    i_amp = np.hypot(op.id_a, op.iq_a)
+    v_amp = np.hypot(op.vd_v, op.vq_v)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        pf = np.where(i_amp * v_amp > 0, (op.vd_v * op.id_a + op.vq_v * op.iq_a) / (i_amp * v_amp), 1.0)
+    m = v_amp / (params.dc_voltage_v / 2.0)
+    loss = base.loss_w + inverter_loss_w(inverter, i_amp, params.dc_voltage_v, m, pf)
+    return MachineMap(base.speed_radps, base.torque_nm, loss, base.max_torque_nm, base.min_torque_nm,
+                      f"IPM dq model + inverter ({inverter.name})")  # fmt: skip
