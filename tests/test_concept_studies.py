@@ -20,7 +20,7 @@ runner = CliRunner()
 
 @pytest.fixture(scope="module")
 def adaption():
-    return run_parameter_adaption()
+    return run_parameter_adaption(model="quasi_static")  # fast model; the double track is checked below
 
 
 def test_parameter_adaption_done_criterion(adaption):
@@ -59,12 +59,19 @@ def test_parameter_adaption_plot_and_json(adaption):
 
 
 def test_cli_parameter_adaption_json_exact(tmp_path):
-    res = runner.invoke(app, ["study", "parameter-adaption", "--json", "--report", str(tmp_path)])
+    res = runner.invoke(
+        app, ["study", "parameter-adaption", "--json", "--model", "quasi_static", "--report", str(tmp_path)]
+    )
     assert res.exit_code == 0, res.output
     data = json.loads(res.stdout)
     assert list(data) == ["configurations"]
     assert {(c["name"], c["adaptive"]) for c in data["configurations"]} >= {("front_60_40", True), ("base", False)}
     assert (tmp_path / "parameter_adaption.png").exists() and (tmp_path / "parameter_adaption.md").exists()
+
+
+def test_cli_rejects_unknown_model():
+    res = runner.invoke(app, ["study", "parameter-adaption", "--model", "nope"])
+    assert res.exit_code != 0
 
 
 def test_cli_design_and_bad_input():

@@ -197,3 +197,21 @@ def test_targets_are_validated():
         DesignTargets(damping_ratio=-0.1)
     with pytest.raises(ValueError):
         DesignTargets(not_a_target=1.0)
+
+
+def test_double_track_calibration_meets_targets_on_the_handling_model():
+    """Roll and understeer gradient measured by the handling layer's ISO 4138 ramp steer within 3 %."""
+    pytest.importorskip("evbench.maneuvers.handling")
+    from evbench.maneuvers.handling import RampSteer
+
+    t = DesignTargets(understeer_model=UndersteerModel.DOUBLE_TRACK)
+    v, rep = design_chassis(evbench.load_vehicle("tesla_m3_srp_2021"), t)
+    res = RampSteer().run(v)
+    assert res.ok
+    ku1 = math.degrees(t.reference_understeer_gradient_s2_per_m) * G_MPS2
+    assert res.metrics["understeer_gradient_deg_per_g"] == pytest.approx(ku1, rel=0.03)
+    assert res.metrics["roll_gradient_deg_per_g"] == pytest.approx(t.roll_gradient_deg_s2_per_m * G_MPS2, rel=0.03)
+    assert rep.all_met
+    # the uncalibrated (quasi-static) design misses the double-track understeer target: calibration matters
+    v_qs, _ = design_chassis(evbench.load_vehicle("tesla_m3_srp_2021"))
+    assert abs(RampSteer().run(v_qs).metrics["understeer_gradient_deg_per_g"] - ku1) > 0.1 * ku1

@@ -124,12 +124,22 @@ def register(app: typer.Typer) -> None:
 
     @study_app.command("parameter-adaption")
     def parameter_adaption_cmd(
-        vehicle: VehicleOpt = None, json_: JsonOpt = False, report: ReportOpt = None, target: TargetOpt = None
+        vehicle: VehicleOpt = None,
+        json_: JsonOpt = False,
+        report: ReportOpt = None,
+        target: TargetOpt = None,
+        model: Annotated[
+            str | None,
+            typer.Option("--model", help="double_track (default; handling layer) | quasi_static (fast)"),
+        ] = None,
     ) -> None:
         """Seed 000 §4: base vs 60/40, 40/60, -10 %, +10 % mass, adaptive vs non-adaptive chassis."""
-        from ..design.studies.parameter_adaption import run_parameter_adaption
+        from ..design.studies.parameter_adaption import StudyModel, run_parameter_adaption
 
-        _finish(run_parameter_adaption(_vehicle(vehicle), _targets(target)), "parameter_adaption", json_, report)
+        if model is not None and model not in {m.value for m in StudyModel}:
+            raise InputError(f"model {model!r}; accepted: {', '.join(m.value for m in StudyModel)}", field="--model")
+        result = run_parameter_adaption(_vehicle(vehicle), _targets(target), model=model)
+        _finish(result, "parameter_adaption", json_, report)
 
     @study_app.command("in-wheel")
     def in_wheel_cmd(

@@ -63,6 +63,8 @@ class UndersteerModel(StrEnum):
     """Model on which the toe kinematics meet the reference understeer gradient ku1 (eqs. 29-34).
 
     ``single_track``: the seed's analytic single-track model with the constant correction k_s (eq. 34).
+    ``double_track``: as ``quasi_static``, then bars and toe corrected on the handling layer's double-track
+    model (ISO 4138 ramp steer) so that its measured roll and understeer gradients meet the targets.
     ``quasi_static``: the quasi-static double-track steady state (load transfer from the designed roll
     stiffness split, Magic Formula tyre load sensitivity; ``design.studies.quasi_static``); its linear-range
     gradient is linear in the toe gain, so p1 follows in closed form from one evaluation at p1 = 0. This is
@@ -71,6 +73,15 @@ class UndersteerModel(StrEnum):
 
     SINGLE_TRACK = "single_track"
     QUASI_STATIC = "quasi_static"
+    DOUBLE_TRACK = "double_track"
+
+
+# double_track: after the closed-form design (toe from the quasi-static model), the anti-roll bars (total,
+# split kept) and the front toe gain are corrected on the handling layer's double-track ISO 4138 ramp steer
+# until its measured roll and understeer gradients meet the targets (each is close to linear in its
+# parameter: roll stiffness from the measured gradient via eq. 24, toe by a secant on ku).
+CALIBRATION_MAX_RUNS = 5
+CALIBRATION_TOLERANCE = 0.01  # relative, on both gradients
 
 
 class DesignTargets(Frozen):
@@ -435,7 +446,7 @@ def design_chassis(
     ku2 = single_track_understeer_gradient(trial, t.single_track_correction_ks, tires)  # eq. 34
     s_f = front_roll_travel_per_accel(trial)  # eqs. 30-31
     inter |= {"understeer_gradient_single_track_s2_per_m": ku2, "front_travel_per_accel_m_s2_per_m": s_f}
-    if t.understeer_model == UndersteerModel.QUASI_STATIC:
+    if t.understeer_model in (UndersteerModel.QUASI_STATIC, UndersteerModel.DOUBLE_TRACK):
         from .studies.quasi_static import steady_state_cornering
 
         ku0 = steady_state_cornering(trial, QUASI_STATIC_ACCELS, tires=tires).understeer_gradient_rad_per_mps2
@@ -449,12 +460,29 @@ def design_chassis(
     for path in changes:
         notes[path] = DESIGNED_NOTE.format(target=path.split(".")[-1])
     designed = designed.model_copy(update={"estimated": notes})
-    ku_got = design_understeer_gradient(designed, t, tires)
+    if t.understeer_model == UndersteerModel.DOUBLE_TRACK:
+        designed, cal = calibrate_on_double_track(designed, t, ratio, s_f, tires=tires)
+        inter |= cal["intermediate"]
+        msgs.extend(cal["messages"])
+        p1 = designed.chassis.front.toe_per_travel_rad_per_m
+        ku_got = cal["understeer_gradient_rad_per_mps2"]
+        grad_got = cal["roll_gradient_rad_per_mps2"]
+        met_roll = abs(grad_got / grad - 1) <= 0.03
+        vals = [
+            DesignedValue(v.path, getattr(designed.chassis.front if ".front." in v.path else designed.chassis.rear,
+                                          v.path.split(".")[-1]), v.unit, v.target + " (double track)",
+                          v.target_value, math.degrees(grad_got), met_roll, v.equation)
+            if v.path.endswith("anti_roll_bar_nm_per_rad") else v
+            for v in vals
+        ]  # fmt: skip
+        inter["roll_gradient_deg_per_g"] = math.degrees(grad_got) * G_MPS2
+    else:
+        ku_got = design_understeer_gradient(designed, t, tires)
     inter["understeer_gradient_s2_per_m"] = ku_got
     inter["understeer_gradient_deg_per_g"] = math.degrees(ku_got) * G_MPS2
     vals.append(DesignedValue("chassis.front.toe_per_travel_rad_per_m", p1, "rad/m",
                               f"ku1 ({t.understeer_model.value}), s^2/m",
-                              ku1, ku_got, abs(ku_got - ku1) <= 0.01 * abs(ku1) + 1e-7, "eqs. 29-34"))  # fmt: skip
+                              ku1, ku_got, abs(ku_got - ku1) <= 0.03 * abs(ku1) + 1e-7, "eqs. 29-34"))  # fmt: skip
     vals.append(DesignedValue("chassis.rear.toe_per_travel_rad_per_m", 0.0, "rad/m", "no rear roll steer",
                               0.0, 0.0, True, "§3.6"))  # fmt: skip
     if abs(p1) > LARGE_ROLL_STEER_RAD_PER_M:
@@ -465,6 +493,80 @@ def design_chassis(
         msgs.append(f"roll gradient {math.degrees(grad_got):.3f} deg/(m/s^2) instead of "
                     f"{t.roll_gradient_deg_s2_per_m:.3f}")  # fmt: skip
     return designed, DesignReport(vehicle.id, t, tuple(vals), inter, tuple(msgs))
+
+
+def calibrate_on_double_track(
+    vehicle: Vehicle, targets: DesignTargets, arb_ratio_front_rear: float, travel_per_accel: float, *, tires=None
+) -> tuple[Vehicle, dict]:
+    """Correct the bars and the front toe gain on the handling double-track model (ISO 4138 ramp steer).
+
+    Returns the corrected vehicle and a dict with the measured gradients (rad per m/s^2), messages and
+    intermediate figures. If the handling layer is not available, the vehicle is returned unchanged with
+    the quasi-static figures and a message.
+    """
+    try:
+        from ..maneuvers.handling import RampSteer
+    except ImportError:  # pragma: no cover - handling layer missing
+        from .studies.quasi_static import steady_state_cornering
+
+        c = steady_state_cornering(vehicle, QUASI_STATIC_ACCELS, tires=tires)
+        return vehicle, {"understeer_gradient_rad_per_mps2": c.understeer_gradient_rad_per_mps2,
+                         "roll_gradient_rad_per_mps2": c.roll_gradient_rad_per_mps2, "intermediate": {},
+                         "messages": ["handling layer not available: quasi-static toe kept"]}  # fmt: skip
+    g = _geometry(vehicle)
+    arm = g.sprung_cg_height_m - vehicle.chassis.front.roll_center_height_m
+    ku1 = targets.reference_understeer_gradient_s2_per_m
+    grad_t = targets.roll_gradient_rad_per_mps2
+    msgs: list[str] = []
+    v = vehicle
+    slope = -travel_per_accel  # d ku / d p1 of the design model
+    last = None
+    ku_m = grad_m = math.nan
+    runs = 0
+    for runs in range(1, CALIBRATION_MAX_RUNS + 1):  # noqa: B007
+        res = RampSteer().run(v if tires is None else _setup_with(v, tires))
+        if not res.ok or "understeer_gradient_deg_per_g" not in res.metrics:
+            msgs.append(f"double-track ramp steer failed ({res.status}): calibration stopped")
+            break
+        ku_m = math.radians(res.metrics["understeer_gradient_deg_per_g"]) / G_MPS2
+        grad_m = math.radians(res.metrics["roll_gradient_deg_per_g"]) / G_MPS2
+        p1 = v.chassis.front.toe_per_travel_rad_per_m
+        if last is not None and abs(p1 - last[0]) > 1e-9:
+            slope = (ku_m - last[1]) / (p1 - last[0])
+        ok_ku = abs(ku_m - ku1) <= CALIBRATION_TOLERANCE * abs(ku1) + 1e-8
+        ok_roll = abs(grad_m / grad_t - 1) <= CALIBRATION_TOLERANCE
+        arb_f, arb_r = v.chassis.front.anti_roll_bar_nm_per_rad, v.chassis.rear.anti_roll_bar_nm_per_rad
+        # eq. 24 on the measured gradient: the stiffness change that moves it to the target
+        delta = g.sprung_kg * arm * (1.0 / grad_t - 1.0 / grad_m)
+        total = max(arb_f + arb_r + delta, 0.0)
+        if ok_ku and (ok_roll or (total == 0.0 and arb_f + arb_r == 0.0)):
+            break
+        if runs == CALIBRATION_MAX_RUNS:
+            break
+        last = (p1, ku_m)
+        changes = {"chassis.front.toe_per_travel_rad_per_m": p1 - (ku_m - ku1) / slope}
+        if not ok_roll:
+            changes["chassis.front.anti_roll_bar_nm_per_rad"] = (
+                total * arb_ratio_front_rear / (1 + arb_ratio_front_rear)
+            )
+            changes["chassis.rear.anti_roll_bar_nm_per_rad"] = total / (1 + arb_ratio_front_rear)
+        v = v.with_changes(changes, note=DESIGNED_NOTE.format(target="double-track calibration"))
+    if abs(grad_m / grad_t - 1) > 0.03:
+        msgs.append(f"double track: roll gradient {math.degrees(grad_m):.3f} deg/(m/s^2) with bars at "
+                    f"{v.chassis.front.anti_roll_bar_nm_per_rad:.0f}/{v.chassis.rear.anti_roll_bar_nm_per_rad:.0f} "
+                    f"N m/rad (target {targets.roll_gradient_deg_s2_per_m})")  # fmt: skip
+    return v, {
+        "understeer_gradient_rad_per_mps2": ku_m,
+        "roll_gradient_rad_per_mps2": grad_m,
+        "intermediate": {"double_track_runs": float(runs)},
+        "messages": msgs,
+    }
+
+
+def _setup_with(vehicle: Vehicle, tires):
+    from ..maneuvers.handling import setup_for
+
+    return setup_for(vehicle, tires)
 
 
 def design_concept(

@@ -6,23 +6,28 @@ and -10 % / +10 % mass (split kept); each with the chassis designed for it (*ada
 Compared on steady-state cornering (steering-wheel angle vs a_y, constant radius) and on the yaw-rate
 frequency response of a sine sweep.
 
-Models (labelled in every output): steady state from the quasi-static double-track model
-(``quasi_static.steady_state_cornering``); frequency response from the linear single-track model with the
-front cornering stiffness matched to each configuration's steady-state understeer gradient
-(``quasi_static.equivalent_single_track``) — the transient runners of the handling layer replace these
-when they land (see docs/concepts.md).
+Models (``model=``, labelled in every output):
+
+* ``double_track`` (default when the handling layer is available): the handling layer's double-track model
+  with Magic Formula tyres — ISO 4138 ramp steer at 100 km/h for the steady state and ISO 7401 sine sweep
+  for the yaw-rate frequency response; the adaptive chassis is calibrated on the same model
+  (``UndersteerModel.DOUBLE_TRACK``).
+* ``quasi_static`` (fast): the quasi-static double-track steady state (``quasi_static``) on a 100 m radius
+  and the linear single-track frequency response with the front cornering stiffness matched to each
+  configuration's understeer gradient (``quasi_static.equivalent_single_track``).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from enum import StrEnum
 
 import numpy as np
 
 from ...params.vehicle import Vehicle
 from ...units import G_MPS2, KMH_PER_MPS
-from ..chassis_adaption import DesignTargets, design_chassis
+from ..chassis_adaption import DesignTargets, UndersteerModel, design_chassis
 from ._common import finite, vary_mass_and_split, with_chassis_of
 from .quasi_static import SteadyStateCurve, equivalent_single_track, steady_state_cornering
 
@@ -38,7 +43,28 @@ SWEEP_SPEED_MPS = 80.0 / KMH_PER_MPS  # ISO 7401 test speed (assumption: the see
 SWEEP_FREQUENCIES_HZ = np.geomspace(0.1, 3.0, 60)
 LINEAR_LIMIT_MPS2 = 5.0  # seed 000: curves coincide in the linear range up to 5 m/s^2
 TOLERANCE_PCT = 5.0  # done criterion: adaptive understeer gradients within +-5 % of the base
-MODEL_LABEL = "quasi-static double-track steady state; linear single-track frequency response"
+
+
+class StudyModel(StrEnum):
+    """Vehicle model of the study: the handling layer's double track or the fast quasi-static fallback."""
+
+    DOUBLE_TRACK = "double_track"
+    QUASI_STATIC = "quasi_static"
+
+
+MODEL_LABELS = {
+    StudyModel.DOUBLE_TRACK: "double-track model (handling layer): ISO 4138 ramp steer at 100 km/h, ISO 7401 sine sweep",
+    StudyModel.QUASI_STATIC: "quasi-static double-track steady state (R = 100 m); linear single-track frequency response",
+}  # fmt: skip
+
+
+def handling_available() -> bool:
+    """True when the handling layer's manoeuvre runners can be imported."""
+    try:
+        from ...maneuvers.handling import RampSteer, SineSweep  # noqa: F401
+    except ImportError:
+        return False
+    return True
 
 
 @dataclass(frozen=True)
@@ -51,13 +77,14 @@ class Configuration:
     curve: SteadyStateCurve
     frequency_hz: np.ndarray
     yaw_rate_response: np.ndarray  # complex, (rad/s) per rad of steering-wheel angle
+    measured: dict = field(default_factory=dict)  # gradients from the handling runner (double_track)
 
     @property
     def metrics(self) -> dict[str, float]:
         """Gradients (deg/g), max a_y, yaw-rate gain at 0.1 Hz (1/s) and its resonance (Hz) if it has one."""
         mag = np.abs(self.yaw_rate_response)
         k = int(np.argmax(mag))
-        out = {**self.curve.metrics, "yaw_rate_gain_per_s": float(mag[0])}
+        out = {**self.curve.metrics, **self.measured, "yaw_rate_gain_per_s": float(mag[0])}
         if 0 < k < mag.size - 1:  # a resonance only when the gain has an interior peak
             out["yaw_resonance_hz"] = float(self.frequency_hz[k])
         return finite(out)
@@ -70,6 +97,7 @@ class ParameterAdaptionResult:
     base_vehicle_id: str
     configurations: tuple[Configuration, ...]
     targets: DesignTargets
+    model: StudyModel = StudyModel.QUASI_STATIC
     title: str = "Parameter adaption (seed 000 §4)"
 
     def config(self, name: str, adaptive: bool) -> Configuration:
@@ -154,7 +182,7 @@ class ParameterAdaptionResult:
             f"{m.get('max_adaptive_steer_spread_deg_linear', math.nan):.2f} deg. Without adaption the load split "
             f"dominates: 60/40 gives {nad['front_60_40']:.2f} deg/g, 40/60 {nad['front_40_60']:.2f} deg/g, while "
             f"-/+10 % mass gives {nad['mass_minus_10pct']:.2f}/{nad['mass_plus_10pct']:.2f} deg/g. Near the limit "
-            f"the adaption cannot align the curves (tyre degression). Models: {MODEL_LABEL}."
+            f"the adaption cannot align the curves (tyre degression). Model: {MODEL_LABELS[self.model]}."
         )
 
     def to_json(self) -> dict:
@@ -198,37 +226,84 @@ class ParameterAdaptionResult:
         axes[1].set_ylabel("yaw rate / steering-wheel angle (1/s)")
         axes[2].set_xlabel("frequency (Hz)")
         axes[2].set_ylabel("phase (deg)")
+        from matplotlib.ticker import NullFormatter, ScalarFormatter
+
+        for ax in axes[1:]:
+            ax.set_xticks([0.2, 0.5, 1.0, 2.0, 3.0])
+            ax.xaxis.set_major_formatter(ScalarFormatter())
+            ax.xaxis.set_minor_formatter(NullFormatter())
         for ax in axes:
             ax.grid(alpha=0.3)
-        fig.suptitle(f"{self.title}: {self.base_vehicle_id} (solid: adaptive, dashed: non-adaptive)")
+        fig.suptitle(
+            f"{self.title}: {self.base_vehicle_id} (solid: adaptive, dashed: non-adaptive; {self.model.value})"
+        )
         fig.tight_layout()
         return fig, axes
 
 
-def _configuration(name: str, adaptive: bool, vehicle: Vehicle, tires) -> Configuration:
-    curve = steady_state_cornering(vehicle, tires=tires, name=f"{name}/{'adaptive' if adaptive else 'fixed'}")
+def _configuration(name: str, adaptive: bool, vehicle: Vehicle, tires, model: StudyModel) -> Configuration:
+    label = f"{name}/{'adaptive' if adaptive else 'fixed'}"
+    if model == StudyModel.DOUBLE_TRACK:
+        from ...maneuvers.handling import RampSteer, SineSweep
+
+        ramp = RampSteer().run(vehicle)
+        cv = ramp.extra.get("curves", {})
+        ay = np.asarray(cv.get("ay_mps2", np.zeros(0)))
+        keep = ay > 0.1
+        zeros = np.zeros(int(keep.sum()))
+        delta = np.asarray(cv.get("road_wheel_rad", zeros))[keep] if keep.any() else zeros
+        curve = SteadyStateCurve(
+            label, math.inf, ay[keep], delta, vehicle.chassis.steering_ratio * delta,
+            np.asarray(cv.get("roll_rad", zeros))[keep] if keep.any() else zeros, zeros, zeros,
+            np.zeros((zeros.size, 4)), float(ramp.metrics.get("max_lateral_accel_mps2", 0.0)),
+            ramp.status, "; ".join(ramp.notes),
+        )  # fmt: skip
+        sweep = SineSweep(speed_kmh=SWEEP_SPEED_MPS * KMH_PER_MPS).run(vehicle)
+        f = np.asarray(sweep.extra.get("frequency_hz", SWEEP_FREQUENCIES_HZ[:1]))
+        h = np.asarray(sweep.extra.get("yaw_rate", np.zeros(f.size, complex)))
+        measured = {k: ramp.metrics[k] for k in ("understeer_gradient_deg_per_g", "roll_gradient_deg_per_g",
+                                                  "max_lateral_accel_mps2") if k in ramp.metrics}  # fmt: skip
+        return Configuration(name, adaptive, vehicle, curve, f, h, measured)
+    curve = steady_state_cornering(vehicle, tires=tires, name=label)
     lst = equivalent_single_track(vehicle, curve, tires)
     h = lst.frequency_response(SWEEP_SPEED_MPS, SWEEP_FREQUENCIES_HZ)["yaw_rate"]
     return Configuration(name, adaptive, vehicle, curve, SWEEP_FREQUENCIES_HZ, h)
 
 
 def run_parameter_adaption(
-    vehicle: Vehicle | None = None, targets: DesignTargets | None = None, *, tires=None
+    vehicle: Vehicle | None = None,
+    targets: DesignTargets | None = None,
+    *,
+    model: StudyModel | str | None = None,
+    tires=None,
 ) -> ParameterAdaptionResult:
-    """Run the seed-000 §4 study on ``vehicle`` (default: built-in Tesla Model S 85D)."""
+    """Run the seed-000 §4 study on ``vehicle`` (default: built-in Tesla Model S 85D).
+
+    ``model``: ``double_track`` (default when the handling layer is available) or ``quasi_static``; with
+    ``double_track`` the adaptive chassis is calibrated on the double track (``UndersteerModel.DOUBLE_TRACK``).
+    """
     from ...params import load_vehicle
 
+    if model is None:
+        model = StudyModel.DOUBLE_TRACK if handling_available() else StudyModel.QUASI_STATIC
+    model = StudyModel(model)
     base_in = vehicle if vehicle is not None else load_vehicle(DEFAULT_VEHICLE)
     t = targets or DesignTargets()
+    if model == StudyModel.DOUBLE_TRACK and tires is not None:
+        from ...errors import InputError
+
+        raise InputError("custom tyres are supported with model='quasi_static' only", field="tires")
+    if model == StudyModel.DOUBLE_TRACK:
+        t = t.model_copy(update={"understeer_model": UndersteerModel.DOUBLE_TRACK})
     base_designed, _ = design_chassis(base_in, t, tires=tires)
     configs: list[Configuration] = []
     for name, mf, lam in VARIATIONS:
         variant = vary_mass_and_split(base_in, mass_factor=mf, front_frac=lam) if name != "base" else base_in
-        adaptive, _ = design_chassis(variant, t, tires=tires)
+        adaptive = design_chassis(variant, t, tires=tires)[0] if name != "base" else base_designed
         fixed = with_chassis_of(variant, base_designed) if name != "base" else base_designed
-        configs.append(_configuration(name, True, adaptive, tires))
-        configs.append(_configuration(name, False, fixed, tires))
-    return ParameterAdaptionResult(base_in.id, tuple(configs), t)
+        configs.append(_configuration(name, True, adaptive, tires, model))
+        configs.append(_configuration(name, False, fixed, tires, model))
+    return ParameterAdaptionResult(base_in.id, tuple(configs), t, model)
 
 
 def understeer_gradient_deg_per_g(vehicle: Vehicle) -> float:
