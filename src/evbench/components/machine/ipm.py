@@ -34,8 +34,8 @@ from .maps import STANDARD_SPEED_POINTS, STANDARD_TORQUE_POINTS, MachineMap
 
 SQRT3 = math.sqrt(3.0)
 GOLDEN = 0.5 * (math.sqrt(5.0) - 1.0)
-N_GOLDEN = 40
-N_BISECT = 40
+N_GOLDEN = 32
+N_BISECT = 32
 
 
 @dataclass(frozen=True)
