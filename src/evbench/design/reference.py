@@ -114,6 +114,8 @@ class ReferenceReport:
                     "gear_stage_ratios": list(u.gearbox.stage_ratios),
                     "gear_centre_distances_mm": [a * 1e3 for a in u.gearbox.centre_distances_m],
                     "gearbox_mass_kg": u.gearbox.mass_kg,
+                    "gearbox_volume_l": u.gearbox.volume_m3 * 1e3,
+                    "machine_volume_l": u.machine.volume_m3 * 1e3,
                     "inverter_mass_kg": u.inverter_mass_kg,
                     "machine_source": u.machine.source,
                 }

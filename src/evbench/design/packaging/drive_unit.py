@@ -28,8 +28,8 @@ REFERENCE_MACHINES = {
 HOUSING_WALL_M = 0.020  # radial housing + cooling jacket
 END_SHIELDS_M = 0.060  # both end shields + bearings + resolver, axial
 HOUSING_MASS_PER_M2_KG = 60.0  # aluminium housing mass per m^2 of outer surface, assumption
-GEAR_CENTRE_K_M = 0.0135  # a = K (T_out [N m])^(1/3), m; 0.18-0.2 m final stage at 2.5-3 kN m
-GEAR_FACE_K_M = 0.0045  # gear face width b = K (T_out)^(1/3)
+GEAR_CENTRE_K_M = 0.0115  # a = K (T_out [N m])^(1/3), m: ~0.18 m final stage at 4 kN m output, assumption
+GEAR_FACE_K_M = 0.0022  # gear face width b = K (T_out)^(1/3): 25-35 mm per stage, assumption
 GEARBOX_MASS_K_KG = 0.12  # m = K T_out^(2/3) incl. differential and housing (~23 kg at 2.7 kN m)
 INVERTER_MASS_PER_KW_KG = 0.07  # power electronics, assumption (~10 kg at 150 kW)
 
@@ -65,6 +65,26 @@ class GearboxGeometry:
     def axis_offset_m(self) -> float:
         """Distance machine axis -> output (axle) axis along the gear chain, m."""
         return sum(self.centre_distances_m)
+
+    @property
+    def length_m(self) -> float:
+        """Housing extent along the gear chain: input pinion to output wheel tips plus walls, m."""
+        return self.axis_offset_m + self.wheel_diameter_m / 2 + self.pinion_diameter_m / 2 + 2 * d.GEARBOX_HOUSING_M
+
+    @property
+    def height_m(self) -> float:
+        """Housing extent across the gear chain (output wheel + walls), m."""
+        return self.wheel_diameter_m + 2 * d.GEARBOX_HOUSING_M
+
+    @property
+    def pinion_diameter_m(self) -> float:
+        """Input pinion pitch diameter d1 = 2 a1 / (1 + i1), m."""
+        return 2 * self.centre_distances_m[0] / (1 + self.stage_ratios[0])
+
+    @property
+    def volume_m3(self) -> float:
+        """Bounding-box volume of the gearbox housing, m³."""
+        return self.length_m * self.height_m * self.width_m
 
 
 @dataclass(frozen=True)
