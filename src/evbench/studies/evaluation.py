@@ -33,6 +33,7 @@ class EvalJob:
     required: tuple[str, ...] = ()
     chassis_hook: str = "simple"
     vectorise: bool = True
+    numba_threads: int | None = None  # threads of numba's parallel kernels in this worker (None = default)
 
 
 @lru_cache(maxsize=32)
@@ -44,6 +45,20 @@ def resolve(spec: str):
 
 def _worker_name() -> str:
     return f"{socket.gethostname()}:{os.getpid()}"
+
+
+def _set_numba_threads(n: int) -> None:
+    """Limit numba's parallel kernels (prange over the variant axis) to ``n`` threads in this thread.
+
+    Process and Dask workers run one thread each: the parallelism comes from the workers, and nested
+    numba threads would oversubscribe the cores.
+    """
+    try:
+        import numba
+
+        numba.set_num_threads(min(n, numba.config.NUMBA_NUM_THREADS))
+    except (ImportError, ValueError):  # pragma: no cover
+        pass
 
 
 def _check(metrics: Any, required: Sequence[str]) -> tuple[dict[str, float] | None, str | None]:
@@ -81,6 +96,8 @@ def run_chunk(job: EvalJob, items: Sequence[tuple[str, Mapping[str, Any]]]) -> l
 
     worker = _worker_name()
     fn = resolve(job.evaluator)
+    if job.numba_threads:
+        _set_numba_threads(job.numba_threads)
     results: list[dict[str, Any]] = []
     vehicles: list[tuple[int, Vehicle]] = []
     for pid, point in items:

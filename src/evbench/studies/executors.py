@@ -47,6 +47,7 @@ class Executor(ABC):
     """Maps ``fn`` over tasks; results come back as they complete."""
 
     name = "base"
+    numba_threads: int | None = 1  # per worker; parallelism comes from the workers
 
     def __init__(self, workers: int | None = None) -> None:
         if workers is not None and workers < 1:
@@ -75,9 +76,11 @@ class SerialExecutor(Executor):
     """Everything in the calling process."""
 
     name = "serial"
+    numba_threads = None  # numba's parallel kernels may use every core in-process
 
-    def __init__(self, workers: int | None = None) -> None:
+    def __init__(self, workers: int | None = None, numba_threads: int | None = None) -> None:
         super().__init__(1)
+        self.numba_threads = numba_threads
 
     def imap_unordered(self, fn, tasks):
         for t in tasks:

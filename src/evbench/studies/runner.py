@@ -12,7 +12,7 @@ import hashlib
 import math
 import time
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import partial
 from pathlib import Path
 from typing import Any
@@ -116,6 +116,7 @@ class StudySession:
 
     def __post_init__(self) -> None:
         self.ctx = context_hash(self.job)
+        self.job = replace(self.job, numba_threads=self.executor.numba_threads)
         self.stats.executor = self.executor.describe()
         name = self.store.get_meta("study_name")
         if name is not None and name != self.study.name:

@@ -1,0 +1,159 @@
+"""Study throughput: a 2,000-point longitudinal sweep on the ID.3 glider (real cycle simulation:
+WLTC + Ecotest + 0-100 + cost per point) with the serial, local (2 processes) and Dask LocalCluster
+(2 workers) executors, and the vectorised batch path vs the one-by-one path.
+
+``python benchmarks/run.py studies`` prints the harness table (median of repeats, warm: executors are
+started before timing). ``python benchmarks/bench_studies.py`` prints throughput and speedups against
+the issue's targets; ``python benchmarks/bench_studies.py --nsga`` runs the 100 x 50 NSGA-II on the
+longitudinal + steady-state objectives once (minutes; not part of the default set).
+"""
+
+from __future__ import annotations
+
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).parent))
+
+from harness import Case  # noqa: E402
+
+N_POINTS = 2000
+
+
+def sweep_spec(n: int = N_POINTS, vectorise: bool = True, chunk: int | None = 64) -> dict:
+    """The benchmark sweep: LHS over topology, rear machine, gear ratio and battery size."""
+    return {
+        "name": "bench_sweep",
+        "base": "vw_id3_properf_2020",
+        "variables": [
+            {"kind": "categorical", "name": "topology", "choices": ["RWD", "AWD"]},
+            {"kind": "continuous", "name": "rear_power_kw", "low": 110, "high": 210},
+            {"kind": "continuous", "name": "rear_torque_nm", "low": 250, "high": 450},
+            {"kind": "continuous", "name": "gear_ratio", "low": 9.0, "high": 13.0},
+            {"kind": "continuous", "name": "battery_net_kwh", "low": 45, "high": 82},
+        ],
+        "objectives": [{"metric": "consumption_wltp_battery_kwh_100km"}, {"metric": "accel_0_100_s"}],
+        "method": {"type": "sweep", "sampler": "lhs", "n_samples": n, "seed": 7},
+        "evaluation": {"providers": ["longitudinal", "cost"], "chunk_size": chunk,
+                       "options": {}},
+    }  # fmt: skip
+
+
+def _run(study, executor, vectorise: bool = True):
+    from evbench.studies.runner import close_session, open_session
+    from evbench.studies.sampling import sweep_points
+
+    with tempfile.TemporaryDirectory() as d:
+        s = open_session(study, executor=executor, db=Path(d) / "b.db")
+        if not vectorise:
+            from dataclasses import replace
+
+            s.job = replace(s.job, vectorise=False)
+        try:
+            s.evaluate(sweep_points(study))
+        finally:
+            close_session(s, close_executor=False)
+        assert s.stats.failed == 0, f"{s.stats.failed} failed"
+        return s.stats
+
+
+def _executors():
+    from evbench.studies.executors import DaskExecutor, LocalExecutor, SerialExecutor
+
+    return {
+        "serial": SerialExecutor(numba_threads=1),  # one core: the baseline of the speedups
+        "serial_numba": SerialExecutor(),  # numba prange over the variant axis on every core
+        "local": LocalExecutor(2),
+        "dask": DaskExecutor(2),
+    }
+
+
+_EX: dict = {}
+
+
+def cases() -> list[Case]:
+    from evbench.studies.space import study_from_dict
+
+    if not _EX:
+        _EX.update(_executors())
+    batch = study_from_dict(sweep_spec())
+    one = study_from_dict(sweep_spec(vectorise=False, chunk=1))
+    small_one = study_from_dict(sweep_spec(n=200, vectorise=False, chunk=1))
+    small_batch = study_from_dict(sweep_spec(n=200))
+    return [
+        Case("sweep 2000 serial 1 thread (vectorised chunks of 64)", lambda: _run(batch, _EX["serial"]), None, 3),
+        Case("sweep 2000 serial numba-parallel (vectorised)", lambda: _run(batch, _EX["serial_numba"]), None, 3),
+        Case("sweep 2000 local x2 (vectorised)", lambda: _run(batch, _EX["local"]), None, 3),
+        Case("sweep 2000 dask LocalCluster x2 (vectorised)", lambda: _run(batch, _EX["dask"]), None, 3),
+        Case("sweep 200 serial one-by-one (chunk 1, no batch)", lambda: _run(small_one, _EX["serial"], False), None, 3),
+        Case("sweep 200 serial vectorised (chunk 64)", lambda: _run(small_batch, _EX["serial"]), None, 3),
+        Case("sweep 2000 serial one-by-one (chunk 1, no batch)", lambda: _run(one, _EX["serial"], False), None, 1),
+    ]  # fmt: skip
+
+
+def summary() -> None:
+    """Throughput and speedups vs the targets (parallel >= 1.7x on 2 cores, batch >= 20x one-by-one)."""
+    import statistics
+
+    from evbench.studies.space import study_from_dict
+
+    _EX.update(_executors())
+    rows = {}
+    for name, study, ex, vec in (
+        ("serial one-by-one", study_from_dict(sweep_spec(vectorise=False, chunk=1)), "serial", False),
+        ("serial vectorised", study_from_dict(sweep_spec()), "serial", True),
+        ("serial numba-parallel", study_from_dict(sweep_spec()), "serial_numba", True),
+        ("local x2 vectorised", study_from_dict(sweep_spec()), "local", True),
+        ("dask x2 vectorised", study_from_dict(sweep_spec()), "dask", True),
+    ):
+        _run(study, _EX[ex], vec) if name != "serial one-by-one" else None  # warm-up
+        times = []
+        for _ in range(1 if name == "serial one-by-one" else 3):
+            t0 = time.perf_counter()
+            _run(study, _EX[ex], vec)
+            times.append(time.perf_counter() - t0)
+        rows[name] = statistics.median(times)
+        print(f"{name:<22} {rows[name]:7.2f} s  {N_POINTS / rows[name]:8.1f} eval/s", flush=True)
+    base = rows["serial vectorised"]
+    print(f"local speedup  {base / rows['local x2 vectorised']:.2f}x  (target >= 1.7x)")
+    print(f"dask speedup   {base / rows['dask x2 vectorised']:.2f}x  (target >= 1.7x)")
+    print(f"numba prange in-process speedup {base / rows['serial numba-parallel']:.2f}x  (informational)")
+    print(f"batch vs one-by-one {rows['serial one-by-one'] / base:.2f}x  (target >= 20x)")
+    for ex in _EX.values():
+        ex.close()
+
+
+def nsga() -> None:
+    """100 x 50 NSGA-II on the longitudinal + steady-state objectives (local executor, all cores)."""
+    from evbench.studies.runner import run_study
+    from evbench.studies.space import study_from_dict
+
+    d = sweep_spec()
+    d.update(
+        name="bench_nsga",
+        objectives=[
+            {"metric": "consumption_wltp_battery_kwh_100km"},
+            {"metric": "accel_0_100_s"},
+            {"metric": "understeer_gradient_deg_per_g", "sense": "max"},
+        ],
+        constraints=[{"metric": "range_wltp_km", "min": 350}],
+        method={"type": "optimize", "population": 100, "generations": 50, "seed": 1},
+        evaluation={"providers": ["longitudinal"], "options": {"steady_state": True}, "chunk_size": 10},
+    )
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        res = run_study(study_from_dict(d), executor="local", db=Path(tmp) / "nsga.db")
+        wall = time.perf_counter() - t0
+    m = res.metrics
+    print(f"NSGA-II 100x50: {wall:.1f} s wall ({wall / 60:.1f} min, target <= 10 min), "
+          f"{int(m['n_evaluations'])} unique evaluations, {int(m['n_failed'])} failed, "
+          f"{int(m.get('n_pareto', 0))} on the front")  # fmt: skip
+
+
+if __name__ == "__main__":
+    if "--nsga" in sys.argv:
+        nsga()
+    else:
+        summary()
