@@ -46,6 +46,9 @@ def test_machine_show_table_and_bad_model():
     p = run("machine", "show", "tesla_m3_srp_2021", "--model", "ipm")
     assert p.returncode == 0, p.stderr
     assert "tesla_m3_srp_2021" in p.stdout
+    j = json.loads(run("machine", "show", "tesla_m3_srp_2021", "--model", "ipm", "--json").stdout)
+    prm = j["drive_units"][0]["ipm_parameters"]
+    assert prm["ld_mh"] < prm["lq_mh"] and prm["dc_voltage_v"] > 300
     bad = run_process("machine", "show", "tesla_m3_srp_2021", "--model", "foo")
     assert bad.returncode == 2
     assert len(bad.stderr.strip().splitlines()) == 1 and "accepted" in bad.stderr

@@ -19,7 +19,7 @@ def _unit_json(vehicle, du, model: str) -> dict:
     sm = scaled_machine_for(du)
     s, t, eta = m.efficiency_grid(21, 21)
     rpm = 60.0 / (2.0 * np.pi)
-    return {
+    out = {
         "axle": du.axle.value,
         "motor_type": du.motor_type.value,
         "layout": du.layout.value,
@@ -46,6 +46,18 @@ def _unit_json(vehicle, du, model: str) -> dict:
         },
         "efficiency_map": {"speed_rpm": (s * rpm).tolist(), "torque_nm": t.tolist(), "efficiency": eta.tolist()},
     }
+    if model == "ipm":
+        from ..components.machine.ipm import base_speed_radps, ipm_from_rating
+
+        n = du.n_machines
+        prm = ipm_from_rating(du.peak_torque_nm / n, du.peak_power_w / n, du.max_speed_radps,
+                              vehicle.battery.nominal_voltage_v)  # fmt: skip
+        out["ipm_parameters"] = {
+            "resistance_mohm": prm.resistance_ohm * 1e3, "ld_mh": prm.ld_h * 1e3, "lq_mh": prm.lq_h * 1e3,
+            "psi_pm_vs": prm.psi_pm_vs, "pole_pairs": prm.pole_pairs, "current_max_a": prm.current_max_a,
+            "dc_voltage_v": prm.dc_voltage_v, "base_speed_rpm": base_speed_radps(prm) * rpm,
+        }  # fmt: skip
+    return out
 
 
 def register(app: typer.Typer) -> None:
