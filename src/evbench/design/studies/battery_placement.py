@@ -11,13 +11,14 @@ Model (labelled): linear single-track (``models.single_track.LinearSingleTrack``
 stiffness at the static loads) with a roll degree of freedom of the sprung mass about the roll axis,
 driven by the lateral acceleration: I_x,RA phi'' + d_phi phi' + (c_phi - m_s g h') phi = m_s h' a_y with the
 designed roll stiffness (tyre compliance in series) and damper roll damping d_phi = sum d t^2 / 2. The
-path follows from integrating the heading. Transient double-track runners replace it when they land.
+path follows from integrating the heading. When the handling layer is available, the ISO 3888-2 double
+lane change at 10 m/s on its double-track model (path-following driver) is run as well.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -154,6 +155,7 @@ class BatteryPlacementResult:
     rollups: dict
     runs: dict
     steering_amplitude_rad: float
+    double_track: dict = field(default_factory=dict)  # case -> HandlingResult of the ISO 3888-2 lane change
     title: str = "Battery placement: one central pack vs four packs near the wheels (seed 003)"
 
     def case_metrics(self, case: str) -> dict[str, float]:
@@ -161,7 +163,17 @@ class BatteryPlacementResult:
         r = self.rollups[case]
         return finite({"roll_inertia_kgm2": r.roll_inertia_kgm2, "pitch_inertia_kgm2": r.pitch_inertia_kgm2,
                        "yaw_inertia_kgm2": r.yaw_inertia_kgm2, "cg_height_m": r.cg_height_m,
-                       **self.runs[case].metrics})  # fmt: skip
+                       **self.runs[case].metrics, **self._dt_metrics(case)})  # fmt: skip
+
+    def _dt_metrics(self, case: str) -> dict[str, float]:
+        res = self.double_track.get(case)
+        if res is None:
+            return {}
+        ch = res.channels
+        out = {f"dlc_{k}": v for k, v in res.metrics.items()}
+        out["dlc_peak_roll_angle_deg"] = math.degrees(float(np.max(np.abs(ch["roll_rad"]))))
+        out["dlc_peak_roll_rate_degps"] = math.degrees(float(np.max(np.abs(ch["roll_rate_radps"]))))
+        return out
 
     def table(self):
         """One row per case."""
@@ -179,7 +191,8 @@ class BatteryPlacementResult:
         a, b = self.case_metrics("central"), self.case_metrics("four_packs")
         return finite({f"{k}_change_pct": 100 * (b[k] / a[k] - 1) for k in
                        ("roll_inertia_kgm2", "yaw_inertia_kgm2", "peak_roll_angle_deg", "peak_roll_rate_degps",
-                        "peak_yaw_rate_degps", "peak_lateral_accel_mps2") if a.get(k)})  # fmt: skip
+                        "peak_yaw_rate_degps", "peak_lateral_accel_mps2", "dlc_peak_roll_angle_deg",
+                        "dlc_peak_roll_rate_degps") if a.get(k) and k in b})  # fmt: skip
 
     @property
     def verdict(self) -> str:
@@ -192,7 +205,10 @@ class BatteryPlacementResult:
             f"the peak roll rate by {m['peak_roll_rate_degps_change_pct']:+.1f} % and the peak yaw rate by "
             f"{m['peak_yaw_rate_degps_change_pct']:+.1f} %. Seed 003 reports less roll with four packs; here the "
             f"steady-state roll is set by roll stiffness and CG height (unchanged), so only the transient differs. "
-            f"Model: linear single-track + roll DOF."
+            f"Model: linear single-track + roll DOF"
+            + (f"; double-track ISO 3888-2 lane change at 36 km/h (handling layer): peak roll "
+               f"{m.get('dlc_peak_roll_angle_deg_change_pct', float('nan')):+.1f} %" if self.double_track else "")
+            + "."
         )  # fmt: skip
 
     def to_json(self) -> dict:
@@ -211,7 +227,12 @@ class BatteryPlacementResult:
         for c in CASES:
             run = self.runs[c]
             axes[0].plot(run.x_m, run.y_m, label=c)
-            axes[1].plot(run.time_s, np.degrees(run.roll_angle_rad), label=c)
+            axes[1].plot(run.time_s, np.degrees(run.roll_angle_rad), label=f"{c} (linear)")
+            dt = self.double_track.get(c)
+            if dt is not None:
+                ch = dt.channels
+                axes[0].plot(ch["x_m"], ch["y_m"], ":", label=f"{c} (double track, ISO 3888-2)")
+                axes[1].plot(ch["time_s"], np.degrees(ch["roll_rad"]), ":", label=f"{c} (double track)")
         axes[0].set(xlabel="x (m)", ylabel="y (m)", title="path")
         axes[1].set(xlabel="time (s)", ylabel="roll angle (deg)", title="sprung-mass roll angle")
         for a in axes:
@@ -240,4 +261,12 @@ def run_battery_placement(
     amp = LANE_OFFSET_M / max(abs(unit.y_m[-1]), 1e-6)
     for case in CASES:
         runs[case] = lane_change(vehicles[case], amp)
-    return BatteryPlacementResult(vehicles, {"central": central_r, "four_packs": four_r}, runs, amp)
+    dt = {}
+    try:
+        from ...maneuvers.handling import DoubleLaneChange
+    except ImportError:  # handling layer not available: linear model only
+        DoubleLaneChange = None  # noqa: N806
+    if DoubleLaneChange is not None:
+        for case in CASES:
+            dt[case] = DoubleLaneChange(speed_kmh=SPEED_MPS * 3.6).run(vehicles[case])
+    return BatteryPlacementResult(vehicles, {"central": central_r, "four_packs": four_r}, runs, amp, dt)

@@ -14,8 +14,9 @@ Evaluations (labelled models):
   double-track loads incl. longitudinal load transfer; RWD with an open differential: equal rear torques;
   in-wheel: drive force shared in proportion to the wheel loads, which independent machines allow), within
   the machines' wheel torque;
-* **rollover indicators** in place of the NHTSA fishhook (the transient handling runner is not used here):
-  quasi-static roll gradient, lateral acceleration at inner-wheel lift, limit lateral acceleration;
+* **double-track manoeuvres** of the handling layer when available: seed-001 constant-radius cornering while
+  accelerating (``accel-cornering``: slips, steering) and the NHTSA fishhook (peak roll, wheel lift, status);
+  quasi-static rollover indicators (roll gradient, inner-wheel lift a_y, limit a_y) always;
 * **sine-wave road** (seed 001: body acceleration up to +56 % with in-wheel machines): r.m.s. body
   acceleration and dynamic tyre load vs speed from the 7-DOF ride model (``maneuvers.ride``).
 """
@@ -23,7 +24,7 @@ Evaluations (labelled models):
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -160,6 +161,7 @@ class InWheelResult:
     accel: dict  # case -> (ay, ax_max)
     curves: dict
     sine: dict  # case -> dict of arrays vs speed
+    handling: dict = field(default_factory=dict)  # case -> {"accel_cornering": HandlingResult, "fishhook": ...}
     title: str = "In-wheel vs on-board machines (seed 001)"
 
     def case_metrics(self, case: str) -> dict[str, float]:
@@ -178,7 +180,20 @@ class InWheelResult:
             "wheel_lift_lateral_accel_mps2": wheel_lift_lateral_accel_mps2(c),
             "sine_body_accel_rms_peak_mps2": float(s["body_accel_rms_mps2"].max()),
             "sine_tire_load_ratio_peak": float(max(s["tire_load_ratio_front"].max(), s["tire_load_ratio_rear"].max())),
+            **self._handling_metrics(case),
         })  # fmt: skip
+
+    def _handling_metrics(self, case: str) -> dict[str, float]:
+        out: dict[str, float] = {}
+        for key, res in self.handling.get(case, {}).items():
+            out[f"{key}_completed"] = 1.0 if res.ok else 0.0
+            for k, val in res.metrics.items():
+                out[k if k.startswith(key) else f"{key}_{k}"] = val
+        return out
+
+    def handling_status(self) -> dict[str, str]:
+        """Status of each double-track run ('ok' or why it ended)."""
+        return {f"{c}/{k}": r.status for c, d in self.handling.items() for k, r in d.items()}
 
     def table(self):
         """One row per case."""
@@ -222,8 +237,14 @@ class InWheelResult:
             f"{m['sine_tire_load_peak_increase_pct']:+.0f} %. Accelerating in a {RADIUS_M:g} m bend at 5 m/s^2 "
             f"lateral, the in-wheel AWD reaches {m['accel_at_5_mps2_lateral_in_wheel_mps2']:.2f} m/s^2 vs "
             f"{m['accel_at_5_mps2_lateral_on_board_mps2']:.2f} m/s^2 for the RWD on-board car (traction spread over "
-            f"four wheels). Models: quasi-static double track + friction ellipse; 7-DOF ride; fishhook replaced "
-            f"by quasi-static rollover indicators."
+            f"four wheels). Models: quasi-static double track + friction ellipse; 7-DOF ride"
+            + (
+                "; double-track accel-cornering and fishhook (handling layer): "
+                + ", ".join(f"{k} {v}" for k, v in self.handling_status().items())
+                if self.handling
+                else "; fishhook replaced by quasi-static rollover indicators (handling layer not available)"
+            )
+            + "."
         )  # fmt: skip
 
     def to_json(self) -> dict:
@@ -280,7 +301,15 @@ def run_in_wheel(vehicle: Vehicle | None = None, targets: DesignTargets | None =
         accel[name] = (ay, ax)
         curves[name] = steady_state_cornering(v, np.arange(0.25, 12.01, 0.25))
         sine[name] = sine_road_response(full_car_from_vehicle(v), speeds, SINE_AMPLITUDE_M, SINE_WAVELENGTH_M)
-    return InWheelResult(vehicles, accel, curves, sine)
+    handling = {}
+    try:
+        from ...maneuvers.handling import AcceleratingCornering, Fishhook
+    except ImportError:  # handling layer not available: quasi-static indicators only
+        AcceleratingCornering = Fishhook = None  # noqa: N806
+    if Fishhook is not None:
+        for name, v in vehicles.items():
+            handling[name] = {"accel_cornering": AcceleratingCornering().run(v), "fishhook": Fishhook().run(v)}
+    return InWheelResult(vehicles, accel, curves, sine, handling)
 
 
 __all__ = ["InWheelResult", "accel_while_cornering", "in_wheel_variant", "run_in_wheel"]
