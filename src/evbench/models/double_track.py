@@ -236,8 +236,8 @@ def derivatives_into(x, u, p, cf, sf, cr, sr, aux, dx):
         dx[S_KAPPA + i] = ((omega * rw - vxw) - abs(vxw) * kap) / s_k
         # sprung-mass loads (spring, damper, bar act on the body)
         heave_f += f_spring + f_damp
-        roll_m += yi * f_susp
-        pitch_m += -xi * (f_spring + f_damp)
+        roll_m += yi * cos_phi * (f_spring + f_damp) + yi * f_arb  # arms consistent with the travel kinematics
+        pitch_m += -xi * cos_th * (f_spring + f_damp)
         aux[A_FZ + i] = fz
         aux[A_FX + i] = fxw
         aux[A_FY + i] = fyw
@@ -336,16 +336,29 @@ def simulate_open_loop(x0, u_table, dt_s, p, cf, sf, cr, sr):
 
 
 def total_energy_j(x: np.ndarray, p: DoubleTrackParams) -> float:
-    """Kinetic (translation, yaw, wheel spin, body roll/pitch/heave) + suspension spring energy, J.
+    """Kinetic (translation, yaw, wheel spin, body heave/roll/pitch) + suspension potential energy, J.
 
-    For the conservation test: exact only without damping, drag, rolling resistance and tyre slip.
+    Potential: springs (ride rate x travel^2 / 2 per wheel), anti-roll bars, and the gravity terms of the
+    roll/pitch equations (m_s g arm (cos - 1)). For the conservation test: exact only without damping,
+    drag, rolling resistance and tyre slip.
     """
     e = 0.5 * p.mass_kg * (x[S_VX] ** 2 + x[S_VY] ** 2) + 0.5 * p.yaw_inertia_kgm2 * x[S_R] ** 2
-    for i in range(4):
-        iw = p.wheel_inertia_f_kgm2 if i < 2 else p.wheel_inertia_r_kgm2
-        e += 0.5 * iw * x[S_OMEGA + i] ** 2
     e += 0.5 * p.sprung_mass_kg * x[S_ZD] ** 2 + 0.5 * p.roll_inertia_kgm2 * x[S_ROLLD] ** 2
     e += 0.5 * p.pitch_inertia_kgm2 * x[S_PITCHD] ** 2
+    phi, th = x[S_ROLL], x[S_PITCH]
+    for i, (xi, yi) in enumerate(((p.a_m, 0.5 * p.track_f_m), (p.a_m, -0.5 * p.track_f_m),
+                                  (-p.b_m, 0.5 * p.track_r_m), (-p.b_m, -0.5 * p.track_r_m))):  # fmt: skip
+        front = i < 2
+        iw = p.wheel_inertia_f_kgm2 if front else p.wheel_inertia_r_kgm2
+        k = p.ride_rate_f_n_per_m if front else p.ride_rate_r_n_per_m
+        e += 0.5 * iw * x[S_OMEGA + i] ** 2
+        travel = -(x[S_Z] + yi * math.sin(phi) - xi * math.sin(th))
+        e += 0.5 * k * travel**2
+    L = p.a_m + p.b_m
+    h_ra = p.roll_center_f_m + (p.roll_center_r_m - p.roll_center_f_m) * p.a_m / L
+    e += 0.5 * (p.arb_f_nm_per_rad + p.arb_r_nm_per_rad) * phi**2
+    e += p.sprung_mass_kg * G_MPS2 * (p.sprung_cg_height_m - h_ra) * (math.cos(phi) - 1.0)
+    e += p.sprung_mass_kg * G_MPS2 * p.sprung_cg_height_m * (math.cos(th) - 1.0)
     return float(e)
 
 
@@ -363,8 +376,8 @@ def double_track_params(
     Rotor inertia of each drive unit is reflected to the wheels (x gear ratio^2, split over the axle).
     """
     from ..components import suspension as susp
-    from ..components.tire import SimpleTireParams, tires_for_vehicle
-    from ..components.tire.coefficients import NEUTRAL, make_coefficients
+    from ..components.tire import tires_for_vehicle
+    from ..components.tire.kernel import placeholder_params
 
     tf, tr = tires if tires is not None else tires_for_vehicle(vehicle)
     ch = vehicle.chassis
@@ -383,8 +396,7 @@ def double_track_params(
     fz_f, fz_r = m * G_MPS2 * ff / 2, m * G_MPS2 * (1 - ff) / 2
     s_kf, s_af = tf.relaxation_lengths_m(fz_f)
     s_kr, s_ar = tr.relaxation_lengths_m(fz_r)
-    dummy_c = make_coefficients(NEUTRAL | {"FNOMIN": 4000.0, "UNLOADED_RADIUS": 0.3, "NOMPRES": 1.0, "INFLPRES": 1.0})
-    dummy_s = SimpleTireParams(1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.5)
+    dummy_c, dummy_s = placeholder_params()
     cf, sf = (tf.coefficients, dummy_s) if tf.kind == 0 else (dummy_c, tf.params)
     cr, sr = (tr.coefficients, dummy_s) if tr.kind == 0 else (dummy_c, tr.params)
     p = DoubleTrackParams(

@@ -11,6 +11,7 @@ from typing import NamedTuple
 
 from numba import njit
 
+from .coefficients import NEUTRAL, make_coefficients
 from .magic_formula import mf_forces
 
 MAGIC_FORMULA = 0
@@ -28,6 +29,12 @@ class SimpleTireParams(NamedTuple):
     mu: float
     pneumatic_trail_m: float
     relaxation_length_m: float
+
+
+def placeholder_params() -> tuple:
+    """(MF coefficients, simple parameters) placeholders for the unused argument of :func:`tire_forces`."""
+    c = make_coefficients(NEUTRAL | {"FNOMIN": 4000.0, "UNLOADED_RADIUS": 0.3, "NOMPRES": 1.0, "INFLPRES": 1.0})
+    return c, SimpleTireParams(1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.5)
 
 
 @njit(cache=True)

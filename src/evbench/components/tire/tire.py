@@ -18,7 +18,7 @@ import numpy as np
 from ...errors import InputError
 from . import magic_formula as mf
 from .coefficients import MFCoefficients
-from .kernel import LINEAR, MAGIC_FORMULA, QUADRATIC, SimpleTireParams, tire_forces
+from .kernel import LINEAR, MAGIC_FORMULA, QUADRATIC, SimpleTireParams, placeholder_params, tire_forces
 from .tir import TirData, read_tir
 
 SHIPPED = ("pac2002_185_80R14", "pac2002_245_40R18_pure_slip")
@@ -184,8 +184,9 @@ class SimpleTire:
         (fz, k, a, g), shape, scalar = _broadcast(fz_n, slip_ratio, slip_angle_rad, camber_rad)
         out = np.empty((fz.size, 3))
         sgn = -1.0 if mirror else 1.0
+        c0 = placeholder_params()[0]
         for i in range(fz.size):
-            fx, fy, mz = tire_forces(self.kind, None, self.params, fz[i], k[i], sgn * a[i], 0.0, 0.0, False, True)
+            fx, fy, mz = tire_forces(self.kind, c0, self.params, fz[i], k[i], sgn * a[i], 0.0, 0.0, False, True)
             out[i] = fx, sgn * fy, sgn * mz
         return TireForces(*(_shape_out(out[:, j], shape, scalar) for j in range(3)))
 

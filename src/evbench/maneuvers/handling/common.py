@@ -24,7 +24,9 @@ _D = np.zeros(1)
 
 def steer_table(t_s, sw_rad) -> SteerInput:
     """Open-loop steering-wheel angle table."""
-    return SteerInput(STEER_TABLE, np.asarray(t_s, float), np.asarray(sw_rad, float), _D, _D, _D, _D, _D,
+    t = np.ascontiguousarray(t_s, dtype=float)
+    sw = np.ascontiguousarray(sw_rad, dtype=float)  # one numba specialisation: C-contiguous float64
+    return SteerInput(STEER_TABLE, t, sw, _D, _D, _D, _D, _D,
                       0.0, 0.0, 0.0, 0.0, 1.0)  # fmt: skip
 
 
@@ -47,7 +49,7 @@ def speed_coast() -> SpeedInput:
 
 def speed_track(t_s, v_mps) -> SpeedInput:
     """PI speed driver on a reference table."""
-    return SpeedInput(SPEED_TRACK, np.asarray(t_s, float), np.asarray(v_mps, float))
+    return SpeedInput(SPEED_TRACK, np.ascontiguousarray(t_s, dtype=float), np.ascontiguousarray(v_mps, dtype=float))
 
 
 def speed_constant(v_mps: float) -> SpeedInput:

@@ -1,0 +1,161 @@
+"""Handling manoeuvres, result objects, evaluate provider and CLI."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+import evbench
+from evbench.errors import InputError
+from evbench.maneuvers.handling import (
+    MANEUVERS,
+    AcceleratingCornering,
+    ConstantRadius,
+    DoubleLaneChange,
+    Fishhook,
+    RampSteer,
+    RandomSteer,
+    SineSweep,
+    Slalom,
+    StepSteer,
+    maneuver_from_dict,
+    setup_for,
+)
+
+
+@pytest.fixture(scope="module")
+def setup():
+    return setup_for(evbench.load_vehicle("vw_id3_properf_2020"))
+
+
+def _finite(metrics):
+    return all(math.isfinite(v) for v in metrics.values())
+
+
+def test_ramp_steer_gradients(setup):
+    r = RampSteer(ramp_duration_s=12.0).run(setup)
+    assert r.ok, r.status
+    for k in ("understeer_gradient_deg_per_g", "roll_gradient_deg_per_g", "max_lateral_accel_mps2"):
+        assert k in r.metrics
+    assert 1.0 < r.metrics["roll_gradient_deg_per_g"] < 8.0
+    assert 5.0 < r.metrics["max_lateral_accel_mps2"] < 12.0
+    assert _finite(r.metrics)
+    df = r.to_dataframe()
+    assert {"lateral_accel_mps2", "fz_fl_n", "slip_angle_rr_rad"} <= set(df.columns)
+    fig, axes = r.plot()
+    assert axes.shape == (3, 2)
+
+
+def test_constant_radius_agrees_with_ramp_steer(setup):
+    ramp = RampSteer(speed_kmh=60.0, ramp_duration_s=12.0).run(setup)
+    circ = ConstantRadius(radius_m=60.0, accel_mps2=0.8).run(setup)
+    assert circ.ok
+    assert circ.metrics["roll_gradient_deg_per_g"] == pytest.approx(ramp.metrics["roll_gradient_deg_per_g"], rel=0.1)
+    assert abs(circ.metrics["understeer_gradient_deg_per_g"] - ramp.metrics["understeer_gradient_deg_per_g"]) < 0.5
+
+
+def test_step_steer_metrics(setup):
+    r = StepSteer().run(setup)
+    assert r.ok
+    assert 0.05 < r.metrics["yaw_rate_response_time_s"] < 1.0
+    assert r.metrics["yaw_rate_peak_response_time_s"] >= r.metrics["yaw_rate_response_time_s"]
+    assert 2.0 < r.metrics["steady_lateral_accel_mps2"] < 6.0
+
+
+def test_sine_sweep_close_to_linear_model_at_low_frequency(setup):
+    r = SineSweep(sweep_s=16.0, lateral_accel_mps2=1.0).run(setup)
+    assert r.ok
+    f = r.extra["frequency_hz"]
+    lin = r.extra["linear_yaw_rate"]
+    low = f < 0.5
+    # the double-track model with MF tyres at ~1 m/s^2 behaves close to its linear single-track model
+    np.testing.assert_allclose(np.abs(r.extra["yaw_rate"][low]), np.abs(lin[low]), rtol=0.15)
+    assert 0.2 <= r.metrics["yaw_resonance_hz"] <= 3.0
+    fig, axes = r.plot()
+    assert axes.shape == (2, 2)
+
+
+def test_random_steer_runs(setup):
+    r = RandomSteer(duration_s=20.0).run(setup)
+    assert r.ok and "yaw_rate_gain_per_s" in r.metrics
+
+
+def test_fishhook_programme(setup):
+    man = Fishhook()
+    r = man.run(setup)
+    sw = r.channels["steering_wheel_rad"]
+    amp = math.radians(r.metrics["steering_wheel_amplitude_deg"])
+    assert sw.max() == pytest.approx(amp)
+    if r.ok:  # the counter-steer reaches -A (unless the car spun before)
+        assert sw.min() == pytest.approx(-amp)
+    assert r.metrics["fishhook_peak_roll_deg"] > 2.0
+    assert r.metrics["two_wheel_lift"] in (0.0, 1.0)
+
+
+def test_lane_change_pass_and_fail(setup):
+    slow = DoubleLaneChange(speed_kmh=40.0).run(setup)
+    assert slow.ok, slow.status
+    fast = DoubleLaneChange(speed_kmh=110.0).run(setup)
+    assert not fast.ok and fast.failed_at_s is not None and "passed" in fast.metrics
+    assert fast.metrics["passed"] == 0.0
+
+
+def test_slalom_bisection(setup):
+    speed, best, runs = Slalom().max_speed(setup, lo_kmh=30.0, hi_kmh=90.0, tol_kmh=2.0)
+    assert speed is not None and 30.0 <= speed <= 90.0 and best.ok
+    over = Slalom(speed_kmh=speed + 8.0).run(setup)
+    assert not over.ok and over.failed_at_s > 0.0
+    assert all(math.isfinite(v) for v in over.metrics.values())
+
+
+def test_accelerating_cornering(setup):
+    r = AcceleratingCornering().run(setup)
+    assert r.ok, r.status
+    assert r.metrics["max_slip_ratio_rear"] > r.metrics["max_slip_ratio_front"]  # RWD
+    assert r.metrics["steering_wheel_end_deg"] != r.metrics["steering_wheel_steady_deg"]
+
+
+def test_every_builtin_vehicle_runs_a_step_steer():
+    for v in evbench.builtin_vehicles().values():
+        r = StepSteer(duration_s=2.0).run(v)
+        assert r.ok, (v.id, r.status)
+        assert _finite(r.metrics)
+
+
+def test_maneuver_from_dict():
+    m = maneuver_from_dict({"maneuver": "slalom", "spacing_m": 18.0})
+    assert isinstance(m, Slalom)
+    with pytest.raises(InputError, match="unknown parameter"):
+        maneuver_from_dict({"maneuver": "slalom", "spacingg": 1})
+    with pytest.raises(InputError, match="unknown maneuver"):
+        maneuver_from_dict({"maneuver": "moose"})
+    assert set(MANEUVERS) >= {"ramp-steer", "sine-sweep", "fishhook", "slalom", "lane-change"}
+
+
+def test_provider_keys():
+    from evbench.maneuvers.handling_metrics import KEYS, handling_metrics
+
+    out = handling_metrics(evbench.load_vehicle("peugeot_e208_2020"))
+    assert set(out) == set(KEYS)
+    assert all(v is not None and math.isfinite(v) for v in out.values()), out
+
+
+def test_cli(tmp_path):
+    from evbench.cli import app
+
+    runner = CliRunner()
+    r = runner.invoke(app, ["maneuver", "list", "--json"])
+    assert r.exit_code == 0 and "slalom" in json.loads(r.stdout)["maneuvers"]
+    png = tmp_path / "s.png"
+    r = runner.invoke(
+        app, ["maneuver", "step-steer", "tesla_m3_srp_2021", "--speed", "60", "--json", "--plot", str(png)]
+    )
+    assert r.exit_code == 0, r.output
+    out = json.loads(r.stdout)
+    assert out["results"][0]["status"] == "ok" and png.exists()
+    r = runner.invoke(app, ["maneuver", "step-steer", "tesla_m3_srp_2021", "--speed", "900"])
+    assert isinstance(r.exception, InputError)

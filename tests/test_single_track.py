@@ -1,0 +1,84 @@
+"""Single-track models: closed forms, RK4 simulation against the closed form and against solve_ivp."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+import evbench
+from evbench.components.tire import linear_tire
+from evbench.components.tire.kernel import LINEAR, MAGIC_FORMULA, placeholder_params
+from evbench.models.single_track import (
+    LinearSingleTrack,
+    NonlinearSingleTrack,
+    linear_single_track,
+    simulate_single_track,
+    single_track_derivatives,
+)
+from evbench.models.single_track import SingleTrackState as ST
+
+P = LinearSingleTrack(1500.0, 2500.0, 1.2, 1.5, 90000.0, 110000.0, 15.0)
+
+
+def test_closed_form_relations():
+    L = P.wheelbase_m
+    eg = P.understeer_gradient_rad_per_mps2()
+    assert eg == pytest.approx(1500.0 / L * (1.5 / 90000.0 - 1.2 / 110000.0))
+    v = 25.0
+    assert P.yaw_rate_gain_per_s(v) == pytest.approx(v / (L + eg * v**2))
+    assert P.characteristic_speed_mps() == pytest.approx(math.sqrt(L / eg))
+    # frequency response at ~0 Hz = steady gain per steering-wheel angle
+    h = P.frequency_response(v, np.array([1e-5]))["yaw_rate"][0]
+    assert abs(h) == pytest.approx(P.yaw_rate_gain_per_s(v) / 15.0, rel=1e-6)
+    ss = P.steady_state(v, 3.0)
+    assert ss["delta_rad"] == pytest.approx(L * 3.0 / v**2 + eg * 3.0)
+
+
+def _nonlinear_with_linear_tyres(k_per_load=15.0):
+    m, a, b = 1500.0, 1.2, 1.5
+    fzf, fzr = 0.5 * m * 9.80665 * b / (a + b), 0.5 * m * 9.80665 * a / (a + b)
+    t = linear_tire(k_per_load)
+    c0, _ = placeholder_params()
+    p = NonlinearSingleTrack(m, 2500.0, a, b, 0.5, LINEAR, LINEAR)
+    lin = LinearSingleTrack(m, 2500.0, a, b, 2 * k_per_load * fzf, 2 * k_per_load * fzr, 15.0)
+    return p, lin, (c0, t.params, c0, t.params)
+
+
+def test_nonlinear_model_steady_state_matches_closed_form_to_0p1_percent():
+    p, lin, args = _nonlinear_with_linear_tyres()
+    dt, n = 1e-3, 8000
+    delta = np.full(n, math.radians(0.3))
+    x0 = np.zeros(ST.N)
+    x0[ST.VX] = 25.0
+    out = simulate_single_track(x0, delta, np.zeros(n), dt, p, *args)
+    v_end = out[-1, ST.VX]
+    gain = out[-1, ST.R] / delta[-1]
+    assert gain == pytest.approx(lin.yaw_rate_gain_per_s(v_end), rel=1e-3)
+
+
+def test_rk4_matches_solve_ivp_with_magic_formula():
+    v = evbench.load_vehicle("vw_id3_properf_2020")
+    from evbench.components.tire import tires_for_vehicle
+
+    tf, tr = tires_for_vehicle(v)
+    _, s0 = placeholder_params()
+    p = NonlinearSingleTrack(1886.0, 3000.0, 1.4, 1.3, 0.5, MAGIC_FORMULA, MAGIC_FORMULA)
+    args = (tf.coefficients, s0, tr.coefficients, s0)
+    x0 = np.zeros(ST.N)
+    x0[ST.VX] = 20.0
+    dt, n = 1e-3, 2000
+    d = math.radians(2.0)
+    out = simulate_single_track(x0, np.full(n, d), np.full(n, 500.0), dt, p, *args)
+    sol = solve_ivp(lambda t, x: single_track_derivatives(x, d, 500.0, p, *args), (0, n * dt), x0, rtol=1e-10,
+                    atol=1e-10, method="DOP853")  # fmt: skip
+    np.testing.assert_allclose(out[-1], sol.y[:, -1], rtol=1e-6, atol=1e-6)
+
+
+def test_linear_model_of_vehicle():
+    v = evbench.load_vehicle("tesla_m3_srp_2021")
+    lin = linear_single_track(v)
+    assert lin.cornering_stiffness_front_n_per_rad > 5e4
+    assert abs(lin.understeer_gradient_deg_per_g()) < 5.0
