@@ -176,10 +176,12 @@ def test_low_coverage_vehicle_not_ranked():
 
 @settings(max_examples=40, deadline=None)
 @given(
-    st.lists(st.floats(-40, 40), min_size=3, max_size=8, unique=True),
-    st.floats(-80, 80),
+    st.lists(st.integers(-4000, 4000), min_size=3, max_size=8, unique=True),
+    st.integers(-8000, 8000),
 )
-def test_adding_a_vehicle_changes_scores_only_through_min_max(adapted, extra):
+def test_adding_a_vehicle_changes_scores_only_through_min_max(adapted_cents, extra_cents):
+    adapted = [a / 100 for a in adapted_cents]  # adapted deviations in %, 0.01 % apart at least
+    extra = extra_cents / 100
     fleet = {f"v{i}": a for i, a in enumerate(adapted)}
     before = scores_from_adapted(fleet)
     after = scores_from_adapted(fleet | {"new": extra})

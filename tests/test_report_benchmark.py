@@ -120,9 +120,12 @@ def test_cli_json_and_report(tmp_path):
 
 
 def test_cli_table_and_bad_input(tmp_path):
-    proc = _cli("--no-explain")
+    proc = _cli("tesla_m3_srp_2021", "peugeot_e208_2020", "jaguar_ipace_ev400_2018", "--no-explain")
     assert proc.returncode == 0, proc.stderr
     assert "Engineering score ranking" in proc.stdout and "tesla_m3_srp_2021" in proc.stdout
+    assert "audi_etron55_2019" not in proc.stdout
+    proc = _cli("tesla_m3_srp_2021")
+    assert proc.returncode == 2 and "at least 2 vehicles" in proc.stderr
     bad = tmp_path / "w.yaml"
     bad.write_text("weights: {acceleration: 1, warp: 2}\n")
     proc = _cli("--weights", str(bad), "--no-explain")

@@ -514,10 +514,10 @@ def score_fleet(
         if len(have) < 2:
             n_sim = sum(1 for e in entries if c.name in e.sim)
             n_real = sum(1 for e in entries if c.name in e.real)
-            if n_sim == 0:
-                why = "; ".join(sorted({e.missing.get(c.name, "") for e in entries} - {""})) or "no simulated value"
-            elif n_real == 0:
+            if n_real == 0:
                 why = f"no real value for any vehicle ({c.real})"
+            elif n_sim == 0:
+                why = "; ".join(sorted({e.missing.get(c.name, "") for e in entries} - {""})) or "no simulated value"
             else:
                 why = f"only {len(have)} vehicle(s) with both simulated and real values; eq. 4 needs 2 or more"
             skipped.append({"criterion": c.name, "vehicle": None, "reason": why})
@@ -659,10 +659,12 @@ def simulate(
     definition: BenchmarkDefinition,
     reference_fn: Callable[[Vehicle], Vehicle] | None,
     settings: EvaluationSettings | None = None,
+    criteria: Sequence[Criterion] | None = None,
 ) -> SimulatedVehicle:
     """Build the reference model (or keep the vehicle as specified when ``reference_fn`` is None) and
-    pull the criteria's metrics through :func:`evaluate`, one provider at a time (the hinted providers
-    first, then the remaining registered ones only while a needed metric is still missing)."""
+    pull the metrics of ``criteria`` (default: all of the definition) through :func:`evaluate`, one
+    provider at a time (the hinted providers first, then the remaining registered ones only while a
+    needed metric is still missing)."""
     settings = settings or EvaluationSettings()
     notes: list[str] = []
     mode = Mode.SPECIFIED.value
@@ -674,15 +676,16 @@ def simulate(
             mode = Mode.REFERENCE.value
         except EvbenchError as exc:
             notes.append(f"reference model failed ({exc}); simulated as specified")
-    needed = {c.metric for c in definition.criteria}
-    hinted = [c.provider for c in definition.criteria if c.provider in PROVIDERS]
+    criteria = definition.criteria if criteria is None else criteria
+    needed = {c.metric for c in criteria}
+    hinted = [c.provider for c in criteria if c.provider in PROVIDERS]
     order = list(dict.fromkeys(hinted)) + [p for p in PROVIDERS if p not in hinted]
     metrics: dict[str, float] = {}
     key_provider: dict[str, str] = {}
     failures: dict[str, str] = {}
     for name in order:
         if name not in hinted and needed <= set(metrics):
-            break
+            break  # also when nothing is needed: no provider runs
         ev = evaluate(sim_vehicle, provider_settings(settings, name))
         for k, v in ev.metrics.items():
             metrics.setdefault(k, v)
@@ -701,7 +704,9 @@ def _entry(sv: SimulatedVehicle, definition: BenchmarkDefinition) -> VehicleScor
             e.sim[c.name] = s
         if r is not None:
             e.real[c.name] = r
-        if s is None:
+        if r is None:
+            e.missing[c.name] = why
+        elif s is None:
             fails = [f"{k}: {m}" for k, m in sv.failures.items() if k.split(".")[0] == (c.provider or "")]
             if c.provider and c.provider not in PROVIDERS:
                 e.missing[c.name] = (
@@ -711,8 +716,6 @@ def _entry(sv: SimulatedVehicle, definition: BenchmarkDefinition) -> VehicleScor
                 e.missing[c.name] = f"simulation of {c.metric} failed ({'; '.join(fails)})"
             else:
                 e.missing[c.name] = f"metric {c.metric} not produced by any registered provider"
-        elif r is None:
-            e.missing[c.name] = why
     return e
 
 
@@ -758,7 +761,14 @@ def run_benchmark(
                 "no reference model available (evbench.design.reference missing): x_sim is simulated on each "
                 "vehicle as specified, so deviations measure real car vs its own simulation"
             )
-    sims = [simulate(v, definition, reference_fn, settings) for v in vehicles]
+    # simulate only what can be scored: criteria with real values for >= 2 vehicles, on the vehicles that
+    # have one (a metric without a real value to compare with cannot enter eq. 3; saves e.g. the slalom runs)
+    has_real = {c.name: {v.id for v in vehicles if real_value(v, c)[0] is not None} for c in definition.criteria}
+    scorable = [c for c in definition.criteria if len(has_real[c.name]) >= 2]
+    sims = [
+        simulate(v, definition, reference_fn, settings, [c for c in scorable if v.id in has_real[c.name]])
+        for v in vehicles
+    ]
     result = score_fleet([_entry(sv, definition) for sv in sims], definition, weights, missing, min_coverage)
     result.notes = notes + result.notes
     if explain:
