@@ -152,6 +152,9 @@ def test_ecm_mode_runs_and_low_soc_slows(m3):
     fast = accel_batch([m3], voltage_ratio=np.array([1.0]))["accel_0_100_s"][0]
     slow = accel_batch([m3], voltage_ratio=np.array([0.75]))["accel_0_100_s"][0]
     assert slow > fast
+    low = accel_batch([m3], LongitudinalSettings(battery_mode="ecm", initial_soc=0.1))["accel_0_100_s"][0]
+    high = accel_batch([m3], LongitudinalSettings(battery_mode="ecm", initial_soc=0.95))["accel_0_100_s"][0]
+    assert low > high >= fast - 1e-9
 
 
 def test_every_vehicle_every_cycle_runs(fleet):

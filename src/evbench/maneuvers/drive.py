@@ -312,6 +312,14 @@ def _top_speeds(arr: LongitudinalArrays, settings: lm.LongitudinalSettings) -> t
     return top, reasons
 
 
+def ecm_voltage_ratio(vehicle: Vehicle, soc: float) -> float:
+    """Loaded pack voltage / nominal at full drive power and ``soc`` (field weakening in ECM mode)."""
+    from ..components.battery import BatteryPack
+
+    p = sum(du.peak_power_w / (du.gearbox_efficiency * du.inverter_efficiency) for du in vehicle.drive_units)
+    return BatteryPack.from_battery(vehicle.battery).voltage_ratio(soc, p / 0.95)
+
+
 def accel_batch(
     vehicles: list[Vehicle],
     settings: lm.LongitudinalSettings | None = None,
@@ -319,7 +327,11 @@ def accel_batch(
     record: bool = False,
     voltage_ratio: np.ndarray | None = None,
 ) -> dict[str, np.ndarray]:
-    """0-100 km/h times (s) and top speeds (km/h) of a batch; inf time = not reached within 60 s."""  # fmt: skip
+    """0-100 km/h times (s) and top speeds (km/h) of a batch; inf time = not reached within 60 s.
+
+    In ECM battery mode the envelope's corner speed scales with the loaded pack voltage at
+    ``settings.initial_soc`` unless ``voltage_ratio`` (per variant) is given.
+    """  # fmt: skip
     settings = settings or DEFAULT_SETTINGS
     arr = _packed(list(vehicles), False)
     n = len(vehicles)
@@ -327,7 +339,12 @@ def accel_batch(
     t_end = 60.0
     nsteps = int(t_end / settings.accel_dt_s)
     hist = np.zeros((n, nsteps)) if record else np.zeros((1, 1))
-    vr = np.ones(n) if voltage_ratio is None else np.asarray(voltage_ratio, float)
+    if voltage_ratio is not None:
+        vr = np.asarray(voltage_ratio, float)
+    elif settings.battery_mode == lm.BatteryMode.ECM:
+        vr = np.array([ecm_voltage_ratio(v, settings.initial_soc) for v in vehicles])
+    else:
+        vr = np.ones(n)
     lm.accel_kernel(
         arr.mass, arr.m_eff, arr.cda, arr.crr, arr.front_frac, arr.cg_h, arr.wheelbase, arr.has_axle, arr.gear,
         arr.eta_gb, arr.r, arr.w_max, arr.w_dx, arr.mi, arr.tmax_tabs, arr.v_max_limit,
