@@ -11,6 +11,7 @@ from typer.testing import CliRunner
 
 import evbench
 from evbench.cli import app
+from evbench.design.chassis_adaption import DesignTargets
 from evbench.design.studies import battery_placement, ev_conversion, in_wheel
 from evbench.design.studies.parameter_adaption import TOLERANCE_PCT, run_parameter_adaption
 from evbench.design.studies.quasi_static import steady_state_cornering
@@ -90,7 +91,7 @@ def test_cli_design_and_bad_input():
 
 
 def test_in_wheel_study():
-    r = in_wheel.run_in_wheel()
+    r = in_wheel.run_in_wheel(targets=DesignTargets())  # quasi-static toe: fast
     ob, iw = r.case_metrics("on_board"), r.case_metrics("in_wheel")
     assert iw["unsprung_mass_rear_kg"] > ob["unsprung_mass_rear_kg"] + 5
     v = r.vehicles["in_wheel"]
@@ -106,7 +107,7 @@ def test_in_wheel_study():
 
 
 def test_battery_placement_study():
-    r = battery_placement.run_battery_placement()
+    r = battery_placement.run_battery_placement(targets=DesignTargets())
     c, f = r.case_metrics("central"), r.case_metrics("four_packs")
     assert f["cg_height_m"] == pytest.approx(c["cg_height_m"])
     assert f["yaw_inertia_kgm2"] > c["yaw_inertia_kgm2"]

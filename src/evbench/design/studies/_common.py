@@ -47,6 +47,18 @@ def with_chassis_of(vehicle: Vehicle, donor: Vehicle) -> Vehicle:
     return vehicle.model_copy(update={"chassis": ch})
 
 
+def default_targets():
+    """Seed-000 targets; toe calibrated on the handling layer's double track when it is available (the model
+    the studies evaluate on), else on the quasi-static model."""
+    from ..chassis_adaption import DesignTargets, UndersteerModel
+
+    try:
+        from ...maneuvers.handling import RampSteer  # noqa: F401
+    except ImportError:
+        return DesignTargets()
+    return DesignTargets(understeer_model=UndersteerModel.DOUBLE_TRACK)
+
+
 def finite(d: dict) -> dict:
     """Drop non-finite floats (metrics never carry NaN)."""
     return {k: float(v) for k, v in d.items() if isinstance(v, int | float) and math.isfinite(v)}

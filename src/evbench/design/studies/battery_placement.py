@@ -25,6 +25,7 @@ import numpy as np
 from ...params.vehicle import Vehicle
 from ..chassis_adaption import DesignTargets, design_chassis, roll_stiffness_budget
 from ..mass_cg import Component, MassRollup, apply_rollup, mass_rollup
+from ._common import default_targets as _default_targets
 from ._common import finite
 
 DEFAULT_VEHICLE = "renault_zoe_r135_ze50_2019"
@@ -250,7 +251,7 @@ def run_battery_placement(
     from ...params import load_vehicle
 
     base = vehicle if vehicle is not None else load_vehicle(DEFAULT_VEHICLE)
-    t = targets or DesignTargets()
+    t = targets or _default_targets()
     central_r = mass_rollup(base)
     four_r = four_pack_rollup(central_r, base)
     vehicles, runs = {}, {}

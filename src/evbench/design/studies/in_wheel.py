@@ -32,6 +32,7 @@ from ...params.vehicle import DriveLayout, Vehicle
 from ...units import KMH_PER_MPS
 from ..chassis_adaption import DesignTargets, design_chassis
 from ..mass_cg import Component, MassRollup, apply_rollup, mass_rollup
+from ._common import default_targets as _default_targets
 from ._common import finite, with_chassis_of
 from .quasi_static import steady_state_cornering
 
@@ -288,7 +289,7 @@ def run_in_wheel(vehicle: Vehicle | None = None, targets: DesignTargets | None =
     from ...params import load_vehicle
 
     base = vehicle if vehicle is not None else load_vehicle(DEFAULT_VEHICLE)
-    t = targets or DesignTargets()
+    t = targets or _default_targets()
     on_board, _ = design_chassis(base, t)
     iw_shell = in_wheel_variant(base)
     in_wheel, _ = design_chassis(iw_shell, t)
