@@ -60,6 +60,10 @@ def register(app: typer.Typer) -> None:
             console().print(f"ranking CSV: {csv}")
 
 
+SHORT = {"acceleration": "accel", "consumption": "cons.", "charging": "charge", "head_space": "head Z",
+         "leg_space": "leg X"}  # fmt: skip
+
+
 def _print_table(result) -> None:
     from rich.console import Console
     from rich.table import Table
@@ -69,7 +73,7 @@ def _print_table(result) -> None:
     for col in ("rank", "vehicle", "Engin.", "perf.", "comf.", "cover"):
         table.add_column(col, justify="left" if col == "vehicle" else "right", no_wrap=col == "vehicle")
     for k in keys:
-        table.add_column(f"{k}\n{result.weights[k] * 100:.1f}%", justify="right")
+        table.add_column(f"{SHORT.get(k, k)}\n{result.weights[k] * 100:.1f}%", justify="right")
     for v in result.vehicles:
         table.add_row(
             str(v.rank) if v.rank else "-",
@@ -85,6 +89,11 @@ def _print_table(result) -> None:
     con = console()
     con.width = max(width, 120)
     con.print(table)
+    modes = sorted({v.mode for v in result.vehicles})
+    con.print(
+        f"simulated on: {', '.join(modes)} model(s); weights from "
+        f"{'--weights' if result.weights != result.definition.weights else 'the definition (seed 004 Table 2)'}"
+    )
     for n in result.notes:
         con.print(f"[yellow]note:[/] {n}")
     fleet_skips = [s for s in result.skipped if s.get("vehicle") is None]

@@ -305,7 +305,9 @@ def render_html(result) -> str:
     tmpl = Template(resources.files("evbench.report").joinpath("templates/benchmark_report.html").read_text("utf-8"))
     ranked = [v for v in result.vehicles if v.rank]
     best = f"best: {ranked[0].name} ({ranked[0].engineering_score:.1f})" if ranked else "no vehicle ranked"
-    subtitle = f"{len(result.vehicles)} vehicles, {len(ranked)} ranked; {best}."
+    modes = ", ".join(sorted({v.mode for v in result.vehicles}))
+    subtitle = (f"{len(result.vehicles)} vehicles, {len(ranked)} ranked; {best}. x_sim simulated on the {modes} "
+                f"model of each car; missing values: {result.missing_policy}.")  # fmt: skip
     notes = "".join(f"<div class='note'>{_esc(n)}</div>" for n in result.notes)
     scored = [c.name for c in result.definition.criteria if any(c.name in v.deviations_pct for v in result.vehicles)]
     dev_imgs = (
