@@ -20,6 +20,7 @@ def cases() -> list[Case]:
     v = evbench.load_vehicle("tesla_m3_srp_2021")
     p = R.full_car_from_vehicle(v)
     s60 = R.RideScenario(road="iso8608:C", duration_s=60.0, dt_s=1e-3)
+    s60_lin = replace(s60, asymmetric_dampers=False, tire_liftoff=False)
     _, _, zr, zrd = R._road_for(p, s60)
     G, pf, sc, mode = R._controller(p, s60, None)
     act = R.HydraulicActuatorParams()
@@ -37,6 +38,7 @@ def cases() -> list[Case]:
     return [
         Case("7-DOF 60 s class C 1 kHz, kernel (passive, nonlinear dampers+lift-off)", kernel_only, 0.050, 7),
         Case("7-DOF 60 s class C 1 kHz, ride() incl. road synthesis", lambda: R.ride(p, s60), 0.050, 7),
+        Case("7-DOF linear 60 s class C 1 kHz, exact discretisation (ride())", lambda: R.ride(p, s60_lin), 0.050, 7),
         Case("7-DOF 60 s, SAS + hydraulic actuator", lambda: R.ride(p, replace(s60, suspension="sas")), None, 5),
         Case(
             "SAS tuning grid 42 runs (Table 1, 10 s each, hydraulic)",

@@ -40,7 +40,7 @@ def test_passive_run_metrics_are_the_issue_keys_and_finite():
 
 def test_sas_with_passive_equivalent_gains_never_adds_energy():
     """K = B = 0, C_d = passive damping, ideal actuator: identical to passive and power <= 0 at every step."""
-    passive = R.ride(P40, SHORT)
+    passive = R.ride(P40, replace(SHORT, solver="rk4"))  # same integrator as the active run
     g = act.passive_equivalent_sas_gains(P40)
     active = R.ride(P40, replace(SHORT, suspension="sas", actuator="ideal"), sas_gains=g)
     assert active.ok

@@ -136,3 +136,17 @@ def test_unphysical_parameters_are_rejected():
         rm.QuarterCarParams(400.0, 0.0, 2e4, 1e3, 2e5)
     with pytest.raises(InputError, match="damper"):
         rm.QuarterCarParams(400.0, 40.0, 2e4, -1.0, 2e5)
+
+
+def test_exact_discretisation_matches_rk4_kernel():
+    """The exact FOH solution of the linear model and the RK4 kernel agree (independent integrators)."""
+    p = parameter_set("abubakar2014_ev_conversion", (40, 60)).with_changes(
+        anti_roll_bar_front_nm_per_rad=15e3, tire_damping_ns_per_m=100.0
+    )
+    road = random_road("D", 250.0, seed=4, correlation=0.3)
+    t = np.arange(0, 10, 1e-3)
+    zr, zrd = wheel_inputs(road, 22.0, p.wheelbase_m, t)
+    rk4 = _run_linear(p, zr, zrd, 1e-3)
+    exact = rm.simulate_linear_full_car(p, zr, zrd, 1e-3)
+    for col in (rm.O_HEAVE_ACC, rm.O_SEAT_ACC, rm.O_ROLL, rm.O_PITCH_RATE, rm.O_TRAVEL + 1, rm.O_TIRE + 3):
+        assert np.max(np.abs(rk4[:, col] - exact[:, col])) < 1e-4 * np.max(np.abs(exact[:, col])), col

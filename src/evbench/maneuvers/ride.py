@@ -178,6 +178,12 @@ class RideScenario:
     actuator: str | None = None
     asymmetric_dampers: bool = True
     tire_liftoff: bool = True
+    solver: str = "auto"  # auto: exact discretisation if the model is linear, else RK4 | rk4 | exact
+
+    @property
+    def is_linear(self) -> bool:
+        """Passive with symmetric dampers and no lift-off: the linear 7-DOF model applies exactly."""
+        return self.suspension == "passive" and not self.asymmetric_dampers and not self.tire_liftoff
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.speed_mps) and self.speed_mps > 0):
@@ -193,6 +199,11 @@ class RideScenario:
                              field="--suspension")  # fmt: skip
         if self.actuator is not None and self.actuator not in ACTUATORS:
             raise InputError(f"actuator {self.actuator!r}; accepted: {', '.join(ACTUATORS)}", field="--actuator")
+        if self.solver not in ("auto", "rk4", "exact"):
+            raise InputError(f"solver {self.solver!r}; accepted: auto, rk4, exact", field="solver")
+        if self.solver == "exact" and not self.is_linear:
+            raise InputError("solver 'exact' needs a linear model (passive, symmetric dampers, no lift-off)",
+                             field="solver")  # fmt: skip
         if self.suspension == "sas" and self.actuator == "semi-active":
             raise InputError("the SAS needs an active actuator: hydraulic or ideal", field="--actuator")
 
@@ -391,6 +402,10 @@ def _controller(params: rm.FullCarParams, s: RideScenario, sas: SasGains | None,
 
 
 def _run(params, s, zr, zrd, G, p_force, semi_c, mode, act: HydraulicActuatorParams) -> tuple[np.ndarray, int]:
+    if s.is_linear and s.solver != "rk4":  # exact first-order-hold discretisation of the linear 7-DOF model
+        out = rm.simulate_linear_full_car(params, zr, zrd, s.dt_s)
+        finite = np.isfinite(out).all(axis=1)
+        return out, int(zr.shape[1] if finite.all() else np.argmin(finite))
     out = np.zeros((zr.shape[1], rm.N_OUT))
     n_ok = rm.simulate_full_car_kernel(
         float(s.dt_s), np.ascontiguousarray(zr.T), np.ascontiguousarray(zrd.T), params.corner_array(), params.body_array(), int(mode), np.ascontiguousarray(G),

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 
 import numpy as np
 from numba import njit
@@ -536,6 +537,105 @@ def simulate_full_car_kernel(dt_s, zr, zrd, cp, bp, act_mode, gain, force_gain, 
         for j in range(N_STATE):
             x[j] += dt_s / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
     return n
+
+
+def foh_discretisation(A: np.ndarray, B: np.ndarray, dt_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Exact discretisation for inputs linear between samples (first-order hold).
+
+    x[k+1] = Phi x[k] + Gamma1 u[k] + Gamma2 (u[k+1] - u[k]), from the exponential of the augmented matrix
+    [[A, B, 0], [0, 0, I/dt], [0, 0, 0]] dt.
+    """
+    from scipy.linalg import expm
+
+    n, m = A.shape[0], B.shape[1]
+    M = np.zeros((n + 2 * m, n + 2 * m))
+    M[:n, :n] = A * dt_s
+    M[:n, n : n + m] = B * dt_s
+    M[n : n + m, n + m :] = np.eye(m)
+    E = expm(M)
+    return E[:n, :n], E[:n, n : n + m], E[:n, n + m :]
+
+
+@njit(cache=True)
+def simulate_discrete_kernel(phi, gamma1, gamma2, c_out, d_out, zr, zrd):
+    """x[k+1] = Phi x[k] + Gamma1 u[k] + Gamma2 (u[k+1] - u[k]), x[0] = 0, u = (z_r, dz_r), zr and zrd (4, n).
+
+    Returns y = C x + D u, shape (n, n_out).
+    """
+    n = zr.shape[1]
+    n_x = phi.shape[0]
+    n_out = c_out.shape[0]
+    x = np.zeros(n_x)
+    xn = np.zeros(n_x)
+    u0 = np.zeros(8)
+    du = np.zeros(8)
+    y = np.zeros((n, n_out))
+    for k in range(n):
+        for j in range(4):
+            u0[j] = zr[j, k]
+            u0[4 + j] = zrd[j, k]
+        for i in range(n_out):
+            acc = 0.0
+            for j in range(n_x):
+                acc += c_out[i, j] * x[j]
+            for j in range(8):
+                acc += d_out[i, j] * u0[j]
+            y[k, i] = acc
+        if k == n - 1:
+            break
+        for j in range(4):
+            du[j] = zr[j, k + 1] - u0[j]
+            du[4 + j] = zrd[j, k + 1] - u0[4 + j]
+        for i in range(n_x):
+            acc = 0.0
+            for j in range(n_x):
+                acc += phi[i, j] * x[j]
+            for j in range(8):
+                acc += gamma1[i, j] * u0[j] + gamma2[i, j] * du[j]
+            xn[i] = acc
+        for i in range(n_x):
+            x[i] = xn[i]
+    return y
+
+
+def kernel_output_matrices(p: FullCarParams) -> tuple[np.ndarray, np.ndarray]:
+    """C (N_OUT, 14) and D (N_OUT, 8) giving the kernel's output columns of the linear passive model."""
+    ss = full_car_state_space(p)
+    C = np.zeros((N_OUT, 2 * N_Q))
+    D = np.zeros((N_OUT, 8))
+    rows = {O_HEAVE_ACC: "heave_accel_mps2", O_ROLL_ACC: "roll_accel_radps2", O_PITCH_ACC: "pitch_accel_radps2",
+            O_SEAT_ACC: "seat_accel_mps2", O_HEAVE: "heave_m", O_ROLL: "roll_rad", O_PITCH: "pitch_rad",
+            O_HEAVE_VEL: "heave_vel_mps", O_ROLL_RATE: "roll_rate_radps", O_PITCH_RATE: "pitch_rate_radps"}  # fmt: skip
+    for i, c in enumerate(CORNERS):
+        rows[O_TRAVEL + i] = f"travel_{c}_m"
+        rows[O_TIRE + i] = f"tire_load_{c}_n"
+    for col, name in rows.items():
+        r = ss.output_index(name)
+        C[col] = ss.C[r]
+        D[col] = ss.D[r, :8]
+    for i in range(4):
+        C[O_WHEEL + i, Q_WHEEL + i] = 1.0
+    return C, D
+
+
+@lru_cache(maxsize=64)
+def _linear_discrete(p: FullCarParams, dt_s: float) -> tuple[np.ndarray, ...]:
+    ss = full_car_state_space(p)
+    phi, g1, g2 = foh_discretisation(ss.A, ss.B[:, :8], dt_s)
+    C, D = kernel_output_matrices(p)
+    return phi, g1, g2, C, D
+
+
+def simulate_linear_full_car(
+    p: FullCarParams, road_z_m: np.ndarray, road_dz_mps: np.ndarray, dt_s: float
+) -> np.ndarray:
+    """Linear passive 7-DOF (mean damping, no lift-off) by exact FOH discretisation; kernel output columns.
+
+    Same outputs as :func:`simulate_full_car_kernel` (actuator columns zero); road inputs (4, n). The
+    discretisation is cached per (parameters, step).
+    """
+    phi, g1, g2, C, D = _linear_discrete(p, float(dt_s))
+    return simulate_discrete_kernel(phi, g1, g2, C, D, np.asarray(road_z_m, float), np.asarray(road_dz_mps, float))
 
 
 @njit(cache=True)
