@@ -66,7 +66,7 @@ def test_rk4_matches_solve_ivp_with_magic_formula():
     tf, tr = tires_for_vehicle(v)
     _, s0 = placeholder_params()
     p = NonlinearSingleTrack(1886.0, 3000.0, 1.4, 1.3, 0.5, MAGIC_FORMULA, MAGIC_FORMULA)
-    args = (tf.coefficients, s0, tr.coefficients, s0)
+    args = (tf.array, s0, tr.array, s0)
     x0 = np.zeros(ST.N)
     x0[ST.VX] = 20.0
     dt, n = 1e-3, 2000

@@ -169,3 +169,11 @@ def test_linear_and_quadratic_tyres():
     assert q.forces(fz, 0.0, 0.5).fy_n == pytest.approx(-fz)  # limited to mu Fz
     with pytest.raises(InputError):
         load_tire("/no/such/file.tir")
+
+
+def test_indices_match_names():
+    from evbench.components.tire import indices
+    from evbench.components.tire.coefficients import NAMES
+
+    assert indices.N == len(NAMES)
+    assert all(getattr(indices, n) == i for i, n in enumerate(NAMES))

@@ -141,7 +141,7 @@ def static_wheel_loads(p):
     return np.array([f, f, r, r])
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", fastmath=True)
 def derivatives_into(x, u, p, cf, sf, cr, sr, aux, dx):
     """State derivative dx/dt of the double-track model written into ``dx``; fills ``aux`` (:class:`A`)."""
     vx = x[S_VX]
@@ -285,7 +285,7 @@ def rk4_workspace():
     return np.zeros((5, S_N)), np.zeros(A_N)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", fastmath=True)
 def rk4_step(x, u, dt_s, p, cf, sf, cr, sr, aux, work, aux_scratch):
     """One classical Runge-Kutta step of the model, in place on ``x`` (input held over the step).
 
@@ -397,8 +397,8 @@ def double_track_params(
     s_kf, s_af = tf.relaxation_lengths_m(fz_f)
     s_kr, s_ar = tr.relaxation_lengths_m(fz_r)
     dummy_c, dummy_s = placeholder_params()
-    cf, sf = (tf.coefficients, dummy_s) if tf.kind == 0 else (dummy_c, tf.params)
-    cr, sr = (tr.coefficients, dummy_s) if tr.kind == 0 else (dummy_c, tr.params)
+    cf, sf = (tf.array, dummy_s) if tf.kind == 0 else (dummy_c, tf.params)
+    cr, sr = (tr.array, dummy_s) if tr.kind == 0 else (dummy_c, tr.params)
     p = DoubleTrackParams(
         mass_kg=m,
         sprung_mass_kg=m_s,

@@ -1,6 +1,6 @@
 """One numba entry point for every tyre model, used by the vehicle models' time-step loops.
 
-``kind``: :data:`MAGIC_FORMULA` (coefficients tuple ``c``), :data:`LINEAR` or :data:`QUADRATIC` (parameters
+``kind``: :data:`MAGIC_FORMULA` (coefficient array ``c``, see :mod:`.indices`), :data:`LINEAR` or :data:`QUADRATIC` (parameters
 tuple ``s`` = :class:`SimpleTireParams`). All return (Fx, Fy, Mz) in N, N m, ISO W-axis (see
 ``magic_formula``), for forward rolling.
 """
@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
+import numpy as np
 from numba import njit
 
 from .coefficients import NEUTRAL, make_coefficients
@@ -34,10 +35,10 @@ class SimpleTireParams(NamedTuple):
 def placeholder_params() -> tuple:
     """(MF coefficients, simple parameters) placeholders for the unused argument of :func:`tire_forces`."""
     c = make_coefficients(NEUTRAL | {"FNOMIN": 4000.0, "UNLOADED_RADIUS": 0.3, "NOMPRES": 1.0, "INFLPRES": 1.0})
-    return c, SimpleTireParams(1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.5)
+    return np.array(c, dtype=np.float64), SimpleTireParams(1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.5)
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath=True)
 def tire_forces(kind, c, s, fz, kappa, alpha, gamma, vx, mirror, with_mz):
     """(Fx, Fy, Mz) of a tyre of model ``kind``; MF uses coefficients ``c``, the others ``s``."""
     if fz <= 0.0:

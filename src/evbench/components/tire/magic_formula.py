@@ -20,6 +20,8 @@ import math
 import numpy as np
 from numba import njit
 
+from . import indices as K
+
 _EPS = 1e-9
 
 
@@ -33,100 +35,125 @@ def _sgn(x: float) -> float:
     return 1.0 if x >= 0.0 else -1.0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", fastmath=True)
 def _mf(b: float, c: float, e: float, x: float) -> float:
     """The Magic Formula shape sin(C atan(Bx - E(Bx - atan Bx))) without the peak factor."""
     bx = b * x
     return math.sin(c * math.atan(bx - e * (bx - math.atan(bx))))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", fastmath=True)
 def _mf_cos(b: float, c: float, e: float, x: float) -> float:
+    """cos(C atan(Bx - E(Bx - atan Bx))) (combined-slip weighting functions)."""
     bx = b * x
     return math.cos(c * math.atan(bx - e * (bx - math.atan(bx))))
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", fastmath=True)
 def mf_forces(c, fz_n, kappa, alpha_rad, gamma_rad, vx_mps, mirror, with_moments):
-    """Combined-slip Fx, Fy, Mz, Mx, My (N, N m) of tyre ``c`` (an MFCoefficients tuple), ISO W-axis.
+    """Combined-slip Fx, Fy, Mz, Mx, My (N, N m) of tyre ``c`` (coefficient array, :mod:`.indices`), ISO W-axis.
 
     ``with_moments=False`` skips Mz/Mx/My (returned as 0) for speed in vehicle loops.
     """
     if fz_n <= 0.0:
         return 0.0, 0.0, 0.0, 0.0, 0.0
     sgn_m = -1.0 if mirror else 1.0
-    fz = min(fz_n, c.FZMAX)
-    kappa = _clip(kappa, c.KPUMIN, c.KPUMAX)
-    alpha = _clip(sgn_m * alpha_rad, c.ALPMIN, c.ALPMAX)
-    gamma = _clip(sgn_m * gamma_rad, c.CAMMIN, c.CAMMAX)
-    mf61 = c.FITTYP >= 61.0
+    fz = min(fz_n, c[K.FZMAX])
+    kappa = _clip(kappa, c[K.KPUMIN], c[K.KPUMAX])
+    alpha = _clip(sgn_m * alpha_rad, c[K.ALPMIN], c[K.ALPMAX])
+    gamma = _clip(sgn_m * gamma_rad, c[K.CAMMIN], c[K.CAMMAX])
+    mf61 = c[K.FITTYP] >= 61.0
     gs = math.sin(gamma) if mf61 else gamma  # gamma* (MF6.1: sin gamma)
-    fz0 = c.FNOMIN * c.LFZO  # Fz0' (4.E1)
+    fz0 = c[K.FNOMIN] * c[K.LFZO]  # Fz0' (4.E1)
     dfz = (fz - fz0) / fz0  # (4.E2a)
-    dpi = (c.INFLPRES - c.NOMPRES) / c.NOMPRES if mf61 else 0.0  # (4.E2b)
-    r0 = c.UNLOADED_RADIUS
+    dpi = (c[K.INFLPRES] - c[K.NOMPRES]) / c[K.NOMPRES] if mf61 else 0.0  # (4.E2b)
+    r0 = c[K.UNLOADED_RADIUS]
 
     # --- pure longitudinal slip (4.E9-4.E18)
-    shx = (c.PHX1 + c.PHX2 * dfz) * c.LHX
+    shx = (c[K.PHX1] + c[K.PHX2] * dfz) * c[K.LHX]
     kx = kappa + shx
-    cx = c.PCX1 * c.LCX
-    mux = (c.PDX1 + c.PDX2 * dfz) * (1.0 + c.PPX3 * dpi + c.PPX4 * dpi * dpi) * (1.0 - c.PDX3 * gs * gs) * c.LMUX
+    cx = c[K.PCX1] * c[K.LCX]
+    mux = (
+        (c[K.PDX1] + c[K.PDX2] * dfz)
+        * (1.0 + c[K.PPX3] * dpi + c[K.PPX4] * dpi * dpi)
+        * (1.0 - c[K.PDX3] * gs * gs)
+        * c[K.LMUX]
+    )
     dx = mux * fz
-    ex = min((c.PEX1 + c.PEX2 * dfz + c.PEX3 * dfz * dfz) * (1.0 - c.PEX4 * _sgn(kx)) * c.LEX, 1.0)
-    kxk = fz * (c.PKX1 + c.PKX2 * dfz) * math.exp(c.PKX3 * dfz) * (1.0 + c.PPX1 * dpi + c.PPX2 * dpi * dpi) * c.LKX
+    ex = min((c[K.PEX1] + c[K.PEX2] * dfz + c[K.PEX3] * dfz * dfz) * (1.0 - c[K.PEX4] * _sgn(kx)) * c[K.LEX], 1.0)
+    kxk = (
+        fz
+        * (c[K.PKX1] + c[K.PKX2] * dfz)
+        * math.exp(c[K.PKX3] * dfz)
+        * (1.0 + c[K.PPX1] * dpi + c[K.PPX2] * dpi * dpi)
+        * c[K.LKX]
+    )
     bx = kxk / (cx * dx + _EPS)
-    svx = fz * (c.PVX1 + c.PVX2 * dfz) * c.LVX * c.LMUX
+    svx = fz * (c[K.PVX1] + c[K.PVX2] * dfz) * c[K.LVX] * c[K.LMUX]
     fx0 = dx * _mf(bx, cx, ex, kx) + svx
 
     # --- pure lateral slip (4.E19-4.E30; MF5.2 camber via PHY3/PVY3)
     if mf61:
         kya = (
-            c.PKY1 * fz0 * (1.0 + c.PPY1 * dpi) * (1.0 - c.PKY3 * abs(gs))
-            * math.sin(c.PKY4 * math.atan(fz / ((c.PKY2 + c.PKY5 * gs * gs) * (1.0 + c.PPY2 * dpi) * fz0)))
-            * c.LKY
+            c[K.PKY1] * fz0 * (1.0 + c[K.PPY1] * dpi) * (1.0 - c[K.PKY3] * abs(gs))
+            * math.sin(c[K.PKY4] * math.atan(fz / ((c[K.PKY2] + c[K.PKY5] * gs * gs) * (1.0 + c[K.PPY2] * dpi) * fz0)))
+            * c[K.LKY]
         )  # fmt: skip
-        kyg0 = fz * (c.PKY6 + c.PKY7 * dfz) * (1.0 + c.PPY5 * dpi) * c.LKYC
-        svyg = fz * (c.PVY3 + c.PVY4 * dfz) * gs * c.LKYC * c.LMUY
-        svy = fz * (c.PVY1 + c.PVY2 * dfz) * c.LVY * c.LMUY + svyg
-        shy = (c.PHY1 + c.PHY2 * dfz) * c.LHY + (kyg0 * gs - svyg) / (kya + _sgn(kya) * _EPS)
-        muy = (c.PDY1 + c.PDY2 * dfz) * (1.0 + c.PPY3 * dpi + c.PPY4 * dpi * dpi) * (1.0 - c.PDY3 * gs * gs)
-        muy *= c.LMUY
+        kyg0 = fz * (c[K.PKY6] + c[K.PKY7] * dfz) * (1.0 + c[K.PPY5] * dpi) * c[K.LKYC]
+        svyg = fz * (c[K.PVY3] + c[K.PVY4] * dfz) * gs * c[K.LKYC] * c[K.LMUY]
+        svy = fz * (c[K.PVY1] + c[K.PVY2] * dfz) * c[K.LVY] * c[K.LMUY] + svyg
+        shy = (c[K.PHY1] + c[K.PHY2] * dfz) * c[K.LHY] + (kyg0 * gs - svyg) / (kya + _sgn(kya) * _EPS)
+        muy = (
+            (c[K.PDY1] + c[K.PDY2] * dfz)
+            * (1.0 + c[K.PPY3] * dpi + c[K.PPY4] * dpi * dpi)
+            * (1.0 - c[K.PDY3] * gs * gs)
+        )
+        muy *= c[K.LMUY]
     else:
-        gy = gs * c.LGAY
-        zeta = fz / (c.PKY2 * fz0)
-        kya = c.PKY1 * fz0 * (2.0 * zeta / (1.0 + zeta * zeta)) * (1.0 - c.PKY3 * abs(gy)) * c.LKY  # sin(2 atan)
-        svy = fz * ((c.PVY1 + c.PVY2 * dfz) * c.LVY + (c.PVY3 + c.PVY4 * dfz) * gy) * c.LMUY
-        shy = (c.PHY1 + c.PHY2 * dfz) * c.LHY + c.PHY3 * gy
-        muy = (c.PDY1 + c.PDY2 * dfz) * (1.0 - c.PDY3 * gy * gy) * c.LMUY
+        gy = gs * c[K.LGAY]
+        zeta = fz / (c[K.PKY2] * fz0)
+        kya = (
+            c[K.PKY1] * fz0 * (2.0 * zeta / (1.0 + zeta * zeta)) * (1.0 - c[K.PKY3] * abs(gy)) * c[K.LKY]
+        )  # sin(2 atan)
+        svy = fz * ((c[K.PVY1] + c[K.PVY2] * dfz) * c[K.LVY] + (c[K.PVY3] + c[K.PVY4] * dfz) * gy) * c[K.LMUY]
+        shy = (c[K.PHY1] + c[K.PHY2] * dfz) * c[K.LHY] + c[K.PHY3] * gy
+        muy = (c[K.PDY1] + c[K.PDY2] * dfz) * (1.0 - c[K.PDY3] * gy * gy) * c[K.LMUY]
     ay = alpha + shy
-    cy = c.PCY1 * c.LCY
+    cy = c[K.PCY1] * c[K.LCY]
     dy = muy * fz
-    ey = (c.PEY1 + c.PEY2 * dfz) * (1.0 + c.PEY5 * gs * gs - (c.PEY3 + c.PEY4 * gs) * _sgn(ay)) * c.LEY
+    ey = (
+        (c[K.PEY1] + c[K.PEY2] * dfz) * (1.0 + c[K.PEY5] * gs * gs - (c[K.PEY3] + c[K.PEY4] * gs) * _sgn(ay)) * c[K.LEY]
+    )
     ey = min(ey, 1.0)
     by = kya / (cy * dy + _EPS)
     fy0 = dy * _mf(by, cy, ey, ay) + svy
 
     # --- combined slip (4.E50-4.E67)
-    bxa = (c.RBX1 + c.RBX3 * gs * gs) * c.LXAL / math.sqrt(1.0 + (c.RBX2 * kappa) ** 2)
-    cxa = c.RCX1
-    exa = min(c.REX1 + c.REX2 * dfz, 1.0)
-    shxa = c.RHX1
+    bxa = (c[K.RBX1] + c[K.RBX3] * gs * gs) * c[K.LXAL] / math.sqrt(1.0 + (c[K.RBX2] * kappa) ** 2)
+    cxa = c[K.RCX1]
+    exa = min(c[K.REX1] + c[K.REX2] * dfz, 1.0)
+    shxa = c[K.RHX1]
     gxa = _mf_cos(bxa, cxa, exa, alpha + shxa)
     if shxa != 0.0:
         gxa /= _mf_cos(bxa, cxa, exa, shxa)
     fx = gxa * fx0
 
-    byk = (c.RBY1 + c.RBY4 * gs * gs) * c.LYKA / math.sqrt(1.0 + (c.RBY2 * (alpha - c.RBY3)) ** 2)
-    cyk = c.RCY1
-    eyk = min(c.REY1 + c.REY2 * dfz, 1.0)
-    shyk = c.RHY1 + c.RHY2 * dfz
+    byk = (c[K.RBY1] + c[K.RBY4] * gs * gs) * c[K.LYKA] / math.sqrt(1.0 + (c[K.RBY2] * (alpha - c[K.RBY3])) ** 2)
+    cyk = c[K.RCY1]
+    eyk = min(c[K.REY1] + c[K.REY2] * dfz, 1.0)
+    shyk = c[K.RHY1] + c[K.RHY2] * dfz
     gyk = _mf_cos(byk, cyk, eyk, kappa + shyk)
     if shyk != 0.0:
         gyk /= _mf_cos(byk, cyk, eyk, shyk)
-    dvyk = muy * fz * (c.RVY1 + c.RVY2 * dfz + c.RVY3 * gs)
+    dvyk = muy * fz * (c[K.RVY1] + c[K.RVY2] * dfz + c[K.RVY3] * gs)
     svyk = 0.0
     if dvyk != 0.0:
-        svyk = dvyk / math.sqrt(1.0 + (c.RVY4 * alpha) ** 2) * math.sin(c.RVY5 * math.atan(c.RVY6 * kappa)) * c.LVYKA
+        svyk = (
+            dvyk
+            / math.sqrt(1.0 + (c[K.RVY4] * alpha) ** 2)
+            * math.sin(c[K.RVY5] * math.atan(c[K.RVY6] * kappa))
+            * c[K.LVYKA]
+        )
     fy = gyk * fy0 + svyk
 
     mz = 0.0
@@ -134,67 +161,90 @@ def mf_forces(c, fz_n, kappa, alpha_rad, gamma_rad, vx_mps, mirror, with_moments
     my = 0.0
     if with_moments:
         # --- aligning moment (4.E31-4.E49, combined 4.E71-4.E78)
-        gz = gs * c.LGAZ
-        sht = c.QHZ1 + c.QHZ2 * dfz + (c.QHZ3 + c.QHZ4 * dfz) * gz
+        gz = gs * c[K.LGAZ]
+        sht = c[K.QHZ1] + c[K.QHZ2] * dfz + (c[K.QHZ3] + c[K.QHZ4] * dfz) * gz
         at = alpha + sht
         shf = shy + svy / (kya + _sgn(kya) * _EPS)
         ar = alpha + shf
-        bt = (c.QBZ1 + c.QBZ2 * dfz + c.QBZ3 * dfz * dfz) * (1.0 + c.QBZ4 * gz + c.QBZ5 * abs(gz)) * c.LKY / c.LMUY
-        ct = c.QCZ1
+        bt = (
+            (c[K.QBZ1] + c[K.QBZ2] * dfz + c[K.QBZ3] * dfz * dfz)
+            * (1.0 + c[K.QBZ4] * gz + c[K.QBZ5] * abs(gz))
+            * c[K.LKY]
+            / c[K.LMUY]
+        )
+        ct = c[K.QCZ1]
         if mf61:
-            dt = fz * (r0 / fz0) * (c.QDZ1 + c.QDZ2 * dfz) * (1.0 - c.PPZ1 * dpi) * c.LTR
-            dt *= 1.0 + c.QDZ3 * abs(gz) + c.QDZ4 * gz * gz
-            dr = fz * r0 * c.LMUY * (
-                (c.QDZ6 + c.QDZ7 * dfz) * c.LRES
-                + ((c.QDZ8 + c.QDZ9 * dfz) * (1.0 + c.PPZ2 * dpi) + (c.QDZ10 + c.QDZ11 * dfz) * abs(gz)) * gz
+            dt = fz * (r0 / fz0) * (c[K.QDZ1] + c[K.QDZ2] * dfz) * (1.0 - c[K.PPZ1] * dpi) * c[K.LTR]
+            dt *= 1.0 + c[K.QDZ3] * abs(gz) + c[K.QDZ4] * gz * gz
+            dr = fz * r0 * c[K.LMUY] * (
+                (c[K.QDZ6] + c[K.QDZ7] * dfz) * c[K.LRES]
+                + ((c[K.QDZ8] + c[K.QDZ9] * dfz) * (1.0 + c[K.PPZ2] * dpi) + (c[K.QDZ10] + c[K.QDZ11] * dfz) * abs(gz)) * gz
             )  # fmt: skip
         else:
-            dt = fz * (c.QDZ1 + c.QDZ2 * dfz) * (1.0 + c.QDZ3 * gz + c.QDZ4 * gz * gz) * (r0 / fz0) * c.LTR
-            dr = fz * ((c.QDZ6 + c.QDZ7 * dfz) * c.LRES + (c.QDZ8 + c.QDZ9 * dfz) * gz) * r0 * c.LMUY
-        et = (c.QEZ1 + c.QEZ2 * dfz + c.QEZ3 * dfz * dfz) * (
-            1.0 + (c.QEZ4 + c.QEZ5 * gz) * (2.0 / math.pi) * math.atan(bt * ct * at)
+            dt = (
+                fz
+                * (c[K.QDZ1] + c[K.QDZ2] * dfz)
+                * (1.0 + c[K.QDZ3] * gz + c[K.QDZ4] * gz * gz)
+                * (r0 / fz0)
+                * c[K.LTR]
+            )
+            dr = fz * ((c[K.QDZ6] + c[K.QDZ7] * dfz) * c[K.LRES] + (c[K.QDZ8] + c[K.QDZ9] * dfz) * gz) * r0 * c[K.LMUY]
+        et = (c[K.QEZ1] + c[K.QEZ2] * dfz + c[K.QEZ3] * dfz * dfz) * (
+            1.0 + (c[K.QEZ4] + c[K.QEZ5] * gz) * (2.0 / math.pi) * math.atan(bt * ct * at)
         )
         et = min(et, 1.0)
-        br = c.QBZ9 * c.LKY / c.LMUY + c.QBZ10 * by * cy
+        br = c[K.QBZ9] * c[K.LKY] / c[K.LMUY] + c[K.QBZ10] * by * cy
         ratio = kxk / (kya + _sgn(kya) * _EPS)
         at_eq = math.sqrt(at * at + (ratio * kappa) ** 2) * _sgn(at)
         ar_eq = math.sqrt(ar * ar + (ratio * kappa) ** 2) * _sgn(ar)
         cos_a = math.cos(alpha)
         trail = dt * _mf_cos(bt, ct, et, at_eq) * cos_a
         mzr = dr * cos_a / math.sqrt(1.0 + (br * ar_eq) ** 2)
-        s = r0 * (c.SSZ1 + c.SSZ2 * (fy / fz0) + (c.SSZ3 + c.SSZ4 * dfz) * gz) * c.LS
+        s = r0 * (c[K.SSZ1] + c[K.SSZ2] * (fy / fz0) + (c[K.SSZ3] + c[K.SSZ4] * dfz) * gz) * c[K.LS]
         mz = -trail * (fy - svyk) + mzr + s * fx
         # --- overturning and rolling-resistance moments (PAC2002 simple forms)
-        mx = r0 * fz * (c.QSX1 * c.LVMX - c.QSX2 * gs + c.QSX3 * fy / fz0) * c.LMX
-        vr = vx_mps / c.LONGVL
-        my = -r0 * fz * (c.QSY1 + c.QSY2 * fx / fz0 + c.QSY3 * abs(vr) + c.QSY4 * vr**4) * c.LMY * _sgn(vx_mps)
+        mx = r0 * fz * (c[K.QSX1] * c[K.LVMX] - c[K.QSX2] * gs + c[K.QSX3] * fy / fz0) * c[K.LMX]
+        vr = vx_mps / c[K.LONGVL]
+        my = (
+            -r0
+            * fz
+            * (c[K.QSY1] + c[K.QSY2] * fx / fz0 + c[K.QSY3] * abs(vr) + c[K.QSY4] * vr**4)
+            * c[K.LMY]
+            * _sgn(vx_mps)
+        )
     return fx, sgn_m * fy, sgn_m * mz, sgn_m * mx, my
 
 
 @njit(cache=True)
 def cornering_stiffness(c, fz_n):
     """Cornering stiffness K_ya = -dFy/dalpha at zero slip and camber (N/rad, positive), MF 5.2/6.1."""
-    fz0 = c.FNOMIN * c.LFZO
-    if c.FITTYP >= 61.0:
-        dpi = (c.INFLPRES - c.NOMPRES) / c.NOMPRES
+    fz0 = c[K.FNOMIN] * c[K.LFZO]
+    if c[K.FITTYP] >= 61.0:
+        dpi = (c[K.INFLPRES] - c[K.NOMPRES]) / c[K.NOMPRES]
         k = (
-            c.PKY1
+            c[K.PKY1]
             * fz0
-            * (1.0 + c.PPY1 * dpi)
-            * math.sin(c.PKY4 * math.atan(fz_n / (c.PKY2 * (1.0 + c.PPY2 * dpi) * fz0)))
+            * (1.0 + c[K.PPY1] * dpi)
+            * math.sin(c[K.PKY4] * math.atan(fz_n / (c[K.PKY2] * (1.0 + c[K.PPY2] * dpi) * fz0)))
         )
     else:
-        k = c.PKY1 * fz0 * math.sin(2.0 * math.atan(fz_n / (c.PKY2 * fz0)))
-    return -k * c.LKY
+        k = c[K.PKY1] * fz0 * math.sin(2.0 * math.atan(fz_n / (c[K.PKY2] * fz0)))
+    return -k * c[K.LKY]
 
 
 @njit(cache=True)
 def slip_stiffness(c, fz_n):
     """Longitudinal slip stiffness K_xk = dFx/dkappa at zero slip (N per unit slip)."""
-    fz0 = c.FNOMIN * c.LFZO
+    fz0 = c[K.FNOMIN] * c[K.LFZO]
     dfz = (fz_n - fz0) / fz0
-    dpi = (c.INFLPRES - c.NOMPRES) / c.NOMPRES if c.FITTYP >= 61.0 else 0.0
-    return fz_n * (c.PKX1 + c.PKX2 * dfz) * math.exp(c.PKX3 * dfz) * (1.0 + c.PPX1 * dpi + c.PPX2 * dpi**2) * c.LKX
+    dpi = (c[K.INFLPRES] - c[K.NOMPRES]) / c[K.NOMPRES] if c[K.FITTYP] >= 61.0 else 0.0
+    return (
+        fz_n
+        * (c[K.PKX1] + c[K.PKX2] * dfz)
+        * math.exp(c[K.PKX3] * dfz)
+        * (1.0 + c[K.PPX1] * dpi + c[K.PPX2] * dpi**2)
+        * c[K.LKX]
+    )
 
 
 @njit(cache=True)
@@ -205,12 +255,12 @@ def relaxation_lengths(c, fz_n, gamma_rad):
     (1 - PKY3|gamma|) R0. A floor of 0.05 m keeps the slip states well posed at tiny loads.
     """
     fz = max(fz_n, 1.0)
-    fz0 = c.FNOMIN * c.LFZO
+    fz0 = c[K.FNOMIN] * c[K.LFZO]
     dfz = (fz - fz0) / fz0
-    r0 = c.UNLOADED_RADIUS
-    s_k = fz * (c.PTX1 + c.PTX2 * dfz) * math.exp(-c.PTX3 * dfz) * (r0 / fz0) * c.LSGKP
-    z = fz / (c.PTY2 * fz0)
-    s_a = c.PTY1 * (2.0 * z / (1.0 + z * z)) * (1.0 - c.PKY3 * abs(gamma_rad)) * r0 * c.LFZO * c.LSGAL
+    r0 = c[K.UNLOADED_RADIUS]
+    s_k = fz * (c[K.PTX1] + c[K.PTX2] * dfz) * math.exp(-c[K.PTX3] * dfz) * (r0 / fz0) * c[K.LSGKP]
+    z = fz / (c[K.PTY2] * fz0)
+    s_a = c[K.PTY1] * (2.0 * z / (1.0 + z * z)) * (1.0 - c[K.PKY3] * abs(gamma_rad)) * r0 * c[K.LFZO] * c[K.LSGAL]
     return max(s_k, 0.05), max(s_a, 0.05)
 
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 from typing import NamedTuple
 
@@ -85,7 +86,7 @@ class MagicFormulaTire:
         """Fx, Fy, Mz, Mx, My for pure/combined slip (arrays broadcast; ``speed_mps`` default LONGVL)."""
         vx = self.coefficients.LONGVL if speed_mps is None else speed_mps
         (fz, k, a, g, v), shape, scalar = _broadcast(fz_n, slip_ratio, slip_angle_rad, camber_rad, vx)
-        out = mf.mf_forces_array(self.coefficients, fz, k, a, g, v, bool(mirror))
+        out = mf.mf_forces_array(self.array, fz, k, a, g, v, bool(mirror))
         return TireForcesMoments(*(_shape_out(out[:, j], shape, scalar) for j in range(5)))
 
     def forces(self, fz_n, slip_ratio, slip_angle_rad, camber_rad=0.0, *, mirror: bool = False) -> TireForces:
@@ -95,15 +96,15 @@ class MagicFormulaTire:
 
     def cornering_stiffness_n_per_rad(self, fz_n: float) -> float:
         """Cornering stiffness -dFy/dalpha at zero slip and camber (closed form B C D), N/rad."""
-        return float(mf.cornering_stiffness(self.coefficients, float(fz_n)))
+        return float(mf.cornering_stiffness(self.array, float(fz_n)))
 
     def slip_stiffness_n(self, fz_n: float) -> float:
         """Longitudinal slip stiffness dFx/dkappa at zero slip, N."""
-        return float(mf.slip_stiffness(self.coefficients, float(fz_n)))
+        return float(mf.slip_stiffness(self.array, float(fz_n)))
 
     def relaxation_lengths_m(self, fz_n: float, camber_rad: float = 0.0) -> tuple[float, float]:
         """(sigma_kappa, sigma_alpha) first-order relaxation lengths, m."""
-        s_k, s_a = mf.relaxation_lengths(self.coefficients, float(fz_n), float(camber_rad))
+        s_k, s_a = mf.relaxation_lengths(self.array, float(fz_n), float(camber_rad))
         return float(s_k), float(s_a)
 
     def peak_friction(self, fz_n: float) -> tuple[float, float]:
@@ -113,6 +114,11 @@ class MagicFormulaTire:
         fx = np.asarray(self.forces(fz_n, k, 0.0).fx_n)
         fy = np.asarray(self.forces(fz_n, 0.0, a).fy_n)
         return float(np.max(np.abs(fx)) / fz_n), float(np.max(np.abs(fy)) / fz_n)
+
+    @cached_property
+    def array(self) -> np.ndarray:
+        """Coefficients as the float64 array the numba kernels take (order :data:`coefficients.NAMES`)."""
+        return np.array(self.coefficients, dtype=np.float64)
 
     @property
     def nominal_load_n(self) -> float:

@@ -1,0 +1,42 @@
+"""Handling benchmarks (issue 4): double-track with MF tyres, slalom search, evaluate provider.
+
+Targets: 10 s double-track manoeuvre with MF tyres at 1 kHz <= 20 ms (after compilation); slalom speed
+search <= 2 s; the handling provider about <= 3 s per vehicle.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+import evbench
+from evbench.maneuvers.handling import Slalom, setup_for
+from evbench.maneuvers.handling.common import run, speed_constant, steer_table
+from evbench.maneuvers.handling_metrics import handling_metrics
+from evbench.models.double_track import U, double_track_params, initial_state, simulate_open_loop
+from harness import Case
+
+
+def cases() -> list[Case]:
+    v = evbench.load_vehicle("tesla_m3_srp_2021")
+    p, args = double_track_params(v, with_mz=True)
+    p_nomz, _ = double_track_params(v, with_mz=False)
+    x0 = initial_state(p, 27.8)
+    u = np.zeros((10_000, U.N))
+    u[1000:, U.DELTA] = math.radians(2.0)  # step steer after 1 s
+    setup = setup_for(v)
+    t = np.arange(0.0, 10.0, 0.01)
+    sw = math.radians(30.0) * np.sin(2 * math.pi * 0.5 * t)
+    return [
+        Case("double-track 10 s @ 1 kHz, MF (Fx Fy Mz), open loop",
+             lambda: simulate_open_loop(x0, u, 1e-3, p, *args), target_s=0.020),
+        Case("double-track 10 s @ 1 kHz, MF (Fx Fy), open loop",
+             lambda: simulate_open_loop(x0, u, 1e-3, p_nomz, *args), target_s=0.020),
+        Case("double-track 10 s @ 1 kHz, closed loop (table steer + PI speed)",
+             lambda: run(setup, 10.0, steer_table(t, sw), speed_constant(27.8), 27.8), target_s=None),
+        Case("18 m slalom speed search (bisection, 1 km/h)",
+             lambda: Slalom().max_speed(setup, lo_kmh=30.0, hi_kmh=100.0, tol_kmh=1.0), target_s=2.0, repeats=3),
+        Case("handling provider (ramp, sweep, slalom, fishhook), one vehicle",
+             lambda: handling_metrics(v), target_s=3.0, repeats=3),
+    ]  # fmt: skip
