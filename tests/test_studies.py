@@ -319,3 +319,15 @@ def test_batch_runs_only_the_named_providers_and_hooks(id3):
     assert adapted.chassis != simple.chassis
     with pytest.raises(InputError, match="derive.chassis"):
         study_from_dict(spec(derive={"chassis": "magic"}), "s.yaml")
+
+
+def test_cli_status_finds_the_only_database(tmp_path, monkeypatch):
+    from evbench.cli import app
+
+    monkeypatch.chdir(tmp_path)
+    r = CliRunner()
+    res = r.invoke(app, ["study", "status"])
+    assert isinstance(res.exception, InputError) and "no study databases" in str(res.exception)
+    run_study(study_from_dict(spec()), executor="serial", db=tmp_path / "one.db")
+    res = r.invoke(app, ["study", "status", "--json"])
+    assert res.exit_code == 0 and '"completed": 18' in res.output

@@ -115,14 +115,38 @@ def _batched(progress):
     return cb
 
 
+def _find_db() -> str:
+    """The only study database (``*.db`` with a ``meta`` table) in the working directory."""
+    import sqlite3
+    from pathlib import Path
+
+    from ..errors import InputError
+
+    found = []
+    for p in sorted(Path.cwd().glob("*.db")):
+        try:
+            con = sqlite3.connect(f"file:{p}?mode=ro", uri=True)
+            if con.execute("SELECT value FROM meta WHERE key='study_name'").fetchone():
+                found.append(str(p.name))
+            con.close()
+        except sqlite3.DatabaseError:
+            continue
+    if len(found) != 1:
+        raise InputError(f"{'no' if not found else len(found)} study databases in the working directory"
+                         f"{': ' + ', '.join(found) if found else ''}; name one with --db FILE", field="--db")  # fmt: skip
+    return found[0]
+
+
 @study_app.command("status")
 def status_cmd(
-    db: DbOpt,
+    db: Annotated[str | None, typer.Option("--db", help="result database (default: the only one here)")] = None,
     json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
 ) -> None:
     """Counts of planned/completed/failed/pending evaluations, frequent errors and the best points."""
     from ..studies.results import StudyResult
     from ..studies.store import ResultStore
+
+    db = db or _find_db()
 
     with ResultStore(db, readonly=True) as s:
         counts = s.counts()
