@@ -121,7 +121,7 @@ def register(app: typer.Typer) -> None:
     @ride_app.command("compare-in-wheel")
     def in_wheel_cmd(
         vehicle: Annotated[str, typer.Argument(help="built-in id, YAML path, or --specs row id")],
-        added_mass: Annotated[float | None, typer.Option(help="machine mass moved into each wheel, kg (default: EMRAX 228, 12.3 kg)")] = None,
+        added_mass: Annotated[float | None, typer.Option(help="machine mass moved into each wheel, kg (default: the powertrain layer's in-wheel machine estimate)")] = None,
         amplitude: Annotated[float, typer.Option(help="sine road amplitude, m")] = 0.01,
         wavelength: Annotated[float, typer.Option(help="sine road wavelength, m")] = 0.8,
         speed_min: Annotated[float, typer.Option(help="lowest speed, km/h")] = 2.0,
@@ -135,7 +135,7 @@ def register(app: typer.Typer) -> None:
         import numpy as np
 
         from ..errors import InputError
-        from ..maneuvers.ride import IN_WHEEL_MOTOR_MASS_KG, compare_in_wheel
+        from ..maneuvers.ride import compare_in_wheel
         from ..params import load_vehicle
         from ..units import KMH_PER_MPS
 
@@ -143,11 +143,11 @@ def register(app: typer.Typer) -> None:
             raise InputError("need 0 < speed-min < speed-max and step > 0 (km/h)", field="--speed-min/--speed-max")
         v = load_vehicle(vehicle, specs=specs)
         speeds = np.arange(speed_min, speed_max + 0.5 * step, step) / KMH_PER_MPS
-        cmp_ = compare_in_wheel(v, speeds, IN_WHEEL_MOTOR_MASS_KG if added_mass is None else added_mass,
-                                amplitude, wavelength)  # fmt: skip
+        cmp_ = compare_in_wheel(v, speeds, added_mass, amplitude, wavelength)
         df = cmp_.to_dataframe()
         if json_:
-            print_json({"metrics": cmp_.metrics, "rows": df.to_dict(orient="records")})
+            print_json({"metrics": cmp_.metrics, "added_mass_source": cmp_.added_mass_source,
+                        "rows": df.to_dict(orient="records")})  # fmt: skip
         else:
             from rich.table import Table
 
@@ -162,6 +162,9 @@ def register(app: typer.Typer) -> None:
                           fmt(r.tire_load_ratio_front_on_board, 3), fmt(r.tire_load_ratio_front_in_wheel, 3),
                           fmt(r.tire_load_ratio_rear_on_board, 3), fmt(r.tire_load_ratio_rear_in_wheel, 3))  # fmt: skip
             console().print(t)
+            console().print(
+                f"added unsprung mass per wheel: {cmp_.added_unsprung_mass_kg:.1f} kg ({cmp_.added_mass_source})"
+            )
             m = cmp_.metrics
             console().print(f"peak body accel r.m.s.: on-board {m['body_accel_rms_peak_on_board_mps2']:.3f}, in-wheel "
                             f"{m['body_accel_rms_peak_in_wheel_mps2']:.3f} m/s^2 ({m['body_accel_peak_increase_pct']:+.1f} %;"

@@ -647,6 +647,7 @@ class InWheelComparison:
     added_unsprung_mass_kg: float
     amplitude_m: float
     wavelength_m: float
+    added_mass_source: str = "given"
 
     def to_dataframe(self):
         """One row per speed."""
@@ -675,6 +676,7 @@ class InWheelComparison:
                                                        self.on_board["tire_load_ratio_rear"].max())),
             "tire_load_ratio_peak_in_wheel": float(max(self.in_wheel["tire_load_ratio_front"].max(),
                                                        self.in_wheel["tire_load_ratio_rear"].max())),
+            "added_unsprung_mass_kg": float(self.added_unsprung_mass_kg),
         }  # fmt: skip
 
     def plot(self):
@@ -703,23 +705,59 @@ class InWheelComparison:
         return fig, axes
 
 
+def in_wheel_added_mass_kg(vehicle) -> tuple[float, str]:
+    """Unsprung mass per wheel of four in-wheel machines replacing the vehicle's drive units, kg, and its source.
+
+    Uses the powertrain layer's scaled in-wheel machine estimate
+    (:func:`evbench.components.machine.scaled.added_unsprung_mass_kg`): four direct-drive machines share the
+    vehicle's total wheel torque (motor torque x gear ratio) and power, two per axle. Falls back to the
+    EMRAX 228 mass of seed 001 (:data:`IN_WHEEL_MOTOR_MASS_KG`) if that estimate is unavailable.
+    """
+    try:
+        from ..components.machine.scaled import added_unsprung_mass_kg
+        from ..params.vehicle import DriveUnit
+
+        dus = vehicle.drive_units
+        torque = sum(d.peak_torque_nm * d.gear_ratio for d in dus)
+        power = sum(d.peak_power_w for d in dus)
+        w_max = min(d.max_speed_radps / d.gear_ratio for d in dus)
+        iw = DriveUnit.model_validate({**dus[0].model_dump(), "layout": "in_wheel", "peak_torque_nm": torque / 2,
+                                       "peak_power_w": power / 2, "gear_ratio": 1.0, "max_speed_radps": w_max})  # fmt: skip
+        m = float(added_unsprung_mass_kg(iw))
+        if math.isfinite(m) and m > 0:
+            return m, "scaled in-wheel machine estimate (components/machine/scaled.py), 4 machines"
+    except Exception:  # noqa: BLE001 - any failure of the optional estimate falls back to the documented default
+        pass
+    return IN_WHEEL_MOTOR_MASS_KG, "EMRAX 228 catalogue mass (seed 001's in-wheel machine)"
+
+
 def compare_in_wheel(
     vehicle_or_params,
     speeds_mps: np.ndarray | None = None,
-    added_unsprung_mass_kg: float = IN_WHEEL_MOTOR_MASS_KG,
+    added_unsprung_mass_kg: float | None = None,
     amplitude_m: float = SINE_AMPLITUDE_M,
     wavelength_m: float = SINE_WAVELENGTH_M,
 ) -> InWheelComparison:
-    """Seed-001 comparison: the vehicle as on-board layout vs the same car with a machine in each wheel."""
-    params = vehicle_or_params if isinstance(vehicle_or_params, rm.FullCarParams) else full_car_from_vehicle(
-        vehicle_or_params)  # fmt: skip
+    """Seed-001 comparison: the vehicle as on-board layout vs the same car with a machine in each wheel.
+
+    ``added_unsprung_mass_kg`` None: :func:`in_wheel_added_mass_kg` for a vehicle, the EMRAX 228 mass for
+    bare :class:`FullCarParams`.
+    """
+    is_params = isinstance(vehicle_or_params, rm.FullCarParams)
+    params = vehicle_or_params if is_params else full_car_from_vehicle(vehicle_or_params)
+    source = "given"
+    if added_unsprung_mass_kg is None:
+        if is_params:
+            added_unsprung_mass_kg, source = IN_WHEEL_MOTOR_MASS_KG, "EMRAX 228 catalogue mass (seed 001)"
+        else:
+            added_unsprung_mass_kg, source = in_wheel_added_mass_kg(vehicle_or_params)
     if not (amplitude_m > 0 and wavelength_m > 0):
         raise InputError("sine amplitude and wavelength must be > 0", field="--amplitude/--wavelength")
     v = np.linspace(1.0, 80.0, 159) / KMH_PER_MPS if speeds_mps is None else np.asarray(speeds_mps, dtype=float)
     iw = in_wheel_variant(params, added_unsprung_mass_kg)
     return InWheelComparison(v, sine_road_response(params, v, amplitude_m, wavelength_m),
                              sine_road_response(iw, v, amplitude_m, wavelength_m), added_unsprung_mass_kg,
-                             amplitude_m, wavelength_m)  # fmt: skip
+                             amplitude_m, wavelength_m, source)  # fmt: skip
 
 
 # ----------------------------------------------------------------------------------------------------------
