@@ -46,15 +46,21 @@ def test_rollup_reproduces_every_builtin_vehicle(fleet):
         assert r.total_mass_kg == pytest.approx(v.mass.test_mass_kg, rel=1e-12)
         assert r.front_axle_load_frac == pytest.approx(v.mass.front_axle_load_frac, abs=1e-12)
         assert r.cg_height_m == pytest.approx(v.mass.cg_height_m, abs=1e-12)
-        # validity check: dynamic index in the published 0.8-1.2 band; the long-wheelbase Ioniq 5 (3.0 m, short
-        # overhangs) is flagged just below it (0.80) -> sanity bound here, the flag itself is tested below
-        assert 0.75 <= r.dynamic_index <= 1.25, (v.id, r.dynamic_index)
+        assert r.inertia_valid, (v.id, r.dynamic_index)  # published band 0.8-1.2
         assert r.sprung_mass_kg < r.total_mass_kg
 
 
 def test_inertia_validity_flag():
-    assert mass_rollup(evbench.load_vehicle("tesla_ms_85d_2015")).inertia_valid
-    assert not mass_rollup(evbench.load_vehicle("hyundai_ioniq5_726_awd_2021")).inertia_valid
+    import dataclasses
+
+    from evbench.design.mass_cg import MassRollup
+
+    r = mass_rollup(evbench.load_vehicle("tesla_ms_85d_2015"))
+    assert r.inertia_valid
+    stretched = tuple(dataclasses.replace(c, length_m=3 * c.length_m) if c.name == "glider" else c
+                      for c in r.components)  # fmt: skip
+    bad = MassRollup(stretched, r.wheelbase_m, r.battery_x_bounds_m)
+    assert bad.dynamic_index > 1.2 and not bad.inertia_valid
 
 
 def test_battery_positioning_reaches_target_and_respects_bounds():
@@ -77,8 +83,8 @@ def test_inertia_closed_form_point_masses():
     manual = sum(c.mass_kg * ((c.length_m**2 + c.width_m**2) / 12 + (c.x_m - x0) ** 2 + c.y_m**2)
                  for c in r.components)  # fmt: skip
     assert r.yaw_inertia_kgm2 == pytest.approx(manual, rel=1e-12)
-    moved = apply_rollup(v, position_battery(r, 0.45))
-    assert moved.mass.front_axle_load_frac == pytest.approx(0.45, abs=1e-9)
+    moved = apply_rollup(v, position_battery(r, 0.48))
+    assert moved.mass.front_axle_load_frac == pytest.approx(0.48, abs=1e-9)
     assert "chassis.yaw_inertia_kgm2" in moved.estimated
 
 

@@ -5,11 +5,11 @@ axle, z up from the ground, y = 0: the roll-up is symmetric):
 
 * **glider** (body, interior, chassis, test load; everything not listed below), a box of the vehicle's
   length x width x (height - ground clearance);
-* **battery** cell stacks: seed 000 §3.3 — 100 mm side clearance to the outer sill on each side, 100 mm stack
+* **battery** pack (mass from ``design/mass_model.py``) as its cell stacks: seed 000 §3.3 — 100 mm side clearance to the outer sill on each side, 100 mm stack
   height, length from the gross energy and a volumetric energy density; auxiliaries (BMS, contactors)
   belong to the glider;
-* **drive units**: scaled machine mass (``components/machine/scaled.py``) x a drive-unit factor for gearbox,
-  differential and inverter, on their axle; in-wheel machines are unsprung and counted with the wheels;
+* **drive units**: machine + gearbox + inverter mass of ``design/mass_model.py`` (packaging layer), on their
+  axle; in-wheel machines are unsprung and counted with the wheels;
 * **four wheels** (unsprung masses from ``vehicle.chassis``, in-wheel machines included) at the wheel centres.
 
 The glider's CG is *calibrated* so that, with the battery in its reference position (centred between the
@@ -35,8 +35,6 @@ BATTERY_SIDE_CLEARANCE_M = 0.10  # seed 000 §3.3: battery to outer end of the s
 BATTERY_STACK_HEIGHT_M = 0.10  # seed 000 §3.3: cell-stack height
 BATTERY_UNDERBODY_GAP_M = 0.02  # pack floor above the ground clearance plane (assumption)
 BATTERY_VOLUMETRIC_WH_PER_L = 330.0  # cell-stack level energy density (assumption; 2020 NMC pouch/cyl.)
-BATTERY_GRAVIMETRIC_WH_PER_KG = 160.0  # pack level incl. housing (assumption, fleet 140-180 Wh/kg)
-DRIVE_UNIT_MASS_FACTOR = 2.0  # drive unit / machine mass: gearbox, differential, inverter (assumption)
 DYNAMIC_INDEX_RANGE = (0.8, 1.2)  # published range of k_z^2/(a b) for passenger cars (RCVD)
 BATTERY_AXLE_MARGIN_M = 0.0  # minimum gap between the battery ends and the axle lines
 
@@ -215,8 +213,10 @@ class MassRollup:
 
 
 def battery_mass_kg(vehicle: Vehicle) -> float:
-    """Pack mass from gross energy and BATTERY_GRAVIMETRIC_WH_PER_KG, kg."""
-    return vehicle.battery.gross_energy_j / 3600.0 / BATTERY_GRAVIMETRIC_WH_PER_KG
+    """Pack mass from the packaging layer's mass model (cells of the format / cell-to-pack ratio), kg."""
+    from .mass_model import battery_pack_mass_kg
+
+    return battery_pack_mass_kg(vehicle.battery.gross_energy_j, vehicle.battery.cell_format.value)
 
 
 def battery_box_m(vehicle: Vehicle) -> tuple[float, float, float]:
@@ -227,14 +227,15 @@ def battery_box_m(vehicle: Vehicle) -> tuple[float, float, float]:
 
 
 def drive_unit_masses_kg(vehicle: Vehicle) -> dict[str, tuple[float, bool]]:
-    """Per axle: (sprung drive-unit mass, kg; whether it is in-wheel). In-wheel machines are unsprung and
-    already part of ``chassis.<axle>.unsprung_mass_kg``, so they contribute 0 sprung mass here."""
-    from ..components.machine.scaled import scaled_machine_for
+    """Per axle: (sprung drive-unit mass, kg; whether it is in-wheel), from the packaging layer's mass model
+    (machine, gearbox, inverter). In-wheel machines are unsprung and already part of
+    ``chassis.<axle>.unsprung_mass_kg``, so they contribute 0 sprung mass here."""
+    from .mass_model import drive_units_mass_kg
 
     out: dict[str, tuple[float, bool]] = {}
     for du in vehicle.drive_units:
         in_wheel = du.layout == DriveLayout.IN_WHEEL
-        m = 0.0 if in_wheel else DRIVE_UNIT_MASS_FACTOR * scaled_machine_for(du).mass_kg * du.n_machines
+        m = 0.0 if in_wheel else drive_units_mass_kg(vehicle.model_copy(update={"drive_units": (du,)}))
         out[du.axle.value] = (m, in_wheel)
     return out
 
