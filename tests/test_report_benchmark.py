@@ -25,13 +25,15 @@ def result(fleet):
 
 def test_price_fit_r2(result):
     fit = result.price_fit
-    assert fit is not None and fit["n"] == 4.0
+    assert fit is not None and fit["n"] >= 3
     assert 0.0 <= fit["r2"] <= 1.0
     # R² by hand from the reported scores
     import numpy as np
 
-    x = np.array([v.price_eur for v in result.vehicles])
-    y = np.array([v.engineering_score for v in result.vehicles])
+    ranked = [v for v in result.vehicles if v.rank is not None]
+    assert len(ranked) == fit["n"]
+    x = np.array([v.price_eur for v in ranked])
+    y = np.array([v.engineering_score for v in ranked])
     r = np.corrcoef(x, y)[0, 1]
     assert fit["r2"] == pytest.approx(r**2)
 

@@ -377,10 +377,9 @@ class BenchmarkResult:
 
     @property
     def price_fit(self) -> dict[str, float] | None:
-        """Linear fit of Engineering score over price (Fig. 21): slope per 1000 EUR, R²; None with < 3 prices."""
-        pts = [
-            (v.price_eur, v.engineering_score) for v in self.vehicles if v.price_eur and v.engineering_score is not None
-        ]
+        """Linear fit of Engineering score over price (Fig. 21) of the ranked vehicles: slope per 1000 EUR,
+        R²; None with fewer than 3 ranked vehicles with a price."""
+        pts = [(v.price_eur, v.engineering_score) for v in self.vehicles if v.price_eur and v.rank is not None]
         if len(pts) < 3:
             return None
         xs, ys = [p[0] / 1e3 for p in pts], [p[1] for p in pts]

@@ -143,7 +143,7 @@ def plot_price(result, ax=None):
         ax = axes[0, 0]
     else:
         fig = ax.figure
-    vs = [v for v in result.vehicles if v.price_eur and v.engineering_score is not None]
+    vs = [v for v in result.vehicles if v.price_eur and v.rank is not None]
     x = np.array([v.price_eur / 1e3 for v in vs])
     y = np.array([v.engineering_score for v in vs])
     ax.scatter(x, y, color="#2b6cb0", zorder=3)
@@ -321,8 +321,8 @@ def render_html(result) -> str:
             f"(slope {fit['slope_points_per_keur']:+.2f} points per 1000 EUR).</p>"
         )
     else:
-        n = sum(1 for v in result.vehicles if v.price_eur)
-        price = (f"<p>Not drawn: {n} vehicle(s) with a price (<code>price_eur</code> in the spec sheet); "
+        n = sum(1 for v in result.vehicles if v.price_eur and v.rank is not None)
+        price = (f"<p>Not drawn: {n} ranked vehicle(s) with a price (<code>price_eur</code> in the spec sheet); "
                  "the scatter needs at least 3.</p>")  # fmt: skip
     cycles = []
     for ex in result.explanations.values():
