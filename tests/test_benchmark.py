@@ -260,3 +260,28 @@ def test_bad_input():
         score_fleet(_entries(FULL), DEFN, missing="guess")
     with pytest.raises(InputError, match="file not found"):
         load_definition("/nonexistent/benchmark.yaml")
+
+
+def test_user_definition_with_an_extra_criterion(fleet, tmp_path):
+    """The criteria list is data: a user criterion (top speed) is simulated, scored and weighted."""
+    defn = tmp_path / "bench.yaml"
+    defn.write_text(
+        "criteria:\n"
+        "  - {name: acceleration, metric: accel_0_100_s, real: accel_0_100_s, direction: lower_is_better,"
+        " provider: longitudinal}\n"
+        "  - {name: vmax, label: top speed, unit: km/h, metric: top_speed_kmh, real: top_speed_kmh,"
+        " direction: higher_is_better, group: performance, provider: longitudinal}\n"
+        "weights: {acceleration: 1, vmax: 3}\n"
+    )
+    d = load_definition(defn)
+    assert d.weights == pytest.approx({"acceleration": 0.25, "vmax": 0.75})
+    ids = ["tesla_m3_srp_2021", "peugeot_e208_2020", "renault_zoe_r135_ze50_2019"]
+    res = run_benchmark([fleet[i] for i in ids], d, mode="specified", explain=False)
+    assert not res.skipped
+    for v in res.vehicles:
+        assert set(v.scores) == {"acceleration", "vmax"}
+        assert v.engineering_score == pytest.approx(0.25 * v.scores["acceleration"] + 0.75 * v.scores["vmax"])
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("criteria:\n  - {name: x, metric: m, real: r, direction: sideways}\n")
+    with pytest.raises(InputError, match="direction"):
+        load_definition(bad)
