@@ -160,3 +160,13 @@ def test_cli_ride_json_and_errors():
     r = runner.invoke(app, ["ride", "compare-in-wheel", "tesla_m3_srp_2021", "--step", "20", "--json"])
     assert r.exit_code == 0, r.output
     assert "body_accel_peak_increase_pct" in json.loads(r.stdout)["metrics"]
+
+
+def test_every_shipped_ride_parameter_set_loads_and_runs():
+    sets = R.ride_parameter_sets()
+    assert "abubakar2014_ev_conversion" in sets
+    for name in sets:
+        p = R.parameter_set(name, (40, 60))
+        assert p.cg_to_front_axle_m == pytest.approx(0.6 * p.wheelbase_m)  # seed 002 eqs. 28-29
+        assert R.actuator_of_set(name).max_force_n > 0
+        assert R.ride(p, R.RideScenario(duration_s=3.0)).ok

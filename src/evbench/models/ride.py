@@ -482,6 +482,7 @@ def simulate_full_car_kernel(dt_s, zr, zrd, cp, bp, act_mode, gain, force_gain, 
     Returns the number of valid steps (n on success; smaller if the state diverged).
     """
     n = zr.shape[0]
+    n_s = N_STATE if act_mode == ACT_HYDRAULIC else 2 * N_Q  # actuator states only when used
     x = np.zeros(N_STATE)
     k1 = np.zeros(N_STATE)
     k2 = np.zeros(N_STATE)
@@ -512,7 +513,7 @@ def simulate_full_car_kernel(dt_s, zr, zrd, cp, bp, act_mode, gain, force_gain, 
             out[step, O_ACT_POWER + i] = fa[i] * (vs - x[S_VEL + Q_WHEEL + i])
             out[step, O_WHEEL + i] = x[S_POS + Q_WHEEL + i]
         bad = False
-        for j in range(N_STATE):
+        for j in range(n_s):
             if not math.isfinite(x[j]) or (j < S_FORCE and abs(x[j]) > 10.0):
                 bad = True
         if bad:
@@ -522,19 +523,19 @@ def simulate_full_car_kernel(dt_s, zr, zrd, cp, bp, act_mode, gain, force_gain, 
         for i in range(4):
             zm[i] = 0.5 * (zr[step, i] + zr[step + 1, i])
             zdm[i] = 0.5 * (zrd[step, i] + zrd[step + 1, i])
-        for j in range(N_STATE):
+        for j in range(n_s):
             xt[j] = x[j] + 0.5 * dt_s * k1[j]
         _derivatives(xt, zm, zdm, cp, bp, act_mode, gain, force_gain, semi_c, act_p, remove_damper, asymmetric,
                      liftoff, k2, fs, ft, fa, fd)  # fmt: skip
-        for j in range(N_STATE):
+        for j in range(n_s):
             xt[j] = x[j] + 0.5 * dt_s * k2[j]
         _derivatives(xt, zm, zdm, cp, bp, act_mode, gain, force_gain, semi_c, act_p, remove_damper, asymmetric,
                      liftoff, k3, fs, ft, fa, fd)  # fmt: skip
-        for j in range(N_STATE):
+        for j in range(n_s):
             xt[j] = x[j] + dt_s * k3[j]
         _derivatives(xt, zr[step + 1], zrd[step + 1], cp, bp, act_mode, gain, force_gain, semi_c, act_p,
                      remove_damper, asymmetric, liftoff, k4, fs, ft, fa, fd)  # fmt: skip
-        for j in range(N_STATE):
+        for j in range(n_s):
             x[j] += dt_s / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
     return n
 
