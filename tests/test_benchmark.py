@@ -285,3 +285,25 @@ def test_user_definition_with_an_extra_criterion(fleet, tmp_path):
     bad.write_text("criteria:\n  - {name: x, metric: m, real: r, direction: sideways}\n")
     with pytest.raises(InputError, match="direction"):
         load_definition(bad)
+
+
+def _crashing_provider(vehicle, settings):
+    raise TypeError("a bug in someone's provider")
+
+
+def test_crashing_provider_is_reported_not_fatal(fleet, tmp_path, monkeypatch):
+    from evbench.evaluate import evaluation
+
+    monkeypatch.setitem(evaluation.PROVIDERS, "crashy", f"{__name__}:_crashing_provider")
+    defn = tmp_path / "bench.yaml"
+    defn.write_text(
+        "criteria:\n"
+        "  - {name: acceleration, metric: accel_0_100_s, real: accel_0_100_s, direction: lower_is_better,"
+        " provider: longitudinal}\n"
+        "  - {name: vmax, metric: top_speed_kmh, real: top_speed_kmh, direction: higher_is_better, provider: crashy}\n"
+    )
+    ids = ["tesla_m3_srp_2021", "peugeot_e208_2020", "renault_zoe_r135_ze50_2019"]
+    res = run_benchmark([fleet[i] for i in ids], load_definition(defn), mode="specified", explain=False)
+    v = res.vehicle("tesla_m3_srp_2021")
+    assert any("crashy" in n and "TypeError" in n for n in v.notes)
+    assert "acceleration" in v.scores  # the other provider's criteria are still scored

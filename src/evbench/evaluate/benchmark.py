@@ -685,7 +685,12 @@ def simulate(
     for name in order:
         if name not in hinted and needed <= set(metrics):
             break  # also when nothing is needed: no provider runs
-        ev = evaluate(sim_vehicle, provider_settings(settings, name))
+        try:
+            ev = evaluate(sim_vehicle, provider_settings(settings, name))
+        except Exception as exc:  # a crashing provider must not take the whole benchmark down: report it
+            failures[name] = f"provider crashed: {type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}"
+            notes.append(f"provider '{name}' crashed on {vehicle.id} ({type(exc).__name__}); its metrics are missing")
+            continue
         for k, v in ev.metrics.items():
             metrics.setdefault(k, v)
             key_provider.setdefault(k, name)
