@@ -17,3 +17,4 @@ cells.yaml: "cell database for packaging (cylindrical/pouch/prismatic): approxim
 packaging/vehicles.yaml: "package facts of the built-in vehicles (integration principle, second level, cell height) from public descriptions of the packs; evbench compilation, qualitative"
 benchmark/default.yaml: "benchmark definition of Rosenberger et al. (seed 004 §5.1 criteria, §5.3.2 Z/X scores, Table 2 weight factors from their 79-participant survey); YAML layout by evbench"
 benchmark/example_survey.yaml: "example survey ranking file for eq. 5 of seed 004; five made-up rankings written by evbench for illustration (not survey data)"
+benchmark/seed004_table3.yaml: "Engineering scores of the built-in vehicles in Table 3 of Rosenberger et al. (seed 004), transcribed for the ranking comparison (validation only)"
