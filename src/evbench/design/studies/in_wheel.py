@@ -272,7 +272,7 @@ class InWheelResult:
         axes[0, 0].set(xlabel="lateral acceleration (m/s^2)", ylabel="max longitudinal acceleration (m/s^2)",
                        title=f"accelerating on R = {RADIUS_M:g} m")  # fmt: skip
         axes[0, 1].set(xlabel="lateral acceleration (m/s^2)", ylabel="steering-wheel angle (deg)",
-                       title="steady-state cornering")  # fmt: skip
+                       title="steady-state cornering (quasi-static, R = 100 m)")  # fmt: skip
         axes[1, 0].set(xlabel="speed (km/h)", ylabel="body vertical accel r.m.s. (m/s^2)", title="sine road")
         axes[1, 1].set(xlabel="speed (km/h)", ylabel="dynamic tyre load r.m.s. / static", title="sine road")
         for a in axes.ravel():
