@@ -74,7 +74,9 @@ def test_sine_sweep_close_to_linear_model_at_low_frequency(setup):
     low = f < 0.5
     # the double-track model with MF tyres at ~1 m/s^2 behaves close to its linear single-track model
     np.testing.assert_allclose(np.abs(r.extra["yaw_rate"][low]), np.abs(lin[low]), rtol=0.15)
-    assert 0.2 <= r.metrics["yaw_resonance_hz"] <= 3.0
+    # yaw natural frequency of the fitted second-order model ~ that of the linear single track
+    A, _B, _C, _D = setup.linear_model().state_space(100.0 / 3.6)
+    assert r.metrics["yaw_resonance_hz"] == pytest.approx(np.sqrt(np.linalg.det(A)) / (2 * np.pi), rel=0.1)
     fig, axes = r.plot()
     assert axes.shape == (2, 2)
 

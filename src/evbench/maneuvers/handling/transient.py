@@ -3,7 +3,9 @@
 Step steer: response time = time from 50 % of the steering input to 90 % of the steady-state response;
 peak response time = from 50 % input to the first peak; overshoot = peak / steady - 1 (ISO 7401 §8).
 Frequency response: H1 estimator (cross-spectrum / input auto-spectrum, Welch, Hann window) of yaw rate
-and lateral acceleration over steering-wheel angle; gain in 1/s resp. m/s^2/rad, phase in deg.
+and lateral acceleration over steering-wheel angle; gain in 1/s resp. m/s^2/rad, phase in deg. The yaw
+resonance is the undamped natural frequency of a second-order fit (single-track transfer-function form)
+to the measured yaw-rate response; ``yaw_rate_peak_hz`` is where the measured gain peaks.
 """
 
 from __future__ import annotations
@@ -97,7 +99,42 @@ class FrequencyResponseResult(HandlingResult):
         return fig, axes
 
 
-def _frequency_response(res: HandlingResult, f_lo: float, f_hi: float, segment_s: float) -> None:
+def _fit_yaw_mode(f_hz: np.ndarray, h: np.ndarray, zero_time_s: float) -> dict | None:
+    """Fit H(s) = K (1 + T s) / (1 + 2 zeta s / w_n + s^2 / w_n^2) (the single-track yaw-rate form) to the
+    measured response with the zero time constant T of the linear model (fixing T keeps the fit well
+    posed for overdamped cars); returns K, zeta and f_n = w_n / 2 pi (the yaw resonance, defined also
+    when the gain shows no peak)."""
+    from scipy.optimize import least_squares
+
+    s = 2j * np.pi * f_hz
+    k0 = float(np.abs(h[0]))
+
+    t = zero_time_s
+
+    def resid(q):
+        k, z, wn = q
+        model = k * (1 + t * s) / (1 + 2 * z * s / wn + (s / wn) ** 2)
+        r = (model - h) / max(k0, 1e-9)
+        return np.concatenate([r.real, r.imag])
+
+    try:
+        sol = least_squares(resid, [k0, 0.7, 2 * np.pi * 1.0], bounds=([0, 0.05, 0.5], [np.inf, 5, 60]))
+    except ValueError:
+        return None
+    if not sol.success:
+        return None
+    k, z, wn = sol.x
+    return {"gain_per_s": float(k), "zero_time_s": float(t), "damping_ratio": float(z),
+            "natural_frequency_hz": float(wn / (2 * np.pi)), "rms_residual": float(np.sqrt(np.mean(sol.fun**2)))}  # fmt: skip
+
+
+def _yaw_zero_time_s(setup, v_mps: float) -> float:
+    """Zero time constant T of the linear single-track yaw-rate transfer function (r/delta ~ 1 + T s)."""
+    A, B, _C, _D = setup.linear_model().state_space(v_mps)
+    return float(B[1, 0] / (A[1, 0] * B[0, 0] - A[0, 0] * B[1, 0]))
+
+
+def _frequency_response(res: HandlingResult, f_lo: float, f_hi: float, segment_s: float, zero_time_s: float) -> None:
     from scipy import signal
 
     ch = res.channels
@@ -119,7 +156,12 @@ def _frequency_response(res: HandlingResult, f_lo: float, f_hi: float, segment_s
     g = np.abs(out["yaw_rate"])
     low = f <= f[0] + 0.15
     res.set_metric("yaw_rate_gain_per_s", float(np.mean(g[low])))
-    res.set_metric("yaw_resonance_hz", float(f[np.argmax(g)]))
+    res.set_metric("yaw_rate_peak_hz", float(f[np.argmax(g)]))
+    fit = _fit_yaw_mode(f, out["yaw_rate"], zero_time_s)
+    if fit is not None:
+        res.set_metric("yaw_resonance_hz", fit["natural_frequency_hz"])
+        res.set_metric("yaw_damping_ratio", fit["damping_ratio"])
+        res.extra["yaw_fit"] = fit
     res.set_metric("yaw_rate_peak_gain_ratio", float(np.max(g) / np.mean(g[low])))
     i1 = int(np.argmin(np.abs(f - 1.0)))
     res.set_metric("yaw_rate_phase_1hz_deg", math.degrees(float(np.angle(out["yaw_rate"][i1]))))
@@ -154,7 +196,7 @@ class SineSweep:
         base = HandlingResult.from_kernel(self.name, setup, raw)
         res = FrequencyResponseResult(**{f.name: getattr(base, f.name) for f in fields(HandlingResult)})
         if res.ok:
-            _frequency_response(res, self.f_start_hz, self.f_end_hz, segment_s=4.0)
+            _frequency_response(res, self.f_start_hz, self.f_end_hz, 4.0, _yaw_zero_time_s(setup, v))
             if "frequency_hz" in res.extra:
                 lin = setup.linear_model().frequency_response(
                     float(np.mean(res.channels["vx_mps"])), res.extra["frequency_hz"]
@@ -192,5 +234,5 @@ class RandomSteer:
         base = HandlingResult.from_kernel(self.name, setup, raw)
         res = FrequencyResponseResult(**{f.name: getattr(base, f.name) for f in fields(HandlingResult)})
         if res.ok:
-            _frequency_response(res, 0.1, self.bandwidth_hz, segment_s=5.0)
+            _frequency_response(res, 0.1, self.bandwidth_hz, 5.0, _yaw_zero_time_s(setup, v))
         return res
