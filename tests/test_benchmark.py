@@ -307,3 +307,21 @@ def test_crashing_provider_is_reported_not_fatal(fleet, tmp_path, monkeypatch):
     v = res.vehicle("tesla_m3_srp_2021")
     assert any("crashy" in n and "TypeError" in n for n in v.notes)
     assert "acceleration" in v.scores  # the other provider's criteria are still scored
+
+
+def test_seed_table3_comparison():
+    from evbench.evaluate.benchmark import BenchmarkResult
+
+    seed = {"tesla_m3_srp_2021": 80.2, "peugeot_e208_2020": 59.4, "jaguar_ipace_ev400_2018": 43.9,
+            "audi_etron55_2019": 33.9, "tesla_ms_85d_2015": None}  # fmt: skip
+
+    def result(sign: float) -> BenchmarkResult:
+        vs = [VehicleScore(id=i, name=i, mode="reference", engineering_score=50 + sign * (s or 0) / 10, rank=1)
+              for i, s in seed.items()]  # fmt: skip
+        return BenchmarkResult(vs, DEFN.weights, DEFN, "exclude")
+
+    same = result(+1).seed_comparison
+    assert same["n"] == 4  # the Model S is not in Table 3
+    assert same["spearman_rho"] == pytest.approx(1.0)
+    assert result(-1).seed_comparison["spearman_rho"] == pytest.approx(-1.0)
+    assert {r["id"]: r["seed_score"] for r in same["vehicles"]}["audi_etron55_2019"] == 33.9

@@ -29,6 +29,7 @@ from ..units import J_PER_KWH
 from .evaluation import PROVIDERS, EvaluationSettings, evaluate
 
 DEFAULT_DEFINITION = "benchmark/default.yaml"
+SEED_TABLE3 = "benchmark/seed004_table3.yaml"  # validation data: Engineering scores of seed 004 Table 3
 SCORE_MIN = 0.0  # S(min Δx), eq. 4
 SCORE_MAX = 100.0  # S(max Δx), eq. 4
 SCORE_DEGENERATE = 50.0  # all vehicles share one adapted deviation: no scale, every vehicle gets the middle
@@ -395,6 +396,25 @@ class BenchmarkResult:
         return {"n": float(len(pts)), "slope_points_per_keur": slope, "intercept_points": intercept, "r2": r2}
 
     @property
+    def seed_comparison(self) -> dict | None:
+        """Validation against seed 004 Table 3: the vehicles of this fleet that are in the seed's
+        benchmark, their seed and evbench Engineering scores, and the Spearman rank correlation (None
+        with fewer than 3 common vehicles). The seed ranked 18 cars on its own real data, so the scale
+        differs; only the order is comparable."""
+        from ..data.registry import data_path
+
+        with data_path(SEED_TABLE3).open(encoding="utf-8") as fh:
+            seed = yaml.safe_load(fh)["engineering_score"]
+        rows = [{"id": v.id, "seed_score": float(seed[v.id]), "evbench_score": v.engineering_score, "rank": v.rank}
+                for v in self.vehicles if v.id in seed and v.engineering_score is not None]  # fmt: skip
+        if len(rows) < 3:
+            return None
+        from scipy.stats import spearmanr
+
+        rho = spearmanr([r["seed_score"] for r in rows], [r["evbench_score"] for r in rows]).statistic
+        return {"n": len(rows), "spearman_rho": float(rho) if math.isfinite(rho) else 0.0, "vehicles": rows}
+
+    @property
     def metrics(self) -> dict[str, float]:
         """Summary numbers (finite floats): best/worst/mean Engineering score, vehicles scored."""
         es = [v.engineering_score for v in self.vehicles if v.engineering_score is not None]
@@ -441,6 +461,9 @@ class BenchmarkResult:
         fit = self.price_fit
         if fit:
             out["price_fit"] = fit
+        comparison = self.seed_comparison
+        if comparison:
+            out["seed_comparison"] = comparison
         return out
 
     def to_dataframe(self):

@@ -324,6 +324,21 @@ def render_html(result) -> str:
         n = sum(1 for v in result.vehicles if v.price_eur and v.rank is not None)
         price = (f"<p>Not drawn: {n} ranked vehicle(s) with a price (<code>price_eur</code> in the spec sheet); "
                  "the scatter needs at least 3.</p>")  # fmt: skip
+    cmp_ = result.seed_comparison
+    if cmp_:
+        rows = "".join(
+            f"<tr><td class='l'>{_esc(r['id'])}</td><td>{r['seed_score']:.1f}</td><td>{_num(r['evbench_score'])}</td>"
+            f"<td>{r['rank'] or '–'}</td></tr>"
+            for r in sorted(cmp_["vehicles"], key=lambda r: -r["seed_score"])
+        )
+        seed_html = (
+            f"<p>Spearman rank correlation with seed 004 Table 3 over {cmp_['n']} common vehicles: "
+            f"<b>ρ = {cmp_['spearman_rho']:+.2f}</b>. The seed scored 18 cars on magazine test data with its own "
+            "reference model; the order is comparable, the points are not.</p><table><tr><th class='l'>vehicle</th>"
+            f"<th>seed Table 3</th><th>evbench</th><th>evbench rank</th></tr>{rows}</table>"
+        )
+    else:
+        seed_html = "<p>Fewer than 3 vehicles of this fleet are in seed 004 Table 3.</p>"
     cycles = []
     for ex in result.explanations.values():
         for cyc in ex.get("energy_breakdown_kwh_100km", {}):
@@ -340,6 +355,7 @@ def render_html(result) -> str:
         price_plot=price,
         energy_plots=energy or "<p>No energy breakdown computed (run with explanations).</p>",
         explanations=_explanations(result),
+        seed_comparison=seed_html,
         skipped=_skipped(result),
         weights_table=_weights_table(result),
         version=_esc(__version__),
