@@ -65,7 +65,7 @@ class DoubleLaneChange:
     3 (12 m, 1.3 W + 0.25 but >= 3 m, right edges of lanes 1 and 3 aligned).
     """
 
-    speed_kmh: float = 50.0
+    speed_kmh: float = 45.0
     run_up_m: float = 30.0
     cones_per_side: int = 3  # per lane boundary: start, middle, end (assumed layout)
     path_transitions_m: tuple[float, float, float, float] = (11.0, 28.0, 35.0, 47.0)  # driver line blends (m)
@@ -126,7 +126,7 @@ class DoubleLaneChange:
 class Slalom:
     """18 m slalom: ``n_cones`` cones on a line, ``spacing_m`` apart, passed alternately at constant speed."""
 
-    speed_kmh: float = 60.0
+    speed_kmh: float = 45.0
     n_cones: int = 10
     spacing_m: float = 18.0
     path_clearance_m: float = 0.35  # driver line passes each cone this far beyond half the vehicle width
