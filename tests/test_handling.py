@@ -47,7 +47,8 @@ def test_ramp_steer_gradients(setup):
     df = r.to_dataframe()
     assert {"lateral_accel_mps2", "fz_fl_n", "slip_angle_rr_rad"} <= set(df.columns)
     fig, axes = r.plot()
-    assert axes.shape == (3, 2)
+    assert len(axes) == 3  # ISO 4138 curves vs a_y
+    assert r.extra["curves"]["ay_mps2"].size > 100
 
 
 def test_constant_radius_agrees_with_ramp_steer(setup):

@@ -9,7 +9,7 @@ highest 0.5 s-averaged a_y reached.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -20,6 +20,42 @@ from .result import HandlingResult
 from .setup import as_setup
 
 LINEAR_RANGE_MPS2 = (0.5, 4.0)
+
+
+class SteadyStateResult(HandlingResult):
+    """Handling result of ISO 4138 with the quasi-steady curves in ``extra['curves']``."""
+
+    def plot(self, path: str | None = None):
+        """ISO 4138 plots: steering-wheel angle, sideslip and roll vs lateral acceleration; (fig, axes)."""
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        c = self.extra.get("curves")
+        if not c:
+            return super().plot(path)
+        fig, axes = plt.subplots(1, 3, figsize=(13, 4), constrained_layout=True)
+        ay = c["ay_mps2"]
+        for ax, key, label in zip(axes, ("road_wheel_rad", "sideslip_rad", "roll_rad"),
+                                  ("steering-wheel angle / deg", "sideslip / deg", "roll / deg"), strict=True):  # fmt: skip
+            y = np.degrees(c[key]) * (self.steering_ratio if key == "road_wheel_rad" else 1.0)
+            ax.plot(ay, y)
+            ax.axvspan(*LINEAR_RANGE_MPS2, color="0.9", zorder=0)
+            ax.set_xlabel("lateral acceleration / m/s²")
+            ax.set_ylabel(label)
+        m = self.metrics
+        fig.suptitle(f"{self.maneuver} - {self.vehicle_id}: understeer "
+                     f"{m.get('understeer_gradient_deg_per_g', float('nan')):.2f} deg/g, roll "
+                     f"{m.get('roll_gradient_deg_per_g', float('nan')):.2f} deg/g, max a_y "
+                     f"{m.get('max_lateral_accel_mps2', float('nan')):.2f} m/s²")  # fmt: skip
+        if path:
+            fig.savefig(path, dpi=110)
+        return fig, axes
+
+
+def _as_steady(res: HandlingResult) -> SteadyStateResult:
+    return SteadyStateResult(**{f.name: getattr(res, f.name) for f in fields(HandlingResult)})
 
 
 def _gradients(res: HandlingResult, ackermann_rad_per_mps2, range_mps2=LINEAR_RANGE_MPS2) -> None:
@@ -57,7 +93,7 @@ class RampSteer:
 
     name = "ramp-steer"
 
-    def run(self, vehicle_or_setup) -> HandlingResult:
+    def run(self, vehicle_or_setup) -> SteadyStateResult:
         """Run the ramp; metrics: understeer/roll/sideslip gradients, max lateral acceleration."""
         setup = as_setup(vehicle_or_setup)
         v = self.speed_kmh / KMH_PER_MPS
@@ -70,7 +106,7 @@ class RampSteer:
         )
         t = [0.0, self.settle_s, self.settle_s + self.ramp_duration_s]
         raw = run(setup, t[-1], steer_table(t, [0.0, 0.0, sw_end]), speed_constant(v), v)
-        res = HandlingResult.from_kernel(self.name, setup, raw)
+        res = _as_steady(HandlingResult.from_kernel(self.name, setup, raw))
         ch = res.channels
         ack = L / np.maximum(ch["vx_mps"], 1.0) ** 2
         if not res.ok:  # the ramp ends at the limit: a spin after the linear range is the expected end
@@ -94,7 +130,7 @@ class ConstantRadius:
 
     name = "constant-radius"
 
-    def run(self, vehicle_or_setup) -> HandlingResult:
+    def run(self, vehicle_or_setup) -> SteadyStateResult:
         """Run the circle; metrics as :class:`RampSteer` (Ackermann part constant)."""
         setup = as_setup(vehicle_or_setup)
         R = self.radius_m
@@ -107,7 +143,7 @@ class ConstantRadius:
         py = np.concatenate([[0.0], cy + R * np.sin(th)])
         path = path_from_points(px, py)
         raw = run(setup, t_acc, steer_path(*path), speed_track([0.0, 2.0, t_acc], [v0, v0, v1]), v0)
-        res = HandlingResult.from_kernel(self.name, setup, raw)
+        res = _as_steady(HandlingResult.from_kernel(self.name, setup, raw))
         ch = res.channels
         err = np.hypot(ch["x_m"] - cx, ch["y_m"] - cy) - R
         on_circle = ch["x_m"] > 0.0
