@@ -162,3 +162,11 @@ def test_cli(tmp_path):
     assert out["results"][0]["status"] == "ok" and png.exists()
     r = runner.invoke(app, ["maneuver", "step-steer", "tesla_m3_srp_2021", "--speed", "900"])
     assert isinstance(r.exception, InputError)
+    spec = tmp_path / "m.yaml"
+    spec.write_text("maneuver: step-steer\nspeed_kmh: 70\nduration_s: 2.0\n")
+    r = runner.invoke(app, ["maneuver", "file", str(spec), "peugeot_e208_2020", "--json"])
+    assert r.exit_code == 0, r.output
+    assert json.loads(r.stdout)["results"][0]["metrics"]["steady_lateral_accel_mps2"] > 1.0
+    spec.write_text("maneuver: step-steer\nspeed: 70\n")
+    r = runner.invoke(app, ["maneuver", "file", str(spec), "peugeot_e208_2020"])
+    assert isinstance(r.exception, InputError) and "m.yaml" in str(r.exception)

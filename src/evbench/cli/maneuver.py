@@ -28,6 +28,44 @@ def _parse_set(items: list[str] | None) -> dict:
     return out
 
 
+def _run_and_report(name: str, man, fleet, search: bool, json_: bool, plot: str | None) -> None:
+    """Run ``man`` on every vehicle, print the table or JSON, write plots."""
+    from pathlib import Path
+
+    results = []
+    for v in fleet:
+        if search:
+            best_speed, res, runs = man.max_speed(v)
+            res.notes.append(f"bisection: {runs} runs")
+            if best_speed is None:
+                res.fail("no passing speed in the search range", res.failed_at_s or 0.0)
+            else:
+                res.metrics["max_passing_speed_kmh"] = float(best_speed)
+        else:
+            res = man.run(v)
+        results.append(res)
+        if plot:
+            p = Path(plot)
+            out = p if len(fleet) == 1 else p.with_name(f"{p.stem}_{v.id}{p.suffix or '.png'}")
+            fig, _ = res.plot(str(out))
+            import matplotlib.pyplot as plt
+
+            plt.close(fig)
+    if json_:
+        print_json({"maneuver": name, "results": [r.summary() for r in results]})
+        return
+    from rich.table import Table
+
+    keys = sorted({k for r in results for k in r.metrics})
+    t = Table(title=f"maneuver {name}")
+    for c in ("vehicle", "status", *keys):
+        t.add_column(c)
+    for r in results:
+        status = r.status if r.ok else f"{r.status} at {r.failed_at_s:.2f} s"
+        t.add_row(r.vehicle_id, status, *(fmt(r.metrics.get(k), 3) for k in keys))
+    console().print(t)
+
+
 def _make_command(name: str):
     def command(
         vehicles: Annotated[list[str] | None, typer.Argument(help="built-in ids or YAML paths")] = None,
@@ -41,8 +79,6 @@ def _make_command(name: str):
             str | None, typer.Option("--plot", help="write a figure (PNG/SVG); id added for several")
         ] = None,
     ) -> None:
-        from pathlib import Path
-
         from ..errors import InputError
         from ..maneuvers.handling import maneuver_from_dict
         from .common import select_vehicles
@@ -55,39 +91,7 @@ def _make_command(name: str):
         if search and name not in _SEARCHABLE:
             raise InputError(f"--search works for {', '.join(_SEARCHABLE)} only", field="--search")
         man = maneuver_from_dict({"maneuver": name, **params})
-        fleet = select_vehicles(vehicles, all_, specs)
-        results = []
-        for v in fleet:
-            if search:
-                best_speed, res, runs = man.max_speed(v)
-                res.notes.append(f"bisection: {runs} runs")
-                if best_speed is None:
-                    res.fail("no passing speed in the search range", res.failed_at_s or 0.0)
-                else:
-                    res.metrics["max_passing_speed_kmh"] = float(best_speed)
-            else:
-                res = man.run(v)
-            results.append(res)
-            if plot:
-                p = Path(plot)
-                out = p if len(fleet) == 1 else p.with_name(f"{p.stem}_{v.id}{p.suffix or '.png'}")
-                fig, _ = res.plot(str(out))
-                import matplotlib.pyplot as plt
-
-                plt.close(fig)
-        if json_:
-            print_json({"maneuver": name, "results": [r.summary() for r in results]})
-            return
-        from rich.table import Table
-
-        keys = sorted({k for r in results for k in r.metrics})
-        t = Table(title=f"maneuver {name}")
-        for c in ("vehicle", "status", *keys):
-            t.add_column(c)
-        for r in results:
-            status = r.status if r.ok else f"{r.status} at {r.failed_at_s:.2f} s"
-            t.add_row(r.vehicle_id, status, *(fmt(r.metrics.get(k), 3) for k in keys))
-        console().print(t)
+        _run_and_report(name, man, select_vehicles(vehicles, all_, specs), search, json_, plot)
 
     command.__doc__ = None
     return command
@@ -124,3 +128,24 @@ def register(app: typer.Typer) -> None:
 
     for name, desc in DESCRIPTIONS.items():
         man_app.command(name, help=desc)(_make_command(name))
+
+    @man_app.command("file")
+    def file_cmd(
+        path: Annotated[str, typer.Argument(help="YAML/JSON file: maneuver: NAME plus its parameters")],
+        vehicles: Annotated[list[str] | None, typer.Argument(help="built-in ids or YAML paths")] = None,
+        all_: Annotated[bool, typer.Option("--all", help="every built-in vehicle")] = False,
+        specs: Annotated[str | None, typer.Option(help="spec sheet the ids refer to")] = None,
+        search: Annotated[bool, typer.Option("--search", help="slalom/lane-change: highest passing speed")] = False,
+        json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
+        plot: Annotated[str | None, typer.Option("--plot", help="write a figure (PNG/SVG)")] = None,
+    ) -> None:
+        """Run a manoeuvre described as data (e.g. ``maneuver: slalom`` / ``speed_kmh: 50``)."""
+        from ..maneuvers.handling import load_maneuver
+        from .common import select_vehicles
+
+        man = load_maneuver(path)
+        if search and not hasattr(man, "max_speed"):
+            from ..errors import InputError
+
+            raise InputError(f"--search works for {', '.join(_SEARCHABLE)} only", field="--search")
+        _run_and_report(man.name, man, select_vehicles(vehicles, all_, specs), search, json_, plot)

@@ -53,8 +53,31 @@ def maneuver_from_dict(data: dict):
     return cls(**data)
 
 
+def load_maneuver(path) -> object:
+    """Manoeuvre from a YAML/JSON file with ``maneuver: NAME`` and its parameters."""
+    from pathlib import Path
+
+    import yaml
+
+    p = Path(path)
+    try:
+        data = yaml.safe_load(p.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise InputError(f"cannot read manoeuvre file: {exc.strerror}", source=str(p)) from None
+    except yaml.YAMLError as exc:
+        raise InputError(f"not valid YAML: {str(exc).splitlines()[0]}", source=str(p)) from None
+    if not isinstance(data, dict):
+        raise InputError("expected a mapping with 'maneuver: NAME' and parameters", source=str(p))
+    try:
+        return maneuver_from_dict(data)
+    except InputError as exc:
+        raise InputError(str(exc), source=str(p)) from None
+    except TypeError as exc:
+        raise InputError(f"bad parameter value: {exc}", source=str(p)) from None
+
+
 __all__ = [
     "DESCRIPTIONS", "MANEUVERS", "AcceleratingCornering", "ConstantRadius", "DoubleLaneChange", "Fishhook",
     "FrequencyResponseResult", "HandlingResult", "HandlingSetup", "RampSteer", "RandomSteer", "SineSweep",
-    "Slalom", "StepSteer", "as_setup", "maneuver_from_dict", "setup_for",
+    "Slalom", "StepSteer", "as_setup", "load_maneuver", "maneuver_from_dict", "setup_for",
 ]  # fmt: skip
