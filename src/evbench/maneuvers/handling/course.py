@@ -219,8 +219,10 @@ class Fishhook:
         v = self.speed_kmh / KMH_PER_MPS
         d03 = self.steer_at_03g(setup)
         if not math.isfinite(d03):
-            res = HandlingResult(self.name, setup.vehicle.id, setup.dt_s, np.zeros((1, 26)), np.zeros((1, 35)),
-                                 np.zeros((1, 5)), np.zeros(1), setup.steering_ratio)  # fmt: skip
+            from ...models.double_track import A, S, U
+
+            res = HandlingResult(self.name, setup.vehicle.id, setup.dt_s, np.zeros((1, S.N)), np.zeros((1, A.N)),
+                                 np.zeros((1, U.N)), np.zeros(1), setup.steering_ratio)  # fmt: skip
             res.fail("0.3 g not reached in the slowly increasing steer", 0.0)
             return res
         sign = 1.0 if self.direction == "left-right" else -1.0

@@ -5,8 +5,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, replace
 
-import numpy as np
-
 from ...control.driver import DEFAULT_DRIVER, DriverParams
 from ...models.double_track import DoubleTrackParams, double_track_params
 from .simulate import Drivetrain, Limits
@@ -81,8 +79,3 @@ def as_setup(vehicle_or_setup, **kwargs) -> HandlingSetup:
     if isinstance(vehicle_or_setup, HandlingSetup):
         return vehicle_or_setup
     return setup_for(vehicle_or_setup, **kwargs)
-
-
-def dummy() -> np.ndarray:
-    """A length-1 array for unused kernel inputs."""
-    return np.zeros(1)
