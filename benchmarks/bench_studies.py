@@ -53,6 +53,7 @@ def _run(study, executor, vectorise: bool = True):
             s.job = replace(s.job, vectorise=False)
         try:
             s.evaluate(sweep_points(study))
+            s.stats.cpu_s = s.store.con.execute("SELECT sum(cpu_s) FROM evaluations").fetchone()[0]
         finally:
             close_session(s, close_executor=False)
         assert s.stats.failed == 0, f"{s.stats.failed} failed"
@@ -100,7 +101,7 @@ def summary() -> None:
     from evbench.studies.space import study_from_dict
 
     _EX.update(_executors())
-    rows = {}
+    rows, cpu = {}, {}
     for name, study, ex, vec in (
         ("serial one-by-one", study_from_dict(sweep_spec(vectorise=False, chunk=1)), "serial", False),
         ("serial vectorised", study_from_dict(sweep_spec()), "serial", True),
@@ -109,16 +110,22 @@ def summary() -> None:
         ("dask x2 vectorised", study_from_dict(sweep_spec()), "dask", True),
     ):
         _run(study, _EX[ex], vec) if name != "serial one-by-one" else None  # warm-up
-        times = []
+        times, cpus = [], []
         for _ in range(1 if name == "serial one-by-one" else 3):
             t0 = time.perf_counter()
-            _run(study, _EX[ex], vec)
+            st = _run(study, _EX[ex], vec)
             times.append(time.perf_counter() - t0)
+            cpus.append(st.cpu_s)
         rows[name] = statistics.median(times)
-        print(f"{name:<22} {rows[name]:7.2f} s  {N_POINTS / rows[name]:8.1f} eval/s", flush=True)
+        cpu[name] = statistics.median(cpus)
+        print(f"{name:<22} {rows[name]:7.2f} s  {N_POINTS / rows[name]:8.1f} eval/s  "
+              f"worker CPU {cpu[name]:6.2f} s", flush=True)  # fmt: skip
     base = rows["serial vectorised"]
     print(f"local speedup  {base / rows['local x2 vectorised']:.2f}x  (target >= 1.7x)")
     print(f"dask speedup   {base / rows['dask x2 vectorised']:.2f}x  (target >= 1.7x)")
+    for k in ("local x2 vectorised", "dask x2 vectorised"):
+        over = cpu[k] / cpu["serial vectorised"]
+        print(f"{k}: worker CPU {over:.2f}x serial -> speedup bound on 2 idle cores {2 / over:.2f}x")
     print(f"numba prange in-process speedup {base / rows['serial numba-parallel']:.2f}x  (informational)")
     print(f"batch vs one-by-one {rows['serial one-by-one'] / base:.2f}x  (target >= 20x)")
     for ex in _EX.values():

@@ -100,6 +100,7 @@ def run_chunk(job: EvalJob, items: Sequence[tuple[str, Mapping[str, Any]]]) -> l
         _set_numba_threads(job.numba_threads)
     results: list[dict[str, Any]] = []
     vehicles: list[tuple[int, Vehicle]] = []
+    cpu0 = time.thread_time()
     for pid, point in items:
         t0 = time.time()
         res = {"point_id": pid, "inputs": dict(point), "started_at": t0, "worker": worker}
@@ -111,6 +112,14 @@ def run_chunk(job: EvalJob, items: Sequence[tuple[str, Mapping[str, Any]]]) -> l
         res["elapsed_s"] = time.time() - t0
         results.append(res)
 
+    _run_points(fn, job, results, vehicles)
+    cpu = (time.thread_time() - cpu0) / max(len(results), 1)
+    for r in results:
+        r["cpu_s"] = cpu
+    return results
+
+
+def _run_points(fn, job: EvalJob, results: list[dict[str, Any]], vehicles: list[tuple[int, Vehicle]]) -> None:
     options = {**job.options, "_required": tuple(job.required)}
     batch = getattr(fn, "batch", None) if job.vectorise else None
     if batch is not None and len(vehicles) > 1:
@@ -126,7 +135,7 @@ def run_chunk(job: EvalJob, items: Sequence[tuple[str, Mapping[str, Any]]]) -> l
         if outs is not None:
             for (i, _), out in zip(vehicles, outs, strict=True):
                 _finish(results[i], out, job.required, share)
-            return results
+            return
         for i, _ in vehicles:
             results[i]["batch_error"] = batch_error
     for i, v in vehicles:
@@ -136,7 +145,6 @@ def run_chunk(job: EvalJob, items: Sequence[tuple[str, Mapping[str, Any]]]) -> l
         except Exception as exc:  # noqa: BLE001
             out = exc
         _finish(results[i], out, job.required, time.time() - t0)
-    return results
 
 
 def _finish(res: dict[str, Any], out: Any, required: Sequence[str], elapsed_s: float) -> None:

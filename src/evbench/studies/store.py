@@ -4,7 +4,7 @@ Tables:
 
 * ``evaluations``: one row per design point, keyed by ``point_id`` = hash(design point, study context,
   model version) with the inputs (JSON), status ``completed``/``failed``, metrics (JSON), error text and
-  timing. A completed row is never overwritten, so a point has at most one completed row; a failed row
+  timing (wall ``elapsed_s`` and the worker thread's CPU time ``cpu_s``). A completed row is never overwritten, so a point has at most one completed row; a failed row
   may be replaced by a later attempt (``retry_failed``).
 * ``plan``: the points a run wants, in order (so ``status`` can report pending points after a kill).
 * ``meta``: study name, definition and model version; ``analysis``: sensitivity indices, Pareto fronts.
@@ -25,7 +25,7 @@ from typing import Any
 
 from ..errors import InputError
 
-SCHEMA_VERSION = "1"
+SCHEMA_VERSION = "2"
 
 _SCHEMA = """
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -36,6 +36,7 @@ CREATE TABLE IF NOT EXISTS evaluations (
     metrics TEXT,
     error TEXT,
     elapsed_s REAL,
+    cpu_s REAL,
     started_at REAL,
     finished_at REAL,
     worker TEXT,
@@ -141,16 +142,17 @@ class ResultStore:
                 raise ValueError("non-finite metric reached the store")  # evaluation guards this
             rows.append((
                 r["point_id"], dumps(r["inputs"]), r["status"], None if metrics is None else dumps(metrics),
-                r.get("error"), r.get("elapsed_s"), r.get("started_at"), r.get("finished_at", time.time()),
+                r.get("error"), r.get("elapsed_s"), r.get("cpu_s"), r.get("started_at"), r.get("finished_at", time.time()),
                 r.get("worker"), model_version,
             ))  # fmt: skip
         with self.con:
             self.con.execute("BEGIN IMMEDIATE")
             self.con.executemany(
-                """INSERT INTO evaluations VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)
+                """INSERT INTO evaluations VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)
                    ON CONFLICT(point_id) DO UPDATE SET
                      inputs=excluded.inputs, status=excluded.status, metrics=excluded.metrics,
-                     error=excluded.error, elapsed_s=excluded.elapsed_s, started_at=excluded.started_at,
+                     error=excluded.error, elapsed_s=excluded.elapsed_s, cpu_s=excluded.cpu_s,
+                     started_at=excluded.started_at,
                      finished_at=excluded.finished_at, worker=excluded.worker, model_version=excluded.model_version
                    WHERE evaluations.status != 'completed'""",
                 rows,
@@ -158,7 +160,7 @@ class ResultStore:
 
     def rows(self, status: str | None = None) -> Iterator[dict[str, Any]]:
         """All evaluation rows (inputs and metrics decoded), in plan order when planned."""
-        q = """SELECT e.point_id, e.inputs, e.status, e.metrics, e.error, e.elapsed_s, e.started_at,
+        q = """SELECT e.point_id, e.inputs, e.status, e.metrics, e.error, e.elapsed_s, e.cpu_s, e.started_at,
                       e.finished_at, e.worker, e.model_version
                FROM evaluations e LEFT JOIN plan p ON p.point_id = e.point_id"""
         args: tuple = ()
@@ -167,10 +169,10 @@ class ResultStore:
             args = (status,)
         q += " ORDER BY coalesce(p.seq, 1e18), e.finished_at"
         for row in self.con.execute(q, args):
-            pid, inputs, st, metrics, err, el, t0, t1, worker, mv = row
+            pid, inputs, st, metrics, err, el, cpu, t0, t1, worker, mv = row
             yield {
                 "point_id": pid, "status": st, "inputs": json.loads(inputs),
-                "metrics": json.loads(metrics) if metrics else {}, "error": err, "elapsed_s": el,
+                "metrics": json.loads(metrics) if metrics else {}, "error": err, "elapsed_s": el, "cpu_s": cpu,
                 "started_at": t0, "finished_at": t1, "worker": worker, "model_version": mv,
             }  # fmt: skip
 
@@ -209,7 +211,7 @@ class ResultStore:
             rec = {"point_id": r["point_id"], "status": r["status"]}
             rec.update({f"{k}": v for k, v in r["inputs"].items()})
             rec.update(r["metrics"])
-            rec.update({"error": r["error"], "elapsed_s": r["elapsed_s"], "worker": r["worker"],
+            rec.update({"error": r["error"], "elapsed_s": r["elapsed_s"], "cpu_s": r["cpu_s"], "worker": r["worker"],
                         "model_version": r["model_version"]})  # fmt: skip
             recs.append(rec)
         return pd.DataFrame.from_records(recs)
