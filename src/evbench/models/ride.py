@@ -474,70 +474,119 @@ def _derivatives(x, zr, zrd, cp, bp, act_mode, gain, force_gain, semi_c, act_p, 
             dx[S_SPOOL + i] = 0.0
 
 
-@njit(cache=True, error_model="numpy")
-def simulate_full_car_kernel(dt_s, zr, zrd, cp, bp, act_mode, gain, force_gain, semi_c, act_p, remove_damper,
-                             asymmetric, liftoff, out):  # fmt: skip
+@njit(cache=True, inline="always", error_model="numpy")
+def _kernel_body(dt_s, zr, zrd, cp, bp, act_mode, gain, force_gain, semi_c, act_p, remove_damper, asymmetric,
+                 liftoff, out):  # fmt: skip
     """RK4 integration with step dt over the road samples zr, zrd (n, 4); fills ``out`` (n, N_OUT).
 
+    One call site of the right-hand side (stage loop) keeps the inlined code, and the compile time, small.
     Returns the number of valid steps (n on success; smaller if the state diverged).
     """
     n = zr.shape[0]
     n_s = N_STATE if act_mode == ACT_HYDRAULIC else 2 * N_Q  # actuator states only when used
     x = np.zeros(N_STATE)
-    k1 = np.zeros(N_STATE)
-    k2 = np.zeros(N_STATE)
-    k3 = np.zeros(N_STATE)
-    k4 = np.zeros(N_STATE)
+    kk = np.zeros((4, N_STATE))
     xt = np.zeros(N_STATE)
+    dx = np.zeros(N_STATE)
     fs = np.zeros(4)
     ft = np.zeros(4)
     fa = np.zeros(4)
     fd = np.zeros(4)
-    zm = np.zeros(4)
-    zdm = np.zeros(4)
+    zs_in = np.zeros(4)
+    zd_in = np.zeros(4)
     for step in range(n):
-        # record outputs at the current state
-        _derivatives(x, zr[step], zrd[step], cp, bp, act_mode, gain, force_gain, semi_c, act_p,
-                     remove_damper, asymmetric, liftoff, k1, fs, ft, fa, fd)  # fmt: skip
-        for j in range(3):
-            out[step, O_HEAVE + j] = x[S_POS + j]
-            out[step, O_HEAVE_VEL + j] = x[S_VEL + j]
-            out[step, O_HEAVE_ACC + j] = k1[S_VEL + j]
-        out[step, O_SEAT_ACC] = k1[S_VEL] + bp[BP_SEAT_Y] * k1[S_VEL + 1] - bp[BP_SEAT_X] * k1[S_VEL + 2]
-        for i in range(4):
-            zs = x[S_POS] + cp[CP_Y, i] * x[S_POS + 1] - cp[CP_X, i] * x[S_POS + 2]
-            vs = x[S_VEL] + cp[CP_Y, i] * x[S_VEL + 1] - cp[CP_X, i] * x[S_VEL + 2]
-            out[step, O_TRAVEL + i] = x[S_POS + Q_WHEEL + i] - zs
-            out[step, O_TIRE + i] = ft[i]
-            out[step, O_ACT_FORCE + i] = fa[i]
-            out[step, O_ACT_POWER + i] = fa[i] * (vs - x[S_VEL + Q_WHEEL + i])
-            out[step, O_WHEEL + i] = x[S_POS + Q_WHEEL + i]
         bad = False
         for j in range(n_s):
             if not math.isfinite(x[j]) or (j < S_FORCE and abs(x[j]) > 10.0):
                 bad = True
-        if bad:
-            return step
-        if step == n - 1:
+        last = step == n - 1
+        for st in range(4):
+            # stage state and road sample (RK4: t, t + dt/2 twice, t + dt; road linear between samples)
+            if st == 0:
+                for j in range(n_s):
+                    xt[j] = x[j]
+            else:
+                h = dt_s if st == 3 else 0.5 * dt_s
+                for j in range(n_s):
+                    xt[j] = x[j] + h * kk[st - 1, j]
+            for i in range(4):
+                if st == 0:
+                    zs_in[i] = zr[step, i]
+                    zd_in[i] = zrd[step, i]
+                elif st == 3:
+                    zs_in[i] = zr[step + 1, i]
+                    zd_in[i] = zrd[step + 1, i]
+                else:
+                    zs_in[i] = 0.5 * (zr[step, i] + zr[step + 1, i])
+                    zd_in[i] = 0.5 * (zrd[step, i] + zrd[step + 1, i])
+            _derivatives(xt, zs_in, zd_in, cp, bp, act_mode, gain, force_gain, semi_c, act_p, remove_damper,
+                         asymmetric, liftoff, dx, fs, ft, fa, fd)  # fmt: skip
+            for j in range(n_s):
+                kk[st, j] = dx[j]
+            if st == 0:  # record outputs at the current state
+                for j in range(3):
+                    out[step, O_HEAVE + j] = x[S_POS + j]
+                    out[step, O_HEAVE_VEL + j] = x[S_VEL + j]
+                    out[step, O_HEAVE_ACC + j] = dx[S_VEL + j]
+                out[step, O_SEAT_ACC] = dx[S_VEL] + bp[BP_SEAT_Y] * dx[S_VEL + 1] - bp[BP_SEAT_X] * dx[S_VEL + 2]
+                for i in range(4):
+                    zs = x[S_POS] + cp[CP_Y, i] * x[S_POS + 1] - cp[CP_X, i] * x[S_POS + 2]
+                    vs = x[S_VEL] + cp[CP_Y, i] * x[S_VEL + 1] - cp[CP_X, i] * x[S_VEL + 2]
+                    out[step, O_TRAVEL + i] = x[S_POS + Q_WHEEL + i] - zs
+                    out[step, O_TIRE + i] = ft[i]
+                    out[step, O_ACT_FORCE + i] = fa[i]
+                    out[step, O_ACT_POWER + i] = fa[i] * (vs - x[S_VEL + Q_WHEEL + i])
+                    out[step, O_WHEEL + i] = x[S_POS + Q_WHEEL + i]
+                if bad:
+                    return step
+                if last:
+                    break
+        if last:
             break
-        for i in range(4):
-            zm[i] = 0.5 * (zr[step, i] + zr[step + 1, i])
-            zdm[i] = 0.5 * (zrd[step, i] + zrd[step + 1, i])
         for j in range(n_s):
-            xt[j] = x[j] + 0.5 * dt_s * k1[j]
-        _derivatives(xt, zm, zdm, cp, bp, act_mode, gain, force_gain, semi_c, act_p, remove_damper, asymmetric,
-                     liftoff, k2, fs, ft, fa, fd)  # fmt: skip
-        for j in range(n_s):
-            xt[j] = x[j] + 0.5 * dt_s * k2[j]
-        _derivatives(xt, zm, zdm, cp, bp, act_mode, gain, force_gain, semi_c, act_p, remove_damper, asymmetric,
-                     liftoff, k3, fs, ft, fa, fd)  # fmt: skip
-        for j in range(n_s):
-            xt[j] = x[j] + dt_s * k3[j]
-        _derivatives(xt, zr[step + 1], zrd[step + 1], cp, bp, act_mode, gain, force_gain, semi_c, act_p,
-                     remove_damper, asymmetric, liftoff, k4, fs, ft, fa, fd)  # fmt: skip
-        for j in range(n_s):
-            x[j] += dt_s / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+            x[j] += dt_s / 6.0 * (kk[0, j] + 2.0 * kk[1, j] + 2.0 * kk[2, j] + kk[3, j])
     return n
+
+
+@njit(cache=True, error_model="numpy")
+def _kernel_passive(dt_s, zr, zrd, cp, bp, gain, force_gain, semi_c, act_p, remove_damper, asymmetric, liftoff, out):
+    return _kernel_body(dt_s, zr, zrd, cp, bp, ACT_NONE, gain, force_gain, semi_c, act_p, remove_damper,
+                        asymmetric, liftoff, out)  # fmt: skip
+
+
+@njit(cache=True, error_model="numpy")
+def _kernel_ideal(dt_s, zr, zrd, cp, bp, gain, force_gain, semi_c, act_p, remove_damper, asymmetric, liftoff, out):
+    return _kernel_body(dt_s, zr, zrd, cp, bp, ACT_IDEAL, gain, force_gain, semi_c, act_p, remove_damper,
+                        asymmetric, liftoff, out)  # fmt: skip
+
+
+@njit(cache=True, error_model="numpy")
+def _kernel_hydraulic(dt_s, zr, zrd, cp, bp, gain, force_gain, semi_c, act_p, remove_damper, asymmetric, liftoff,
+                      out):  # fmt: skip
+    return _kernel_body(dt_s, zr, zrd, cp, bp, ACT_HYDRAULIC, gain, force_gain, semi_c, act_p, remove_damper,
+                        asymmetric, liftoff, out)  # fmt: skip
+
+
+@njit(cache=True, error_model="numpy")
+def _kernel_semi_active(dt_s, zr, zrd, cp, bp, gain, force_gain, semi_c, act_p, remove_damper, asymmetric, liftoff,
+                        out):  # fmt: skip
+    return _kernel_body(dt_s, zr, zrd, cp, bp, ACT_SEMI_ACTIVE, gain, force_gain, semi_c, act_p, remove_damper,
+                        asymmetric, liftoff, out)  # fmt: skip
+
+
+_KERNELS = {ACT_NONE: _kernel_passive, ACT_IDEAL: _kernel_ideal, ACT_HYDRAULIC: _kernel_hydraulic,
+            ACT_SEMI_ACTIVE: _kernel_semi_active}  # fmt: skip
+
+
+def simulate_full_car_kernel(dt_s, zr, zrd, cp, bp, act_mode, gain, force_gain, semi_c, act_p, remove_damper,
+                             asymmetric, liftoff, out) -> int:  # fmt: skip
+    """RK4 integration with step dt over the road samples zr, zrd (n, 4); fills ``out`` (n, N_OUT).
+
+    Dispatches to a kernel compiled for the actuator mode (the mode is a compile-time constant there: a
+    runtime mode costs ~3x in the hot loop). Returns the number of valid steps (n, or less if diverged).
+    """
+    return int(_KERNELS[int(act_mode)](float(dt_s), zr, zrd, cp, bp, gain, float(force_gain), semi_c, act_p,
+                                       bool(remove_damper), bool(asymmetric), bool(liftoff), out))  # fmt: skip
 
 
 def foh_discretisation(A: np.ndarray, B: np.ndarray, dt_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
