@@ -20,7 +20,7 @@ def cases() -> list[Case]:
     v = evbench.load_vehicle("tesla_m3_srp_2021")
     p = R.full_car_from_vehicle(v)
     s60 = R.RideScenario(road="iso8608:C", duration_s=60.0, dt_s=1e-3)
-    s60_lin = replace(s60, asymmetric_dampers=False, tire_liftoff=False)
+    s60_lin = replace(s60, asymmetric_dampers=False, tire_liftoff=False, solver="exact")
     _, _, zr, zrd = R._road_for(p, s60)
     G, pf, sc, mode = R._controller(p, s60, None)
     act = R.HydraulicActuatorParams()

@@ -170,3 +170,12 @@ def test_every_shipped_ride_parameter_set_loads_and_runs():
         assert p.cg_to_front_axle_m == pytest.approx(0.6 * p.wheelbase_m)  # seed 002 eqs. 28-29
         assert R.actuator_of_set(name).max_force_n > 0
         assert R.ride(p, R.RideScenario(duration_s=3.0)).ok
+
+
+def test_exact_solver_option():
+    rk4 = R.ride(P40, SHORT).metrics
+    exact = R.ride(P40, replace(SHORT, solver="exact")).metrics
+    for k, v in rk4.items():
+        assert exact[k] == pytest.approx(v, rel=1e-4), k
+    with pytest.raises(InputError, match="linear"):
+        R.RideScenario(solver="exact")  # default scenario has asymmetric dampers and lift-off

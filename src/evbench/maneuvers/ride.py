@@ -178,7 +178,7 @@ class RideScenario:
     actuator: str | None = None
     asymmetric_dampers: bool = True
     tire_liftoff: bool = True
-    solver: str = "auto"  # auto: exact discretisation if the model is linear, else RK4 | rk4 | exact
+    solver: str = "rk4"  # rk4 (fixed step, any model) | exact (FOH discretisation, linear passive model only)
 
     @property
     def is_linear(self) -> bool:
@@ -199,8 +199,8 @@ class RideScenario:
                              field="--suspension")  # fmt: skip
         if self.actuator is not None and self.actuator not in ACTUATORS:
             raise InputError(f"actuator {self.actuator!r}; accepted: {', '.join(ACTUATORS)}", field="--actuator")
-        if self.solver not in ("auto", "rk4", "exact"):
-            raise InputError(f"solver {self.solver!r}; accepted: auto, rk4, exact", field="solver")
+        if self.solver not in ("rk4", "exact"):
+            raise InputError(f"solver {self.solver!r}; accepted: rk4, exact", field="solver")
         if self.solver == "exact" and not self.is_linear:
             raise InputError("solver 'exact' needs a linear model (passive, symmetric dampers, no lift-off)",
                              field="solver")  # fmt: skip
@@ -402,7 +402,7 @@ def _controller(params: rm.FullCarParams, s: RideScenario, sas: SasGains | None,
 
 
 def _run(params, s, zr, zrd, G, p_force, semi_c, mode, act: HydraulicActuatorParams) -> tuple[np.ndarray, int]:
-    if s.is_linear and s.solver != "rk4":  # exact first-order-hold discretisation of the linear 7-DOF model
+    if s.solver == "exact":  # exact first-order-hold discretisation of the linear 7-DOF model
         out = rm.simulate_linear_full_car(params, zr, zrd, s.dt_s)
         finite = np.isfinite(out).all(axis=1)
         return out, int(zr.shape[1] if finite.all() else np.argmin(finite))
