@@ -160,6 +160,12 @@ def test_cli_ride_json_and_errors():
     r = runner.invoke(app, ["ride", "compare-in-wheel", "tesla_m3_srp_2021", "--step", "20", "--json"])
     assert r.exit_code == 0, r.output
     assert "body_accel_peak_increase_pct" in json.loads(r.stdout)["metrics"]
+    r = runner.invoke(app, ["ride", "modes", "peugeot_e208_2020", "--json"])
+    assert r.exit_code == 0, r.output
+    modes = json.loads(r.stdout)
+    # the spec-sheet chassis estimate targets 1.3 Hz front / 1.4 Hz rear ride frequencies (params/chassis.py)
+    assert modes["quarter_car"]["front"]["body_hz"] == pytest.approx(1.3, rel=0.02)
+    assert modes["quarter_car"]["rear"]["body_hz"] == pytest.approx(1.4, rel=0.02)
 
 
 def test_every_shipped_ride_parameter_set_loads_and_runs():

@@ -196,3 +196,38 @@ def register(app: typer.Typer) -> None:
             if tun.failed:
                 console().print(f"failed runs ({len(tun.failed)}): {', '.join(tun.failed[:8])}")
         _save_plot(tun, plot)
+
+    @ride_app.command("modes")
+    def modes_cmd(
+        vehicle: Annotated[str, typer.Argument(help="built-in id, YAML path, or --specs row id")],
+        specs: Annotated[str | None, typer.Option(help="spec sheet the id refers to")] = None,
+        json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
+    ) -> None:  # fmt: skip
+        """Natural modes of the linear 7-DOF model and the quarter-car frequencies of each axle."""
+        from ..maneuvers.ride import full_car_from_vehicle
+        from ..models import ride as rm
+        from ..params import load_vehicle
+
+        v = load_vehicle(vehicle, specs=specs)
+        p = full_car_from_vehicle(v)
+        modes = rm.natural_modes(p)
+        bounce, hop = rm.body_bounce_and_wheel_hop_hz(p)
+        axles = {}
+        for name, corner in (("front", rm.FL), ("rear", rm.RL)):
+            qc = p.quarter_car(corner)
+            f1, f2 = rm.quarter_car_natural_frequencies_hz(qc)
+            axles[name] = {"body_hz": f1, "wheel_hop_hz": f2}
+        if json_:
+            print_json({"body_bounce_hz": bounce, "wheel_hop_hz": hop, "quarter_car": axles,
+                        "modes": [m.__dict__ for m in modes]})  # fmt: skip
+            return
+        from rich.table import Table
+
+        t = Table(title=f"{v.id}: undamped modes of the 7-DOF model")
+        for c in ("Hz", "dominant", "body energy share", "heave share"):
+            t.add_column(c, justify="right")
+        for m in modes:
+            t.add_row(fmt(m.frequency_hz, 2), m.dominant, fmt(m.body_share, 3), fmt(m.heave_share, 3))
+        console().print(t)
+        console().print(f"body bounce {bounce:.2f} Hz, wheel hop {hop:.2f} Hz; quarter cars: "
+                        + ", ".join(f"{k} {a['body_hz']:.2f} / {a['wheel_hop_hz']:.2f} Hz" for k, a in axles.items()))  # fmt: skip

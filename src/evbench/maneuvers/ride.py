@@ -249,6 +249,7 @@ class RideResult:
     road_z_m: np.ndarray  # (4, n)
     status: str = "ok"
     message: str = ""
+    actuator: HydraulicActuatorParams | None = None  # set when the hydraulic actuator was used
     _metrics: dict[str, float] | None = field(default=None, repr=False)
     _details: dict[str, float] | None = field(default=None, repr=False)
 
@@ -332,6 +333,9 @@ class RideResult:
             "actuator_mean_power_w": float(np.mean(power.sum(axis=1))),
             "actuator_stroke_peak_m": float(np.max(np.abs(travel))),
         })  # fmt: skip
+        if self.actuator is not None:  # hydraulic: stall force P_s A_p and how close the run came to it
+            d["actuator_force_limit_n"] = self.actuator.max_force_n
+            d["actuator_force_peak_to_limit"] = d["actuator_force_peak_n"] / self.actuator.max_force_n
         self._details = d
 
     def to_dataframe(self):
@@ -444,6 +448,7 @@ def ride(
             "the controller makes the closed loop unstable (eigenvalue in the right half plane)",
         )
     out, n_ok = _run(params, s, zr, zrd, G, p_force, semi_c, mode, act)
+    hyd = act if mode == rm.ACT_HYDRAULIC else None
     if n_ok < t.size:
         return RideResult(
             params,
@@ -453,8 +458,9 @@ def ride(
             zr,
             "diverged",
             f"state diverged at t = {t[n_ok]:.3f} s (unstable controller or actuator loop?)",
+            hyd,
         )
-    return RideResult(params, s, t, out, zr)
+    return RideResult(params, s, t, out, zr, actuator=hyd)
 
 
 def ride_batch(params: rm.FullCarParams, scenario: RideScenario, sas_gain_sets: list[SasGains],
