@@ -41,7 +41,7 @@ RIDE_METRIC_KEYS = (
     "body_vertical_displacement_rms_m", "roll_rate_rms_radps", "roll_angle_rms_rad", "pitch_rate_rms_radps",
     "pitch_angle_rms_rad", "suspension_travel_rms_m", "dynamic_tire_load_ratio",
 )  # fmt: skip
-ROAD_FADE_IN_M = 10.0  # the profile is faded in over the first metres (no step at t = 0)
+ROAD_FADE_IN_M = 10.0  # random and sine profiles are faded in over the first metres (no step at t = 0)
 SETTLE_S = 1.0  # the first second is excluded from the metrics (start transient)
 # seed 001 names the EMRAX 228 as its in-wheel machine; its mass is blank in the seed text. 12.3 kg is the
 # manufacturer's catalogue mass of the EMRAX 228 (assumption, override with added_unsprung_mass_kg).
@@ -380,7 +380,7 @@ def _road_for(params: rm.FullCarParams, s: RideScenario) -> tuple[RoadProfile, n
     if s.left_right_delay_s > 0:  # seed 002 eqs. 33-34: the right wheels meet the left profile later
         shifted = np.interp(road.x_m - s.speed_mps * s.left_right_delay_s, road.x_m, road.z_left_m)
         road = RoadProfile(road.name, road.x_m, road.z_left_m, shifted)
-    if not s.road.lower().startswith(("bump", "pothole")):
+    if s.road.lower().startswith(("iso8608", "sine")):  # synthetic endless roads: fade in (no start step)
         ramp = np.clip(road.x_m / ROAD_FADE_IN_M, 0.0, 1.0)
         ramp = 0.5 - 0.5 * np.cos(math.pi * ramp)
         road = RoadProfile(road.name, road.x_m, road.z_left_m * ramp, road.z_right_m * ramp)
