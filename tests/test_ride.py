@@ -202,3 +202,11 @@ def test_cli_bad_input_exits_2_with_one_line(tmp_path):
                          "20", "--duration", "4", "--json"], capture_output=True, text=True)  # fmt: skip
     assert ok.returncode == 0, ok.stderr
     assert json.loads(ok.stdout)["metrics"]["suspension_travel_rms_m"] > 0
+
+
+def test_bump_is_met_after_the_settling_second():
+    res = R.ride(P40, R.RideScenario(road="bump:0.05:0.5", speed_mps=30 / 3.6, duration_s=4.0))
+    assert res.ok
+    travel = np.abs(res.channel("travel_fl_m"))
+    assert travel[: int(R.SETTLE_S / 1e-3)].max() < 1e-12  # flat road in the excluded first second
+    assert res.details["suspension_travel_peak_m"] > 0.02  # the full 5 cm bump is inside the window

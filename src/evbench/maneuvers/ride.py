@@ -384,6 +384,9 @@ def _road_for(params: rm.FullCarParams, s: RideScenario) -> tuple[RoadProfile, n
         ramp = np.clip(road.x_m / ROAD_FADE_IN_M, 0.0, 1.0)
         ramp = 0.5 - 0.5 * np.cos(math.pi * ramp)
         road = RoadProfile(road.name, road.x_m, road.z_left_m * ramp, road.z_right_m * ramp)
+    else:  # bump, pothole, CSV: the front wheels reach the profile's start after the settling second
+        offset = params.wheelbase_m + s.speed_mps * SETTLE_S
+        road = RoadProfile(road.name, road.x_m + offset, road.z_left_m, road.z_right_m)
     zr, zrd = wheel_inputs(road, s.speed_mps, params.wheelbase_m, t)
     return road, t, zr, zrd
 
