@@ -104,6 +104,9 @@ def test_conversion_comparison_has_table4_form():
     assert len(t) == 7 and (t["improvement_pct"] > 0).all()
     assert t.loc["Jerk (m/s^3)", "seed_passive_60_40"] == 248.4
     assert math.isfinite(cmp_.metrics["improvement_mean_pct"])
+    costs = cmp_.costs()
+    assert costs.loc["actuator_force_peak_n", "passive_40_60"] == 0.0
+    assert costs.loc["actuator_force_peak_n", "active_40_60"] > 0.0
     fig, axes = cmp_.plot()
     assert len(axes) == 2
 

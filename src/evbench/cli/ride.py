@@ -102,7 +102,7 @@ def register(app: typer.Typer) -> None:
         if json_:
             print_json({"table4": {k: {c: float(r[c]) for c in tab.columns if c != "key"}
                                    for k, (_, r) in zip(tab["key"], tab.iterrows(), strict=True)},
-                        "metrics": cmp_.metrics})  # fmt: skip
+                        "metrics": cmp_.metrics, "costs": cmp_.costs().to_dict()})  # fmt: skip
         else:
             from rich.table import Table
 
@@ -116,6 +116,13 @@ def register(app: typer.Typer) -> None:
                           f"{r.improvement_pct:.1f} [{r.seed_improvement_pct:.1f}]")  # fmt: skip
             console().print(t)
             console().print(f"mean improvement {cmp_.metrics['improvement_mean_pct']:.1f} % (seed 002: 71.1 %)")
+            c = Table(title="what it costs (not in seed 002)")
+            c.add_column("quantity")
+            for col in cmp_.costs().columns:
+                c.add_column(col, justify="right")
+            for q, r in cmp_.costs().iterrows():
+                c.add_row(q, *(f"{x:.4g}" for x in r))
+            console().print(c)
         _save_plot(cmp_, plot)
 
     @ride_app.command("compare-in-wheel")

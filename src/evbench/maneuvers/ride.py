@@ -533,6 +533,23 @@ class ConversionComparison:
         """Same as :meth:`table`."""
         return self.table()
 
+    def costs(self):
+        """What the comfort gain costs (not in seed 002): travel, tyre load, Wk seat r.m.s., actuator force/power."""
+        import pandas as pd
+
+        rows = {}
+        for name, r in self.results.items():
+            m, d = r.metrics, r.details
+            rows[name] = {
+                "suspension_travel_rms_m": m["suspension_travel_rms_m"],
+                "suspension_travel_peak_m": d["suspension_travel_peak_m"],
+                "dynamic_tire_load_ratio": m["dynamic_tire_load_ratio"],
+                "ride_weighted_accel_rms_mps2": m["ride_weighted_accel_rms_mps2"],
+                "actuator_force_peak_n": d["actuator_force_peak_n"],
+                "actuator_mean_power_w": d["actuator_mean_power_w"],
+            }
+        return pd.DataFrame(rows)
+
     @property
     def metrics(self) -> dict[str, float]:
         """Improvement % per response and the mean improvement (seed 002 reports 71.1 % overall)."""
