@@ -24,19 +24,16 @@ def feasible(row: dict[str, Any], study: Study) -> bool:
 def pareto_rows(rows: Sequence[dict[str, Any]], study: Study) -> list[dict[str, Any]]:
     """Non-dominated feasible rows for the study's objectives (minimisation form)."""
     cand = [r for r in rows if feasible(r, study) and all(o.metric in r["metrics"] for o in study.objectives)]
-    vals = [[o.minimised(r["metrics"][o.metric]) for o in study.objectives] for r in cand]
+    if not cand:
+        return []
+    import numpy as np
+
+    vals = np.array([[o.minimised(r["metrics"][o.metric]) for o in study.objectives] for r in cand], dtype=float)
     front = []
-    for i, vi in enumerate(vals):
-        dominated = False
-        for j, vj in enumerate(vals):
-            if (
-                j != i
-                and all(a <= b for a, b in zip(vj, vi, strict=True))
-                and any(a < b for a, b in zip(vj, vi, strict=True))
-            ):
-                dominated = True
-                break
-        if not dominated:
+    for i in range(len(cand)):
+        le = np.all(vals <= vals[i], axis=1)
+        lt = np.any(vals < vals[i], axis=1)
+        if not np.any(le & lt):
             front.append(cand[i])
     return front
 

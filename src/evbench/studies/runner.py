@@ -11,7 +11,7 @@ from __future__ import annotations
 import hashlib
 import math
 import time
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from functools import partial
 from pathlib import Path
@@ -179,14 +179,7 @@ class StudySession:
             if self.progress:
                 self.progress(done, total, failed)
         self.stats.wall_s += time.perf_counter() - t0
-        rows = {r["point_id"]: r for r in self._rows(ids)}
-        return rows
-
-    def _rows(self, ids: Iterable[str]):
-        wanted = set(ids)
-        for r in self.store.rows():
-            if r["point_id"] in wanted:
-                yield r
+        return self.store.rows_for(ids)
 
 
 def open_session(

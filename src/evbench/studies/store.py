@@ -58,6 +58,21 @@ def dumps(obj: Any) -> str:
     return json.dumps(obj, sort_keys=True, allow_nan=False, default=_json_default)
 
 
+_COLUMNS = (
+    "e.point_id, e.inputs, e.status, e.metrics, e.error, e.elapsed_s, e.cpu_s, e.started_at, e.finished_at, "
+    "e.worker, e.model_version"
+)
+
+
+def _decode(row: tuple) -> dict[str, Any]:
+    pid, inputs, st, metrics, err, el, cpu, t0, t1, worker, mv = row
+    return {
+        "point_id": pid, "status": st, "inputs": json.loads(inputs),
+        "metrics": json.loads(metrics) if metrics else {}, "error": err, "elapsed_s": el, "cpu_s": cpu,
+        "started_at": t0, "finished_at": t1, "worker": worker, "model_version": mv,
+    }  # fmt: skip
+
+
 class ResultStore:
     """The SQLite result store of one study (``with ResultStore(path) as store: ...``)."""
 
@@ -160,28 +175,31 @@ class ResultStore:
 
     def rows(self, status: str | None = None) -> Iterator[dict[str, Any]]:
         """All evaluation rows (inputs and metrics decoded), in plan order when planned."""
-        q = """SELECT e.point_id, e.inputs, e.status, e.metrics, e.error, e.elapsed_s, e.cpu_s, e.started_at,
-                      e.finished_at, e.worker, e.model_version
-               FROM evaluations e LEFT JOIN plan p ON p.point_id = e.point_id"""
+        q = f"SELECT {_COLUMNS} FROM evaluations e LEFT JOIN plan p ON p.point_id = e.point_id"
         args: tuple = ()
         if status:
             q += " WHERE e.status = ?"
             args = (status,)
         q += " ORDER BY coalesce(p.seq, 1e18), e.finished_at"
         for row in self.con.execute(q, args):
-            pid, inputs, st, metrics, err, el, cpu, t0, t1, worker, mv = row
-            yield {
-                "point_id": pid, "status": st, "inputs": json.loads(inputs),
-                "metrics": json.loads(metrics) if metrics else {}, "error": err, "elapsed_s": el, "cpu_s": cpu,
-                "started_at": t0, "finished_at": t1, "worker": worker, "model_version": mv,
-            }  # fmt: skip
+            yield _decode(row)
 
     def get(self, point_id: str) -> dict[str, Any] | None:
         """One row by id or None."""
-        for r in self.rows():
-            if r["point_id"] == point_id:
-                return r
-        return None
+        rows = self.rows_for([point_id])
+        return rows.get(point_id)
+
+    def rows_for(self, point_ids: Iterable[str]) -> dict[str, dict[str, Any]]:
+        """``point_id -> row`` of the given ids that have a row."""
+        ids = list(dict.fromkeys(point_ids))
+        out: dict[str, dict[str, Any]] = {}
+        for i in range(0, len(ids), 900):
+            chunk = ids[i : i + 900]
+            q = f"SELECT {_COLUMNS} FROM evaluations e WHERE e.point_id IN ({','.join('?' * len(chunk))})"
+            for row in self.con.execute(q, chunk):
+                r = _decode(row)
+                out[r["point_id"]] = r
+        return out
 
     def counts(self) -> dict[str, int]:
         """Number of planned, completed, failed and pending points."""
