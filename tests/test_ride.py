@@ -213,3 +213,16 @@ def test_bump_is_met_after_the_settling_second():
     travel = np.abs(res.channel("travel_fl_m"))
     assert travel[: int(R.SETTLE_S / 1e-3)].max() < 1e-12  # flat road in the excluded first second
     assert res.details["suspension_travel_peak_m"] > 0.02  # the full 5 cm bump is inside the window
+
+
+def test_full_car_heave_transmissibility_equals_quarter_car_for_a_symmetric_car():
+    p = R.parameter_set("abubakar2014_ev_conversion", (50, 50))
+    fr = R.frequency_response(p)
+    qc = rm.quarter_car_transmissibility(p.quarter_car(rm.FL), fr.frequency_hz)
+    assert np.allclose(fr.magnitude["heave_transmissibility"], qc, rtol=1e-9)
+    assert fr.magnitude["wheel_fl_transmissibility"][0] == pytest.approx(1.0, abs=0.01)  # follows the road
+    assert 1.0 < fr.metrics["heave_transmissibility_peak_hz"] < 1.6
+    delayed = R.frequency_response(p, speed_mps=20.0)
+    assert not np.allclose(delayed.magnitude["pitch_per_m_rad"], fr.magnitude["pitch_per_m_rad"])
+    fig, axes = delayed.plot()
+    assert len(axes) == 3

@@ -208,12 +208,15 @@ def register(app: typer.Typer) -> None:
     def modes_cmd(
         vehicle: Annotated[str, typer.Argument(help="built-in id, YAML path, or --specs row id")],
         specs: Annotated[str | None, typer.Option(help="spec sheet the id refers to")] = None,
+        speed: Annotated[float | None, typer.Option(help="km/h: delay the rear input by wheelbase/speed in the plot")] = None,
         json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
+        plot: Annotated[str | None, typer.Option(help="write the frequency responses (transmissibility) to this file")] = None,
     ) -> None:  # fmt: skip
-        """Natural modes of the linear 7-DOF model and the quarter-car frequencies of each axle."""
-        from ..maneuvers.ride import full_car_from_vehicle
+        """Natural modes of the linear 7-DOF model, quarter-car frequencies per axle, transmissibility."""
+        from ..maneuvers.ride import frequency_response, full_car_from_vehicle
         from ..models import ride as rm
         from ..params import load_vehicle
+        from ..units import KMH_PER_MPS
 
         v = load_vehicle(vehicle, specs=specs)
         p = full_car_from_vehicle(v)
@@ -224,9 +227,11 @@ def register(app: typer.Typer) -> None:
             qc = p.quarter_car(corner)
             f1, f2 = rm.quarter_car_natural_frequencies_hz(qc)
             axles[name] = {"body_hz": f1, "wheel_hop_hz": f2}
+        fr = frequency_response(p, speed_mps=None if speed is None else speed / KMH_PER_MPS)
+        _save_plot(fr, plot)
         if json_:
             print_json({"body_bounce_hz": bounce, "wheel_hop_hz": hop, "quarter_car": axles,
-                        "modes": [m.__dict__ for m in modes]})  # fmt: skip
+                        "modes": [m.__dict__ for m in modes], "frequency_response": fr.metrics})  # fmt: skip
             return
         from rich.table import Table
 

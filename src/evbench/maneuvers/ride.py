@@ -896,3 +896,87 @@ def tune_sas(
         best_crms=float(np.min(p_crms)),
         failed=failed,
     )
+
+
+# ----------------------------------------------------------------------------------------------------------
+# frequency responses of the linear 7-DOF model (transmissibility)
+# ----------------------------------------------------------------------------------------------------------
+
+
+@dataclass
+class FrequencyResponse:
+    """|H| per unit road displacement of the linear 7-DOF model (both tracks in phase, rear delayed by L/v)."""
+
+    params: rm.FullCarParams
+    frequency_hz: np.ndarray
+    speed_mps: float | None
+    magnitude: dict[str, np.ndarray]
+
+    def to_dataframe(self):
+        """One row per frequency."""
+        import pandas as pd
+
+        return pd.DataFrame({"frequency_hz": self.frequency_hz, **self.magnitude})
+
+    @property
+    def metrics(self) -> dict[str, float]:
+        """Peak heave transmissibility and its frequency."""
+        h = self.magnitude["heave_transmissibility"]
+        k = int(np.argmax(h))
+        return {
+            "heave_transmissibility_peak": float(h[k]),
+            "heave_transmissibility_peak_hz": float(self.frequency_hz[k]),
+        }
+
+    def plot(self):
+        """Transmissibility, seat acceleration and tyre load per unit road input; returns (fig, axes)."""
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, axes = plt.subplots(3, 1, sharex=True, figsize=(8, 7))
+        f = self.frequency_hz
+        axes[0].loglog(f, self.magnitude["heave_transmissibility"], label="heave z_b / z_r")
+        axes[0].loglog(f, self.magnitude["wheel_fl_transmissibility"], label="wheel FL z_u / z_r")
+        axes[1].loglog(f, self.magnitude["seat_accel_per_m"], label="seat accel per m road")
+        axes[2].loglog(f, self.magnitude["tire_load_fl_ratio_per_m"], label="FL dyn. tyre load / static per m")
+        axes[2].loglog(f, self.magnitude["tire_load_rl_ratio_per_m"], label="RL dyn. tyre load / static per m")
+        axes[2].set_xlabel("frequency (Hz)")
+        for ax in axes:
+            ax.legend(fontsize=8)
+            ax.grid(alpha=0.3, which="both")
+        sp = "" if self.speed_mps is None else f", rear delayed at {self.speed_mps * KMH_PER_MPS:.0f} km/h"
+        fig.suptitle(f"{self.params.name}: linear 7-DOF frequency response{sp}")
+        fig.tight_layout()
+        return fig, axes
+
+
+def frequency_response(params: rm.FullCarParams, frequency_hz: np.ndarray | None = None,
+                       speed_mps: float | None = None) -> FrequencyResponse:  # fmt: skip
+    """|H| of the linear 7-DOF model to a unit road input under all wheels (rear delayed if a speed is given)."""
+    f = np.geomspace(0.3, 30.0, 300) if frequency_hz is None else np.asarray(frequency_hz, dtype=float)
+    if np.any(f <= 0) or not np.all(np.isfinite(f)):
+        raise InputError("frequencies must be finite and > 0 Hz", field="frequency_hz")
+    ph = np.ones((f.size, 4), complex)
+    if speed_mps is not None:
+        if not (math.isfinite(speed_mps) and speed_mps > 0):
+            raise InputError(f"speed {speed_mps} m/s must be > 0", field="speed")
+        ph[:, 2:] = np.exp(-2j * math.pi * f * params.wheelbase_m / speed_mps)[:, None]
+    ss = rm.full_car_state_space(params)
+    H = ss.frequency_response(f, ph)
+    fz0 = params.static_tire_load_n
+    # wheel displacement = body corner heave (eqs. 1-4) + suspension travel
+    x, y = params.corner_x_m, params.corner_y_m
+    body_corner_fl = (H[:, ss.output_index("heave_m")] + y[0] * H[:, ss.output_index("roll_rad")]
+                      - x[0] * H[:, ss.output_index("pitch_rad")])  # fmt: skip
+    wheel_fl = body_corner_fl + H[:, ss.output_index("travel_fl_m")]
+    mag = {
+        "heave_transmissibility": np.abs(H[:, ss.output_index("heave_m")]),
+        "pitch_per_m_rad": np.abs(H[:, ss.output_index("pitch_rad")]),
+        "wheel_fl_transmissibility": np.abs(wheel_fl),
+        "seat_accel_per_m": np.abs(H[:, ss.output_index("seat_accel_mps2")]),
+        "tire_load_fl_ratio_per_m": np.abs(H[:, ss.output_index("tire_load_fl_n")]) / fz0[0],
+        "tire_load_rl_ratio_per_m": np.abs(H[:, ss.output_index("tire_load_rl_n")]) / fz0[2],
+    }
+    return FrequencyResponse(params, f, speed_mps, mag)
