@@ -76,7 +76,8 @@ def iso8608_road(
     n_fft = n_points
     dn = 1.0 / (n_fft * dx_m)
     n = np.arange(n_fft // 2 + 1) * dn
-    band = (n >= n_min_cycles_per_m) & (n <= n_max_cycles_per_m) & (n > 0)
+    # strictly below Nyquist: the Nyquist bin of a real FFT carries no phase
+    band = (n >= n_min_cycles_per_m) & (n <= n_max_cycles_per_m) & (n > 0) & (n < 0.5 / dx_m)
     amp = np.zeros_like(n)
     amp[band] = np.sqrt(2.0 * gd0 * (n[band] / ISO8608_N0_CYCLES_PER_M) ** (-ISO8608_WAVINESS) * dn)
     phase = rng.uniform(0.0, 2.0 * math.pi, n.size)
