@@ -62,6 +62,16 @@ def test_sigkill_parent_mid_run_then_resume(tmp_path):
         assert proc.poll() is None, f"study ended before the kill: {proc.stderr.read().decode()[-500:]}"
         os.kill(proc.pid, signal.SIGKILL)  # the parent only
         proc.wait(10)
+        orphans_gone = False
+        deadline = time.time() + 15
+        while time.time() < deadline:  # workers notice the dead parent and exit by themselves
+            try:
+                os.killpg(proc.pid, 0)
+            except ProcessLookupError:
+                orphans_gone = True
+                break
+            time.sleep(0.1)
+        assert orphans_gone, "worker processes outlived the killed study"
     finally:
         try:  # the orphaned workers and forkserver of the killed run (our own process group)
             os.killpg(proc.pid, signal.SIGKILL)

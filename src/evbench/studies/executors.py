@@ -90,9 +90,26 @@ class SerialExecutor(Executor):
                 yield TaskFailure(t, f"{type(exc).__name__}: {exc}")
 
 
-def _call(fn_task):
-    fn, task = fn_task
-    return fn(task)
+def _watch_parent(parent_pid: int, interval_s: float = 0.5) -> None:
+    """Worker initializer: exit when the study's parent process is gone (e.g. SIGKILLed).
+
+    Workers forked by the forkserver are children of the server, not of the study process, so the
+    parent is polled by pid instead of relying on the kernel's parent-death signal.
+    """
+    import threading
+    import time
+
+    def watch() -> None:
+        while True:
+            time.sleep(interval_s)
+            try:
+                os.kill(parent_pid, 0)
+            except ProcessLookupError:
+                os._exit(1)
+            except PermissionError:  # pragma: no cover - pid reused by another user's process
+                os._exit(1)
+
+    threading.Thread(target=watch, name="evbench-parent-watch", daemon=True).start()
 
 
 class LocalExecutor(Executor):
@@ -103,7 +120,6 @@ class LocalExecutor(Executor):
     def __init__(self, workers: int | None = None, window_per_worker: int = 4) -> None:
         super().__init__(workers)
         import multiprocessing as mp
-        from concurrent.futures import ProcessPoolExecutor
 
         try:
             ctx = mp.get_context("forkserver")
@@ -112,7 +128,7 @@ class LocalExecutor(Executor):
             ctx = mp.get_context("spawn")
         self.window = self.workers * window_per_worker
         self.ctx = ctx
-        self.pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=ctx)
+        self.pool = self._new_pool()
 
     def imap_unordered(self, fn, tasks):
         from concurrent.futures import FIRST_COMPLETED, wait
@@ -144,10 +160,15 @@ class LocalExecutor(Executor):
             fill()
 
     def _restart(self) -> None:
-        from concurrent.futures import ProcessPoolExecutor
 
         self.pool.shutdown(wait=False, cancel_futures=True)
-        self.pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=self.ctx)
+        self.pool = self._new_pool()
+
+    def _new_pool(self):
+        from concurrent.futures import ProcessPoolExecutor
+
+        return ProcessPoolExecutor(max_workers=self.workers, mp_context=self.ctx, initializer=_watch_parent,
+                                   initargs=(os.getpid(),))  # fmt: skip
 
     def close(self) -> None:
         self.pool.shutdown(wait=True, cancel_futures=True)
