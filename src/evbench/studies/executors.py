@@ -25,6 +25,7 @@ from typing import Any
 from ..errors import InputError
 
 EXECUTORS = ("serial", "local", "dask")
+WAIT_FOR_WORKERS_S = 60.0
 
 
 @dataclass(frozen=True)
@@ -193,6 +194,12 @@ class DaskExecutor(Executor):
                 self.client = Client(scheduler, timeout="20s")
             except (OSError, TimeoutError) as exc:
                 raise InputError(f"cannot connect to Dask scheduler {scheduler} ({exc})", field="--scheduler") from None
+            try:
+                self.client.wait_for_workers(1, timeout=WAIT_FOR_WORKERS_S)
+            except TimeoutError:
+                self.client.close()
+                raise InputError(f"Dask scheduler {scheduler} has no workers (waited {WAIT_FOR_WORKERS_S:.0f} s)",
+                                 field="--scheduler") from None  # fmt: skip
             n = len(self.client.scheduler_info().get("workers", {}))
             super().__init__(workers or max(n, 1))
         else:
