@@ -67,6 +67,9 @@ def test_example_study_loads():
         ({"method": {"type": "optimize"}, "objectives": []}, None),
         ({"constraints": [{"metric": "range_wltp_km"}]}, "constraints"),
         ({"method": {"type": "sweep", "sampler": "grid"}}, "method"),
+        ({"evaluation": {"providers": ["longitudinal", "magic"]}}, "evaluation.providers"),
+        ({"evaluation": {"evaluator": "evbench.studies.standin:nope"}}, "evaluation.evaluator"),
+        ({"cost": {"battery_eur_per_kwh": {"NMC": -1}}}, "cost"),
     ],
 )
 def test_bad_study_input_is_one_line_input_error(change, field):
@@ -149,6 +152,9 @@ def test_derive_topologies(id3):
         dv.derive_vehicle(id3, {"topology": "hover"})
     with pytest.raises(InputError):
         dv.derive_vehicle(id3, {"aero.drag_coefficient": 3.0})
+    sleek = dv.derive_vehicle(id3, {"aero.drag_coefficient": 0.22, "battery.cells_series": 100})
+    assert sleek.aero.drag_coefficient == 0.22 and sleek.battery.cells_series == 100
+    assert "aero.drag_coefficient" in sleek.estimated  # recorded as a study design variable
 
 
 # --- evaluation, store, resume -----------------------------------------------------------------------

@@ -267,6 +267,20 @@ def study_from_dict(data: dict, source: str = "<study>") -> Study:
     from .derive import check_variable_names
 
     check_variable_names(study, source)
+    if study.evaluation.providers is not None:
+        from ..evaluate.evaluation import PROVIDERS
+
+        unknown = [p for p in study.evaluation.providers if p not in PROVIDERS]
+        if unknown:
+            raise InputError(f"unknown provider(s) {', '.join(unknown)}; accepted: {', '.join(PROVIDERS)}",
+                             source=source, field="evaluation.providers")  # fmt: skip
+    try:
+        from .evaluation import resolve
+
+        resolve(study.evaluation.evaluator)
+    except (ImportError, AttributeError) as exc:
+        raise InputError(f"cannot import evaluator {study.evaluation.evaluator!r} ({exc})", source=source,
+                         field="evaluation.evaluator") from None  # fmt: skip
     if study.cost:
         from ..design.cost import DEFAULT_COST_MODEL
 
