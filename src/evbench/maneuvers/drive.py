@@ -6,6 +6,7 @@ Results are objects with named channels (``to_dataframe()``), ``metrics`` and ``
 from __future__ import annotations
 
 from collections import OrderedDict
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -19,6 +20,26 @@ from ..units import J_PER_KWH, KMH_PER_MPS
 from .cycles import Cycle, load_cycle
 
 DEFAULT_SETTINGS = lm.LongitudinalSettings()
+# below this batch size the kernels run on one thread (thread hand-off and contention cost more)
+PARALLEL_MIN_VARIANTS = 8
+
+
+@contextmanager
+def _threads_for(n_variants: int):
+    """Run numba's parallel kernels on one thread for small batches."""
+    if n_variants >= PARALLEL_MIN_VARIANTS:
+        yield
+        return
+    import numba
+
+    before = numba.get_num_threads()
+    numba.set_num_threads(1)
+    try:
+        yield
+    finally:
+        numba.set_num_threads(before)
+
+
 _PACK_CACHE: OrderedDict = OrderedDict()
 
 
@@ -46,14 +67,15 @@ def _run_cycle(arr: LongitudinalArrays, cyc: Cycle, settings: lm.LongitudinalSet
     nt = len(cyc.time_s)
     hist = np.zeros((n, nt, lm.N_CH)) if record else np.zeros((1, 1, lm.N_CH))
     ecm = settings.battery_mode == lm.BatteryMode.ECM
-    lm.cycle_kernel(
-        cyc.time_s, cyc.speed_mps, cyc.grade_frac, arr.mass, arr.m_eff, arr.cda, arr.crr, arr.front_frac,
-        arr.cg_h, arr.wheelbase, arr.has_axle, arr.gear, arr.eta_gb, arr.r, arr.eta_inv, arr.w_max, arr.w_dx,
-        arr.t_y0, arr.t_dy, arr.mi, arr.loss_tabs, arr.tmax_tabs, arr.p_aux, arr.eta_batt, arr.regen_decel,
-        arr.regen_p_max, arr.regen_fade, 1 if ecm else 0, arr.e_gross, settings.initial_soc, arr.ecm_soc,
-        arr.ecm_ocv, arr.ecm_r0, arr.ecm_scal, arr.v_nom, settings.air_density_kgpm3, settings.road_friction,
-        settings.split_points, settings.split_refine, settings.trace_tolerance_mps, sums, hist, record,
-    )  # fmt: skip
+    with _threads_for(n):
+        lm.cycle_kernel(
+            cyc.time_s, cyc.speed_mps, cyc.grade_frac, arr.mass, arr.m_eff, arr.cda, arr.crr, arr.front_frac,
+            arr.cg_h, arr.wheelbase, arr.has_axle, arr.gear, arr.eta_gb, arr.r, arr.eta_inv, arr.w_max, arr.w_dx,
+            arr.t_y0, arr.t_dy, arr.mi, arr.loss_tabs, arr.tmax_tabs, arr.p_aux, arr.eta_batt, arr.regen_decel,
+            arr.regen_p_max, arr.regen_fade, 1 if ecm else 0, arr.e_gross, settings.initial_soc, arr.ecm_soc,
+            arr.ecm_ocv, arr.ecm_r0, arr.ecm_scal, arr.v_nom, settings.air_density_kgpm3, settings.road_friction,
+            settings.split_points, settings.split_refine, settings.trace_tolerance_mps, sums, hist, record,
+        )  # fmt: skip
     return sums, hist
 
 
@@ -345,12 +367,13 @@ def accel_batch(
         vr = np.array([ecm_voltage_ratio(v, settings.initial_soc) for v in vehicles])
     else:
         vr = np.ones(n)
-    lm.accel_kernel(
-        arr.mass, arr.m_eff, arr.cda, arr.crr, arr.front_frac, arr.cg_h, arr.wheelbase, arr.has_axle, arr.gear,
-        arr.eta_gb, arr.r, arr.w_max, arr.w_dx, arr.mi, arr.tmax_tabs, arr.v_max_limit,
-        settings.air_density_kgpm3, settings.road_friction, settings.accel_dt_s, t_end, v_target_kmh / KMH_PER_MPS,
-        vr, out, hist, record,
-    )  # fmt: skip
+    with _threads_for(n):
+        lm.accel_kernel(
+            arr.mass, arr.m_eff, arr.cda, arr.crr, arr.front_frac, arr.cg_h, arr.wheelbase, arr.has_axle, arr.gear,
+            arr.eta_gb, arr.r, arr.w_max, arr.w_dx, arr.mi, arr.tmax_tabs, arr.v_max_limit,
+            settings.air_density_kgpm3, settings.road_friction, settings.accel_dt_s, t_end, v_target_kmh / KMH_PER_MPS,
+            vr, out, hist, record,
+            )  # fmt: skip
     top, reasons = _top_speeds(arr, settings)
     res = {"accel_0_100_s": out, "top_speed_kmh": top * KMH_PER_MPS, "top_speed_limited_by": np.array(reasons)}
     if record:
