@@ -373,7 +373,7 @@ def accel_batch(
             arr.eta_gb, arr.r, arr.w_max, arr.w_dx, arr.mi, arr.tmax_tabs, arr.v_max_limit,
             settings.air_density_kgpm3, settings.road_friction, settings.accel_dt_s, t_end, v_target_kmh / KMH_PER_MPS,
             vr, out, hist, record,
-            )  # fmt: skip
+        )  # fmt: skip
     top, reasons = _top_speeds(arr, settings)
     res = {"accel_0_100_s": out, "top_speed_kmh": top * KMH_PER_MPS, "top_speed_limited_by": np.array(reasons)}
     if record:
