@@ -94,6 +94,15 @@ def test_awd_split_search_never_worse_than_axle_extremes(awd):
     assert 0 < np.mean(share[best.channels["wheel_force_n"] > 0]) < 1  # both axles used somewhere
 
 
+def test_default_split_search_matches_dense_search(fleet):
+    dense = LongitudinalSettings(split_points=41, split_refine=10)
+    for v in fleet.values():
+        if v.drive == "AWD":
+            a = drive(v, "wltc_class3b").energy_breakdown_kwh["dc_out"]
+            b = drive(v, "wltc_class3b", dense).energy_breakdown_kwh["dc_out"]
+            assert a == pytest.approx(b, rel=1e-4), v.id
+
+
 def test_batch_equals_single(fleet):
     vs = list(fleet.values())
     b = drive_batch(vs, "wltc_class3b")

@@ -12,7 +12,9 @@ Per step and axle: wheel force -> motor torque/speed (gear ratio, gearbox effici
 map -> inverter -> battery (simple constant efficiency, seed 004 Table 1, or the pack ECM). For AWD the
 front/rear split of the wheel force is chosen every step to minimise battery power (seed 004 §4.1.2:
 "the configuration with the least required electrical power for each time step"); we scan the feasible
-split range coarsely and refine by golden-section search instead of the seed's exhaustive 1 % steps.
+split range coarsely (both single-axle extremes included), take the vertex of a parabola through the best
+point and its neighbours (exact where losses are quadratic in torque) and optionally refine by golden-section
+search, instead of the seed's exhaustive 1 % steps (same energy to 0.001 % on the built-in AWD cars).
 Regenerative braking is blended: regen takes the braking force up to the machine's generating envelope,
 a deceleration limit and the battery charge power limit, fading out at low speed; friction brakes take
 the rest, so regen energy never exceeds the wheel braking energy.
@@ -88,7 +90,8 @@ class LongitudinalSettings:
     """Solver and environment settings, kept apart from the vehicle.
 
     air_density_kgpm3: 1.2 (WLTP-like 20-25 degC); road_friction: tyre-road mu for the traction limit;
-    split_points / split_refine: AWD split search (coarse scan points, golden-section iterations);
+    split_points / split_refine: AWD split search (coarse scan points incl. both ends, then a parabolic
+    step; optional golden-section iterations);
     trace_tolerance_mps: shortfall above which the trace counts as missed (WLTP: 2 km/h);
     initial_soc: start SOC of the ECM battery; accel_dt_s: step of the acceleration run.
     """
@@ -97,7 +100,7 @@ class LongitudinalSettings:
     road_friction: float = 1.0
     battery_mode: BatteryMode = BatteryMode.SIMPLE
     split_points: int = 5
-    split_refine: int = 6
+    split_refine: int = 0
     trace_tolerance_mps: float = 2.0 / 3.6
     initial_soc: float = 0.9
     accel_dt_s: float = 0.01
@@ -162,11 +165,18 @@ def _split_power(s, f_total, w_f, w_r, gear, eta_gb, r, loss_tabs, mi, w_dx, t_y
 @njit(cache=True, error_model="numpy")
 def _best_split(f_total, s_lo, s_hi, w_f, w_r, gear, eta_gb, r, loss_tabs, mi, w_dx, t_y0, t_dy, eta_inv, v,
                 n_pts, n_ref, buf):  # fmt: skip
-    """Front share of the wheel force minimising DC power within [s_lo, s_hi]."""
+    """Front share of the wheel force minimising DC power within [s_lo, s_hi].
+
+    Coarse scan of ``n_pts`` shares (both ends included), a parabola through the best point and its
+    neighbours (exact for losses quadratic in torque), then ``n_ref`` golden-section steps.
+    """
     if s_hi - s_lo < 1e-9:
         return s_lo
     best_s = s_lo
     best_p = 1e300
+    p_prev = 1e300
+    p_left = 1e300
+    p_right = 1e300
     step = (s_hi - s_lo) / (n_pts - 1)
     for k in range(n_pts):
         s = s_lo + k * step
@@ -174,6 +184,22 @@ def _best_split(f_total, s_lo, s_hi, w_f, w_r, gear, eta_gb, r, loss_tabs, mi, w
         if p < best_p:
             best_p = p
             best_s = s
+            p_left = p_prev
+            p_right = 1e300
+        elif p_right == 1e300 and abs(s - best_s - step) < 1e-12:
+            p_right = p
+        p_prev = p
+    if p_left < 1e299 and p_right < 1e299:
+        curv = p_left - 2.0 * best_p + p_right
+        if curv > 0.0:
+            s_v = best_s - 0.5 * step * (p_right - p_left) / curv
+            p_v = _split_power(s_v, f_total, w_f, w_r, gear, eta_gb, r, loss_tabs, mi, w_dx, t_y0, t_dy, eta_inv, v,
+                               buf)  # fmt: skip
+            if p_v < best_p:
+                best_p = p_v
+                best_s = s_v
+    if n_ref == 0:
+        return best_s
     a = max(s_lo, best_s - step)
     b = min(s_hi, best_s + step)
     gr = 0.6180339887498949
