@@ -38,6 +38,7 @@ from numba import njit
 from ..data.registry import data_path
 from ..errors import InputError
 from ..params.vehicle import Battery
+from .machine.maps import interp_uniform
 
 # share of the gross-net reserve kept below the usable window (the rest above), assumption
 NET_BOTTOM_SHARE = 0.6
@@ -130,17 +131,9 @@ def pack_ecm(battery: Battery) -> PackEcm:
     return cell_ecm(battery.chemistry.value, battery.cell_capacity_ah, battery.cells_series, battery.cells_parallel)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _interp_soc(soc_grid, values, soc):
-    n = soc_grid.shape[0]
-    f = (soc - soc_grid[0]) / (soc_grid[1] - soc_grid[0])
-    if f <= 0.0:
-        return values[0]
-    if f >= n - 1:
-        return values[n - 1]
-    i = int(f)
-    u = f - i
-    return values[i] * (1.0 - u) + values[i + 1] * u
+    return interp_uniform(soc_grid[0], soc_grid[1] - soc_grid[0], values, soc)
 
 
 @njit(cache=True)

@@ -87,17 +87,22 @@ def vehicle_from_dict(data: dict[str, Any], source: str) -> Vehicle:
         raise validation_error_to_input_error(exc, source) from None
 
 
-def read_vehicle_file(path: str | Path) -> Vehicle:
-    """Read a vehicle YAML file."""
+def read_yaml(path: str | Path) -> Any:
+    """Parse a YAML file; a missing file or bad YAML raises a one-line :class:`InputError`."""
     p = Path(path)
     if not p.is_file():
         raise InputError("file not found", source=str(path))
     try:
-        data = yaml.safe_load(p.read_text(encoding="utf-8"))
+        return yaml.safe_load(p.read_text(encoding="utf-8"))
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}" if mark else ""
         raise InputError(f"not valid YAML{where}", source=str(path)) from None
+
+
+def read_vehicle_file(path: str | Path) -> Vehicle:
+    """Read a vehicle YAML file."""
+    data = read_yaml(path)
     return vehicle_from_dict(data, str(path))
 
 

@@ -293,17 +293,10 @@ def study_from_dict(data: dict, source: str = "<study>") -> Study:
 
 def load_study(path: str | Path) -> Study:
     """Read a study YAML file (see ``examples/powertrain_study.yaml``)."""
-    import yaml
+    from ..params.io import read_yaml
 
-    p = Path(path)
-    if not p.is_file():
-        raise InputError("file not found", source=str(path))
-    try:
-        data = yaml.safe_load(p.read_text(encoding="utf-8"))
-    except yaml.YAMLError as exc:
-        raise InputError(f"not valid YAML ({' '.join(str(exc).split())})", source=str(path)) from None
-    study = study_from_dict(data, str(path))
+    study = study_from_dict(read_yaml(path), str(path))
     base = study.base
     if (base.endswith((".yaml", ".yml"))) and not Path(base).is_absolute():
-        study = study.model_copy(update={"base": str((p.parent / base).resolve())})
+        study = study.model_copy(update={"base": str((Path(path).parent / base).resolve())})
     return study
