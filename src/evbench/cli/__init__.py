@@ -13,7 +13,19 @@ import typer
 
 from ..errors import InputError, SimulationError
 
-COMMAND_MODULES = ("vehicles", "drive", "evaluate", "study", "concept_studies", "machine", "charge", "benchmark", "ride", "reference", "maneuver")
+COMMAND_MODULES = (
+    "vehicles",
+    "drive",
+    "evaluate",
+    "study",
+    "concept_studies",
+    "machine",
+    "charge",
+    "benchmark",
+    "ride",
+    "reference",
+    "maneuver",
+)
 
 app = typer.Typer(
     name="evbench",

@@ -53,7 +53,9 @@ RIDE_FREQUENCY_HZ = {"front": 1.3, "rear": 1.4}  # flat-ride rule: rear ~8 % abo
 DAMPING_RATIO = 0.3  # seed 000 Table 1
 REBOUND_TO_BUMP = 2.0  # rebound : compression damping
 ROLL_GRADIENT_DEG_PER_G = 3.0
-FRONT_ROLL_STIFFNESS_EXTRA = 0.15  # front share = static front load + 15 % (typical 0.55-0.65 front; seed 000 biases further)
+FRONT_ROLL_STIFFNESS_EXTRA = (
+    0.15  # front share = static front load + 15 % (typical 0.55-0.65 front; seed 000 biases further)
+)
 ROLL_CENTER_HEIGHT_M = 0.09  # seed 000: roll centres 90 mm
 UNSPRUNG_BASE_KG, UNSPRUNG_PER_KG = 15.0, 0.015  # per wheel: 15 kg + 1.5 % of test mass
 TIRE_VERTICAL_STIFFNESS = 260e3

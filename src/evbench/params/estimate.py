@@ -40,7 +40,9 @@ WHEEL_GYRATION_FRACTION = 0.45  # J = k m r0^2
 CELL_VOLTAGE_V = {"NMC": 3.65, "NCA": 3.6, "LFP": 3.2}
 CELL_CAPACITY_DEFAULT_AH = {"cylindrical": 4.8, "pouch": 60.0, "prismatic": 78.0}
 PACK_VOLTAGE_DEFAULT_V = 355.0
-DC_MEAN_OVER_MAX_DEFAULT = 0.75  # typical 10-80 % mean/max of 2020-22 BEVs (centre of the seed curves 0.64-0.89); assumption
+DC_MEAN_OVER_MAX_DEFAULT = (
+    0.75  # typical 10-80 % mean/max of 2020-22 BEVs (centre of the seed curves 0.64-0.89); assumption
+)
 REGEN_MAX_DECEL_MPS2 = 2.5  # above ~0.25 g the brake blending hands over to friction brakes
 REGEN_FADE_SPEED_MPS = 5.0 / 3.6
 TOP_SPEED_DEFAULT_KMH = 160.0
