@@ -3,7 +3,8 @@
 Keys: ``understeer_gradient_deg_per_g``, ``roll_gradient_deg_per_g``, ``max_lateral_accel_mps2`` (ISO 4138
 ramp steer at 100 km/h), ``yaw_rate_gain_per_s``, ``yaw_resonance_hz`` (ISO 7401 sine sweep at 100 km/h,
 steering-wheel basis), ``slalom_18m_kmh`` (bisection, 1 km/h resolution), ``fishhook_peak_roll_deg``
-(NHTSA fishhook at 80 km/h). A manoeuvre that fails leaves its keys as None (reported as failures).
+(NHTSA fishhook at 80 km/h), ``fishhook_completed`` (1 = ran to the end, 0 = ended early, e.g. spun).
+A manoeuvre that fails leaves its keys as None (reported as failures).
 """
 
 from __future__ import annotations
@@ -28,4 +29,7 @@ def handling_metrics(vehicle, settings=None) -> dict[str, float | None]:
     out["slalom_18m_kmh"] = speed
     fish = Fishhook().run(setup)
     out["fishhook_peak_roll_deg"] = fish.metrics.get("fishhook_peak_roll_deg")
+    # 1 = the fishhook ran to its end; 0 = it ended early (spin, divergence): then the peak roll is the
+    # peak up to that moment (the manoeuvre's status says why and when)
+    out["fishhook_completed"] = 1.0 if fish.status == "ok" else 0.0
     return out
