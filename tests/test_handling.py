@@ -143,8 +143,9 @@ def test_provider_keys():
     from evbench.maneuvers.handling_metrics import KEYS, handling_metrics
 
     out = handling_metrics(evbench.load_vehicle("peugeot_e208_2020"))
-    assert set(out) == set(KEYS)
+    assert set(out) == set(KEYS) | {"fishhook_completed"}
     assert all(v is not None and math.isfinite(v) for v in out.values()), out
+    assert out["fishhook_completed"] == 1.0
 
 
 def test_cli(tmp_path):
