@@ -40,14 +40,20 @@ def register(app: typer.Typer) -> None:
             raise InputError(f"a benchmark needs at least 2 vehicles, got {len(vehicles)}", field="vehicles")
         defn = load_definition(definition)
         w = load_weights(weights, defn) if weights else None
-        result = run_benchmark(
-            vehicles, defn, w, missing=missing, mode=mode, min_coverage=min_coverage, explain=explain
-        )
+        from rich.console import Console
+
+        status = Console(stderr=True).status
+        with status(f"simulating {len(vehicles)} vehicles and their reference models (the first run compiles "
+                    "the numba kernels: 1-2 min)"):  # fmt: skip
+            result = run_benchmark(
+                vehicles, defn, w, missing=missing, mode=mode, min_coverage=min_coverage, explain=explain
+            )
         html_path = None
         if report:
             from ..report.benchmark_report import write_report
 
-            html_path = write_report(result, report)
+            with status("writing the HTML report"):
+                html_path = write_report(result, report)
         if csv:
             result.write_csv(csv)
         if json_:
