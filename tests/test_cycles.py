@@ -62,3 +62,13 @@ def test_bad_cycle_files(tmp_path, text, pattern):
 def test_unknown_cycle_lists_accepted():
     with pytest.raises(InputError, match="accepted: .*wltc_class3b"):
         evbench.load_cycle("nedc")
+
+
+def test_coarse_user_trace_is_resampled(tmp_path):
+    p = tmp_path / "coarse.csv"
+    p.write_text("time_s,speed_kmh\n0,0\n10,50\n60,50\n70,0\n")
+    c = evbench.load_cycle(p)
+    assert np.max(np.diff(c.time_s)) <= 1.0 and c.time_s[-1] == 70.0
+    assert c.speed_mps[5] == pytest.approx(25 / 3.6)
+    assert c.notes and "resampled" in c.notes[0]
+    assert c.distance_m == pytest.approx((25 * 10 + 50 * 50 + 25 * 10) / 3.6)

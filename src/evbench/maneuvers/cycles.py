@@ -19,6 +19,7 @@ from ..units import KMH_PER_MPS
 
 # seed 004 §2.2.3 / shared data README: the TUM tool cuts the WLTC at 1723 s and appends a motorway tail
 ECOTEST_WLTC_CUT_S = 1723.0
+MAX_STEP_S = 1.0  # user traces with longer steps are resampled to this step
 
 
 @dataclass(frozen=True, eq=False)
@@ -86,7 +87,15 @@ def _read_csv(path: Path, name: str, provenance: str) -> Cycle:
     grade = np.asarray(g) / 100.0
     if np.any(np.abs(grade) > 0.35):
         raise InputError("grade outside -35..35 %", source=src, field="grade_pct")
-    return Cycle(name, time_s - time_s[0], speed, grade, provenance)
+    time_s = time_s - time_s[0]
+    notes: tuple[str, ...] = ()
+    if np.max(np.diff(time_s)) > MAX_STEP_S:
+        # coarse traces: resample linearly to 1 s so accelerations and limits are resolved
+        fine = np.union1d(np.arange(0.0, time_s[-1], MAX_STEP_S), time_s)
+        speed, grade = np.interp(fine, time_s, speed), np.interp(fine, time_s, grade)
+        notes = (f"resampled from steps up to {np.max(np.diff(time_s)):.0f} s to {MAX_STEP_S:.0f} s (linear)",)
+        time_s = fine
+    return Cycle(name, time_s, speed, grade, provenance, notes)
 
 
 def builtin_cycle_names() -> list[str]:

@@ -27,7 +27,8 @@ def plot_drive(result, axes=None):
     axes[0].plot(t, result.cycle.speed_mps * 3.6, color="0.6", lw=2, label="cycle")
     if ch:
         axes[0].plot(t, ch["speed_mps"] * 3.6, color="C0", lw=1, label="vehicle")
-        axes[1].plot(t, ch["battery_power_w"] / 1e3, color="C1", lw=0.8)
+        # per-step values (the mean over the step ending at t): drawn as steps
+        axes[1].plot(t, ch["battery_power_w"] / 1e3, color="C1", lw=0.8, drawstyle="steps-pre")
         axes[2].plot(t, ch["soc"] * 100, color="C2")
     axes[0].set_ylabel("speed [km/h]")
     axes[0].legend(loc="upper left")
