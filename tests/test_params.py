@@ -147,3 +147,30 @@ def test_spec_sheet_columns_are_the_shared_ones():
     with SPECS.open() as fh:
         header = next(csv.reader(fh))
     assert set(header) == set(COLUMNS)
+
+
+def test_xlsx_spec_sheet(tmp_path):
+    openpyxl = pytest.importorskip("openpyxl")
+    rows = _rows()
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    header = list(rows[0].keys())
+    ws.append(header)
+    for r in rows:
+        ws.append([float(v) if _is_num(v) else (v or None) for v in (r[h] for h in header)])
+    p = tmp_path / "fleet.xlsx"
+    wb.save(p)
+    from_xlsx = read_spec_sheet(p)
+    from_csv = read_spec_sheet(SPECS)
+    assert list(from_xlsx) == list(from_csv)
+    for vid, v in from_csv.items():
+        assert from_xlsx[vid].mass.test_mass_kg == pytest.approx(v.mass.test_mass_kg)
+        assert from_xlsx[vid].estimated.keys() == v.estimated.keys()
+
+
+def _is_num(v) -> bool:
+    try:
+        float(v)
+    except (TypeError, ValueError):
+        return False
+    return True
