@@ -99,7 +99,7 @@ class LongitudinalSettings:
     air_density_kgpm3: float = 1.2
     road_friction: float = 1.0
     battery_mode: BatteryMode = BatteryMode.SIMPLE
-    split_points: int = 5
+    split_points: int = 3
     split_refine: int = 0
     trace_tolerance_mps: float = 2.0 / 3.6
     initial_soc: float = 0.9
