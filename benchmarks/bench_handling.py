@@ -9,13 +9,29 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numba import njit
 
 import evbench
+from evbench.components.tire.magic_formula import mf_forces, mf_forces_fast
 from evbench.maneuvers.handling import Slalom, setup_for
 from evbench.maneuvers.handling.common import run, speed_constant, steer_table
 from evbench.maneuvers.handling_metrics import handling_metrics
 from evbench.models.double_track import U, double_track_params, initial_state, simulate_open_loop
 from harness import Case
+
+
+@njit(cache=True)
+def _mf_loop(c, fz, kappa, alpha, fast):
+    """Sum of Fx + Fy + Mz over the inputs (mirrored every other call), reference or fast MF kernel."""
+    acc = 0.0
+    for i in range(fz.shape[0]):
+        if fast:
+            f = mf_forces_fast(c, fz[i], kappa[i], alpha[i], 0.01, i % 2 == 1, True)
+            acc += f[0] + f[1] + f[2]
+        else:
+            g = mf_forces(c, fz[i], kappa[i], alpha[i], 0.01, 20.0, i % 2 == 1, True)
+            acc += g[0] + g[1] + g[2]
+    return acc
 
 
 def cases() -> list[Case]:
@@ -28,6 +44,10 @@ def cases() -> list[Case]:
     setup = setup_for(v)
     t = np.arange(0.0, 10.0, 0.01)
     sw = math.radians(30.0) * np.sin(2 * math.pi * 0.5 * t)
+    # 160 000 tyre evaluations = one 10 s run at 1 kHz (4 wheels x 4 RK4 stages), smooth slip histories
+    s = np.linspace(0.0, 20.0 * math.pi, 160_000)
+    fz_n, kappa, alpha = 4000.0 + 1500.0 * np.sin(s), 0.03 * np.sin(0.7 * s), 0.08 * np.sin(0.3 * s)
+    c = args[0]  # front tyre coefficients
     return [
         Case("double-track 10 s @ 1 kHz, MF (Fx Fy Mz), open loop",
              lambda: simulate_open_loop(x0, u, 1e-3, p, *args), target_s=0.020),
@@ -39,4 +59,8 @@ def cases() -> list[Case]:
              lambda: Slalom().max_speed(setup, lo_kmh=30.0, hi_kmh=100.0, tol_kmh=1.0), target_s=2.0, repeats=3),
         Case("handling provider (ramp, sweep, slalom, fishhook), one vehicle",
              lambda: handling_metrics(v), target_s=3.0, repeats=3),
+        Case("MF tyre, 160 000 combined-slip evaluations (Fx Fy Mz), reference kernel",
+             lambda: _mf_loop(c, fz_n, kappa, alpha, False), target_s=None),
+        Case("MF tyre, 160 000 combined-slip evaluations (Fx Fy Mz), vehicle-loop kernel",
+             lambda: _mf_loop(c, fz_n, kappa, alpha, True), target_s=None),
     ]  # fmt: skip

@@ -177,3 +177,88 @@ def test_indices_match_names():
 
     assert indices.N == len(NAMES)
     assert all(getattr(indices, n) == i for i, n in enumerate(NAMES))
+
+
+def _ulp_err(got, ref):
+    return abs(got - ref) / max(abs(ref), 1e-300)
+
+
+def test_fast_atan_sincos_match_math_over_the_real_line():
+    from numba import njit
+
+    from evbench.components.tire.magic_formula import fast_atan, fast_sincos
+
+    rng = np.random.default_rng(1)
+    mags = np.concatenate([10.0 ** rng.uniform(-300, 300, 4000), rng.uniform(0, 4, 4000), np.arange(17) / 16,
+                           np.arange(17) / 16 + 1e-12, 16.0 / np.arange(1, 17), [0.0, 5e-324, 1e16, 1e17, 2e17]])  # fmt: skip
+    xs = np.concatenate([mags, -mags])
+    for x in xs:
+        assert abs(fast_atan(x) - math.atan(x)) <= 2.3e-16 * max(abs(math.atan(x)), 1e-300) + 1e-320, x
+    assert math.isnan(fast_atan(math.nan))
+    assert fast_atan(math.inf) == math.pi / 2 and fast_atan(-math.inf) == -math.pi / 2
+    # sin/cos: reduction range (|x| <= 1e5), near multiples of pi/2, and the libm fallback beyond
+    ys = np.concatenate([rng.uniform(-4, 4, 4000), rng.uniform(-1e5, 1e5, 4000), np.arange(-40, 41) * (math.pi / 2),
+                         10.0 ** rng.uniform(-300, 0, 500), [2e5, -3e7, 1e300, 0.0]])  # fmt: skip
+    for y in ys:
+        s, c = fast_sincos(y)
+        assert abs(s - math.sin(y)) <= 3.4e-16 and abs(c - math.cos(y)) <= 3.4e-16, y
+        if abs(y) < 0.5:
+            assert _ulp_err(s, math.sin(y)) <= 2.3e-16, y
+    s, c = fast_sincos(math.inf)
+    assert math.isnan(s) and math.isnan(c)
+
+    # inlined into fastmath callers (as in the vehicle loops) they keep their accuracy (no reassociation)
+    @njit(fastmath=True)
+    def inside(v):
+        out = np.empty((v.size, 3))
+        for i in range(v.size):
+            out[i, 0] = fast_atan(v[i])
+            out[i, 1], out[i, 2] = fast_sincos(v[i])
+        return out
+
+    v = np.concatenate([rng.uniform(-1e5, 1e5, 2000), rng.uniform(-3, 3, 2000)])
+    out = inside(v)
+    np.testing.assert_allclose(out[:, 0], np.arctan(v), rtol=2.3e-16, atol=0)
+    np.testing.assert_allclose(out[:, 1], np.sin(v), rtol=0, atol=3.4e-16)
+    np.testing.assert_allclose(out[:, 2], np.cos(v), rtol=0, atol=3.4e-16)
+
+
+def _mf61_tire():
+    base = _text().replace("[MODEL]", "[MODEL]\nFITTYP = 61")
+    extra = ("\n[OPERATING_CONDITIONS]\nNOMPRES = 200000\nINFLPRES = 230000\n[LATERAL_COEFFICIENTS]\nPKY4 = 2\n"
+             "PPY1 = 0.5\nPKY6 = -0.9\nPKY7 = -0.2\nPVY3 = -0.3\nPKY5 = 0.1\n")  # fmt: skip
+    from evbench.components.tire import MagicFormulaTire
+
+    return MagicFormulaTire.from_tir(parse_tir_text(base + extra))
+
+
+def test_fast_mf_equals_reference(tyres):
+    """The vehicle loops' MF kernel (mf_forces_fast, via tire_forces) equals the reference mf_forces."""
+    from evbench.components.tire import MAGIC_FORMULA, tire_forces
+    from evbench.components.tire.kernel import placeholder_params
+    from evbench.components.tire.magic_formula import mf_forces, mf_forces_fast
+
+    _c, s_dummy = placeholder_params()
+    cases = [*tyres.values(), _mf61_tire(), tyres["pac2002_185_80R14"].scaled_to_size("235/45 R18")]
+    n = 0
+    for t in cases:
+        c = t.array
+        fz0 = t.nominal_load_n
+        r0 = t.unloaded_radius_m
+        for fz in (-10.0, 0.0, 50.0, 0.3 * fz0, fz0, 1.7 * fz0, 5.0 * fz0):
+            for kappa in (-0.8, -0.1, -0.01, 0.0, 0.003, 0.05, 0.3, 2.0):
+                for alpha in (-1.0, -0.2, -0.03, 0.0, 0.001, 0.08, 0.4, 2.0):
+                    for gamma in (-0.1, 0.0, 0.03):
+                        for mirror in (False, True):
+                            ref = mf_forces(c, fz, kappa, alpha, gamma, 20.0, mirror, True)
+                            fast = mf_forces_fast(c, fz, kappa, alpha, gamma, mirror, True)
+                            via = tire_forces(MAGIC_FORMULA, c, s_dummy, fz, kappa, alpha, gamma, 20.0, mirror, True)
+                            scale = max(fz, 1.0)
+                            for j, a_tol in ((0, 1e-9 * scale), (1, 1e-9 * scale), (2, 1e-9 * scale * r0)):
+                                assert abs(fast[j] - ref[j]) <= max(1e-9 * abs(ref[j]), a_tol), (t.name, fz, kappa,
+                                                                                                  alpha, gamma, j)  # fmt: skip
+                                assert via[j] == fast[j]
+                            nomz = mf_forces_fast(c, fz, kappa, alpha, gamma, mirror, False)
+                            assert nomz[2] == 0.0 and nomz[0] == fast[0] and nomz[1] == fast[1]
+                            n += 1
+    assert n == 4 * 7 * 8 * 8 * 3 * 2

@@ -30,7 +30,8 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from ..components.tire.kernel import tire_forces
+from ..components.tire.kernel import borrowed_view, tire_forces
+from ..components.tire.magic_formula import fast_atan, fast_sincos
 from ..units import G_MPS2
 
 WHEELS = ("fl", "fr", "rl", "rr")
@@ -144,6 +145,8 @@ def static_wheel_loads(p):
 @njit(cache=True, error_model="numpy", fastmath=True)
 def derivatives_into(x, u, p, cf, sf, cr, sr, aux, dx):
     """State derivative dx/dt of the double-track model written into ``dx``; fills ``aux`` (:class:`A`)."""
+    cfb = borrowed_view(cf)  # no reference counting in the wheel loop (see borrowed_view)
+    crb = borrowed_view(cr)
     vx = x[S_VX]
     vy = x[S_VY]
     r = x[S_R]
@@ -157,8 +160,9 @@ def derivatives_into(x, u, p, cf, sf, cr, sr, aux, dx):
     L = p.a_m + p.b_m
     ms_f = p.sprung_mass_kg * p.b_m / L
     ms_r = p.sprung_mass_kg * p.a_m / L
-    sin_phi, cos_phi, sin_th, cos_th = math.sin(phi), math.cos(phi), math.sin(th), math.cos(th)
-    cd_f, sd_f = math.cos(u[U_DELTA]), math.sin(u[U_DELTA])
+    sin_phi, cos_phi = fast_sincos(phi)
+    sin_th, cos_th = fast_sincos(th)
+    sd_f, cd_f = fast_sincos(u[U_DELTA])
     fz_front_static = 0.5 * p.mass_kg * G_MPS2 * p.b_m / L
     fz_rear_static = 0.5 * p.mass_kg * G_MPS2 * p.a_m / L
     sum_fx = 0.0
@@ -212,18 +216,18 @@ def derivatives_into(x, u, p, cf, sf, cr, sr, aux, dx):
         if toe == 0.0:
             cd, sd = (cd_f, sd_f) if front else (1.0, 0.0)
         else:
-            cd, sd = math.cos(delta_i), math.sin(delta_i)
+            sd, cd = fast_sincos(delta_i)
         vxw = vxi * cd + vyi * sd
         vyw = -vxi * sd + vyi * cd
         omega = x[S_OMEGA + i]
         tan_a = x[S_TAN_ALPHA + i]
         kap = x[S_KAPPA + i]
-        alpha = math.atan(tan_a)
+        alpha = fast_atan(tan_a)
         mirror = side < 0.0
         if front:
-            fxw, fyw, mzw = tire_forces(kind, cf, sf, fz, kap, alpha, gamma_i, vxw, mirror, p.with_mz)
+            fxw, fyw, mzw = tire_forces(kind, cfb, sf, fz, kap, alpha, gamma_i, vxw, mirror, p.with_mz)
         else:
-            fxw, fyw, mzw = tire_forces(kind, cr, sr, fz, kap, alpha, gamma_i, vxw, mirror, p.with_mz)
+            fxw, fyw, mzw = tire_forces(kind, crb, sr, fz, kap, alpha, gamma_i, vxw, mirror, p.with_mz)
         fxb = fxw * cd - fyw * sd
         fyb = fxw * sd + fyw * cd
         sum_fx += fxb
@@ -251,8 +255,9 @@ def derivatives_into(x, u, p, cf, sf, cr, sr, aux, dx):
     ay = sum_fy / p.mass_kg
     h_ra = p.roll_center_f_m + (p.roll_center_r_m - p.roll_center_f_m) * p.a_m / L
     arm = p.sprung_cg_height_m - h_ra
-    dx[S_X] = vx * math.cos(psi) - vy * math.sin(psi)
-    dx[S_Y] = vx * math.sin(psi) + vy * math.cos(psi)
+    sin_psi, cos_psi = fast_sincos(psi)
+    dx[S_X] = vx * cos_psi - vy * sin_psi
+    dx[S_Y] = vx * sin_psi + vy * cos_psi
     dx[S_PSI] = r
     dx[S_VX] = ax + r * vy
     dx[S_VY] = ay - r * vx
@@ -286,12 +291,9 @@ def rk4_workspace():
 
 
 @njit(cache=True, error_model="numpy", fastmath=True)
-def rk4_step(x, u, dt_s, p, cf, sf, cr, sr, aux, work, aux_scratch):
-    """One classical Runge-Kutta step of the model, in place on ``x`` (input held over the step).
-
-    ``aux`` receives the outputs at the start of the step; ``work``/``aux_scratch`` from :func:`rk4_workspace`.
-    """
-    k1, k2, k3, k4, xt = work[0], work[1], work[2], work[3], work[4]
+def rk4_step_into(x, u, dt_s, p, cf, sf, cr, sr, aux, k1, k2, k3, k4, xt, aux_scratch):
+    """:func:`rk4_step` on separate 1-D work arrays (no array views created per step: each view costs
+    atomic reference-count updates in the hot loop)."""
     derivatives_into(x, u, p, cf, sf, cr, sr, aux, k1)
     for j in range(S_N):
         xt[j] = x[j] + 0.5 * dt_s * k1[j]
@@ -304,6 +306,15 @@ def rk4_step(x, u, dt_s, p, cf, sf, cr, sr, aux, work, aux_scratch):
     derivatives_into(xt, u, p, cf, sf, cr, sr, aux_scratch, k4)
     for j in range(S_N):
         x[j] += dt_s / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+
+
+@njit(cache=True, error_model="numpy", fastmath=True)
+def rk4_step(x, u, dt_s, p, cf, sf, cr, sr, aux, work, aux_scratch):
+    """One classical Runge-Kutta step of the model, in place on ``x`` (input held over the step).
+
+    ``aux`` receives the outputs at the start of the step; ``work``/``aux_scratch`` from :func:`rk4_workspace`.
+    """
+    rk4_step_into(x, u, dt_s, p, cf, sf, cr, sr, aux, work[0], work[1], work[2], work[3], work[4], aux_scratch)
 
 
 @njit(cache=True)
@@ -325,13 +336,25 @@ def simulate_open_loop(x0, u_table, dt_s, p, cf, sf, cr, sr):
     auxs = np.zeros((n + 1, A_N))
     x = x0.copy()
     xs[0] = x
-    work, scratch_aux = rk4_workspace()
+    work = np.zeros((5, S_N))
+    u_row = np.zeros(u_table.shape[1])
+    aux_rows = np.zeros((2, A_N))
+    # views without reference counting for the loop (see borrowed_view; the arrays are used again after
+    # the loop, so they outlive it), input/output rows copied element-wise: no per-step array views
+    xb, ub, cfb, crb = borrowed_view(x), borrowed_view(u_row), borrowed_view(cf), borrowed_view(cr)
+    k1, k2, k3 = borrowed_view(work[0]), borrowed_view(work[1]), borrowed_view(work[2])
+    k4, xt = borrowed_view(work[3]), borrowed_view(work[4])
+    aux, scratch_aux = borrowed_view(aux_rows[0]), borrowed_view(aux_rows[1])
     for i in range(n):
-        rk4_step(x, u_table[i], dt_s, p, cf, sf, cr, sr, auxs[i], work, scratch_aux)
-        xs[i + 1] = x
-    scratch = np.empty(A_N)
-    derivatives(x, u_table[n - 1], p, cf, sf, cr, sr, scratch)
-    auxs[n] = scratch
+        for j in range(ub.shape[0]):
+            ub[j] = u_table[i, j]
+        rk4_step_into(xb, ub, dt_s, p, cfb, sf, crb, sr, aux, k1, k2, k3, k4, xt, scratch_aux)
+        for j in range(A_N):
+            auxs[i, j] = aux[j]
+        for j in range(S_N):
+            xs[i + 1, j] = xb[j]
+    derivatives_into(x, u_row, p, cf, sf, cr, sr, aux_rows[0], work[0])  # outputs at the end (last input)
+    auxs[n] = aux_rows[0]
     return xs, auxs
 
 

@@ -9,11 +9,37 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
+import numba
 import numpy as np
-from numba import njit
+from numba import njit, types
+from numba.extending import intrinsic
 
 from .coefficients import NEUTRAL, make_coefficients
-from .magic_formula import mf_forces
+from .magic_formula import mf_forces_fast
+
+
+@intrinsic
+def _f64_pointer(typingctx, address):
+    """Integer address -> float64 pointer (for :func:`borrowed_view`)."""
+    sig = types.CPointer(types.float64)(types.uintp)
+
+    def codegen(context, builder, signature, args):
+        return builder.inttoptr(args[0], context.get_value_type(types.CPointer(types.float64)))
+
+    return sig, codegen
+
+
+@njit(cache=True, inline="always")
+def borrowed_view(c):
+    """A view of the 1-D float64 array ``c`` without a reference count (hot loops only).
+
+    Every array that is passed to a compiled function or bound to a new name costs two atomic
+    reference-count updates; for the coefficient arrays handed to :func:`tire_forces` four times per
+    model evaluation that was ~20 % of a double-track run. The view must not outlive ``c``: use it only
+    inside the call that received ``c``.
+    """
+    return numba.carray(_f64_pointer(c.ctypes.data), c.shape[0])
+
 
 MAGIC_FORMULA = 0
 LINEAR = 1
@@ -44,8 +70,7 @@ def tire_forces(kind, c, s, fz, kappa, alpha, gamma, vx, mirror, with_mz):
     if fz <= 0.0:
         return 0.0, 0.0, 0.0
     if kind == MAGIC_FORMULA:
-        fx, fy, mz, _mx, _my = mf_forces(c, fz, kappa, alpha, gamma, vx, mirror, with_mz)
-        return fx, fy, mz
+        return mf_forces_fast(c, fz, kappa, alpha, gamma, mirror, with_mz)
     fx = s.slip_stiffness_per_load * fz * kappa
     if kind == LINEAR:
         fy = -s.cornering_stiffness_per_load_per_rad * fz * alpha

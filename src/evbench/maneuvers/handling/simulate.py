@@ -14,6 +14,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
+from ...components.tire.kernel import borrowed_view
 from ...control.driver import preview_steer, speed_pi, steer_actuate, table_value
 from ...models.double_track import (
     A_BETA,
@@ -31,8 +32,7 @@ from ...models.double_track import (
     U_N,
     U_TORQUE,
     derivatives_into,
-    rk4_step,
-    rk4_workspace,
+    rk4_step_into,
 )  # fmt: skip
 from ...units import G_MPS2
 
@@ -130,8 +130,14 @@ def simulate(x0, p, cf, sf, cr, sr, dt_s, n_steps, steer, speed, drv, tr, lim, w
     sw = np.zeros(n_steps + 1)
     x = x0.copy()
     u = np.zeros(U_N)
-    work, aux_scratch = rk4_workspace()
-    dx = np.zeros(S_N)
+    work = np.zeros((5, S_N))
+    aux_rows = np.zeros((2, A_N))
+    # RK4 work arrays as views without reference counting (see borrowed_view; x, u, work and aux_rows are
+    # used again after the loop, so they outlive it)
+    xb, ub, cfb, crb = borrowed_view(x), borrowed_view(u), borrowed_view(cf), borrowed_view(cr)
+    k1, k2, k3 = borrowed_view(work[0]), borrowed_view(work[1]), borrowed_view(work[2])
+    k4, xt = borrowed_view(work[3]), borrowed_view(work[4])
+    aux_k, aux_scratch = borrowed_view(aux_rows[0]), borrowed_view(aux_rows[1])
     dh = 0.0
     if steer.mode == STEER_TABLE:
         dh = table_value(0.0, steer.table_t_s, steer.table_sw_rad)
@@ -188,7 +194,9 @@ def simulate(x0, p, cf, sf, cr, sr, dt_s, n_steps, steer, speed, drv, tr, lim, w
         us[k] = u
         sw[k] = dh
         xs[k] = x
-        rk4_step(x, u, dt_s, p, cf, sf, cr, sr, auxs[k], work, aux_scratch)
+        rk4_step_into(xb, ub, dt_s, p, cfb, sf, crb, sr, aux_k, k1, k2, k3, k4, xt, aux_scratch)
+        for j in range(A_N):
+            auxs[k, j] = aux_k[j]
         # ---- checks
         finite = True
         for j in range(S_N):
@@ -211,7 +219,8 @@ def simulate(x0, p, cf, sf, cr, sr, dt_s, n_steps, steer, speed, drv, tr, lim, w
                 sw[kk] = sw[k]
             return xs, auxs, us, sw, status, last
     xs[n_steps] = x
-    derivatives_into(x, u, p, cf, sf, cr, sr, auxs[n_steps], dx)
+    derivatives_into(x, u, p, cf, sf, cr, sr, aux_rows[0], work[0])
+    auxs[n_steps] = aux_rows[0]
     us[n_steps] = u
     sw[n_steps] = dh
     return xs, auxs, us, sw, status, last
