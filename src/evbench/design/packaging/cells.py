@@ -166,21 +166,26 @@ def _count(areas: Sequence[FillArea], pitch_l: float, pitch_w: float) -> int:
     return total
 
 
-def _max_length(areas: Sequence[FillArea], n: int, width: float, f: float, lo: float, hi: float) -> float | None:
-    """Largest cell length in [lo, hi] such that ``n`` cells of this width fit (bisection on a step function)."""
-    if _count(areas, f * lo, f * width) < n:
+def _largest_fitting(fits, lo: float, hi: float, tol: float) -> float | None:
+    """Largest x in [lo, hi] with ``fits(x)`` true, for a predicate that is true up to some x (bisection)."""
+    if not fits(lo):
         return None
-    if _count(areas, f * hi, f * width) >= n:
+    if fits(hi):
         return hi
     for _ in range(50):
         mid = 0.5 * (lo + hi)
-        if _count(areas, f * mid, f * width) >= n:
+        if fits(mid):
             lo = mid
         else:
             hi = mid
-        if hi - lo < 1e-5:
+        if hi - lo < tol:
             break
     return lo
+
+
+def _max_length(areas: Sequence[FillArea], n: int, width: float, f: float, lo: float, hi: float) -> float | None:
+    """Largest cell length in [lo, hi] such that ``n`` cells of this width fit (bisection on a step function)."""
+    return _largest_fitting(lambda x: _count(areas, f * x, f * width) >= n, lo, hi, 1e-5)
 
 
 def fill_cells(
@@ -241,19 +246,8 @@ def fill_cells(
 
 
 def _max_diameter(areas: Sequence[FillArea], n: int, f: float, lo: float, hi: float) -> float | None:
-    if _count(areas, f * lo, f * lo) < n:
-        return None
-    if _count(areas, f * hi, f * hi) >= n:
-        return hi
-    for _ in range(50):
-        mid = 0.5 * (lo + hi)
-        if _count(areas, f * mid, f * mid) >= n:
-            lo = mid
-        else:
-            hi = mid
-        if hi - lo < 1e-6:
-            break
-    return lo
+    """Largest cylinder diameter in [lo, hi] such that ``n`` cells fit."""
+    return _largest_fitting(lambda x: _count(areas, f * x, f * x) >= n, lo, hi, 1e-6)
 
 
 def package_factor_for_energy(
