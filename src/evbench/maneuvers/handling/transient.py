@@ -169,6 +169,16 @@ def _frequency_response(res: HandlingResult, f_lo: float, f_hi: float, segment_s
     res.set_metric("lateral_accel_gain_low_mps2_per_rad", float(np.mean(np.abs(out["lateral_accel"])[low])))
 
 
+def _steer_response(name, setup, t, sw, v, f_lo_hz, f_hi_hz, window_s) -> FrequencyResponseResult:
+    """Run a steering-wheel input ``sw(t)`` at constant speed ``v`` and estimate the frequency response."""
+    raw = run(setup, t[-1], steer_table(t, sw), speed_constant(v), v)
+    base = HandlingResult.from_kernel(name, setup, raw)
+    res = FrequencyResponseResult(**{f.name: getattr(base, f.name) for f in fields(HandlingResult)})
+    if res.ok:
+        _frequency_response(res, f_lo_hz, f_hi_hz, window_s, _yaw_zero_time_s(setup, v))
+    return res
+
+
 @dataclass(frozen=True)
 class SineSweep:
     """ISO 7401 continuous sinusoidal input: exponential chirp from ``f_start_hz`` to ``f_end_hz``."""
@@ -192,16 +202,12 @@ class SineSweep:
         k = math.log(self.f_end_hz / self.f_start_hz) / self.sweep_s
         phase = 2 * math.pi * self.f_start_hz * (np.exp(k * tau) - 1.0) / k
         sw = amp * np.sin(phase) * (t >= self.settle_s)
-        raw = run(setup, t[-1], steer_table(t, sw), speed_constant(v), v)
-        base = HandlingResult.from_kernel(self.name, setup, raw)
-        res = FrequencyResponseResult(**{f.name: getattr(base, f.name) for f in fields(HandlingResult)})
-        if res.ok:
-            _frequency_response(res, self.f_start_hz, self.f_end_hz, 4.0, _yaw_zero_time_s(setup, v))
-            if "frequency_hz" in res.extra:
-                lin = setup.linear_model().frequency_response(
-                    float(np.mean(res.channels["vx_mps"])), res.extra["frequency_hz"]
-                )
-                res.extra["linear_yaw_rate"] = lin["yaw_rate"]
+        res = _steer_response(self.name, setup, t, sw, v, self.f_start_hz, self.f_end_hz, 4.0)
+        if res.ok and "frequency_hz" in res.extra:
+            lin = setup.linear_model().frequency_response(
+                float(np.mean(res.channels["vx_mps"])), res.extra["frequency_hz"]
+            )
+            res.extra["linear_yaw_rate"] = lin["yaw_rate"]
         return res
 
 
@@ -230,9 +236,4 @@ class RandomSteer:
         sw = signal.filtfilt(b, a, rng.standard_normal(t.size))
         sw *= amp / np.std(sw)
         sw *= np.clip(t / 1.0, 0.0, 1.0)
-        raw = run(setup, t[-1], steer_table(t, sw), speed_constant(v), v)
-        base = HandlingResult.from_kernel(self.name, setup, raw)
-        res = FrequencyResponseResult(**{f.name: getattr(base, f.name) for f in fields(HandlingResult)})
-        if res.ok:
-            _frequency_response(res, 0.1, self.bandwidth_hz, 5.0, _yaw_zero_time_s(setup, v))
-        return res
+        return _steer_response(self.name, setup, t, sw, v, 0.1, self.bandwidth_hz, 5.0)
