@@ -18,8 +18,8 @@ from evbench.components.battery import (
     pack_ecm,
     pack_power_step,
 )
+from evbench.core.errors import InputError
 from evbench.data.registry import provenance_of
-from evbench.errors import InputError
 
 
 @pytest.mark.parametrize("chem", ["NMC", "NCA", "LFP"])

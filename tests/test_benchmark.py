@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from evbench.errors import InputError
+from evbench.core.errors import InputError
 from evbench.evaluate.benchmark import (
     Direction,
     VehicleScore,

@@ -81,7 +81,7 @@ def test_cli_design_and_bad_input():
     rep = json.loads(res.stdout)
     assert rep["status"] == "ok" and any(v["path"].endswith("anti_roll_bar_nm_per_rad") for v in rep["values"])
     from evbench.cli.concept_studies import _targets
-    from evbench.errors import InputError
+    from evbench.core.errors import InputError
 
     with pytest.raises(InputError):
         _targets(["no_such_target=1"])
@@ -120,7 +120,8 @@ def test_battery_placement_study():
 
 def test_lane_change_steady_roll_matches_design_gradient():
     """Long constant steer of the lane-change model settles at the designed roll gradient."""
-    from evbench.design.chassis_adaption import design_chassis, roll_stiffness_budget
+    from evbench.design.chassis_adaption import design_chassis
+    from evbench.models.roll import roll_stiffness_budget
 
     v, _ = design_chassis(evbench.load_vehicle("renault_zoe_r135_ze50_2019"))
     run = battery_placement.lane_change(v, 0.5)

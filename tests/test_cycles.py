@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import evbench
-from evbench.errors import InputError
+from evbench.core.errors import InputError
 from evbench.maneuvers.cycles import ECOTEST_WLTC_CUT_S, builtin_cycle_names
 
 DISTANCES_KM = {"wltc_class3b": 23.266, "wltc_class3a": 23.194, "udds": 11.990, "hwfet": 16.507, "us06": 12.888}

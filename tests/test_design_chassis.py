@@ -8,6 +8,8 @@ import pytest
 
 import evbench
 from evbench.components import suspension as susp
+from evbench.core.errors import InputError
+from evbench.core.units import G_MPS2
 from evbench.design.chassis_adaption import (
     DesignTargets,
     UndersteerModel,
@@ -15,16 +17,14 @@ from evbench.design.chassis_adaption import (
     axle_frequencies_hz,
     design_chassis,
     design_concept,
-    roll_stiffness_budget,
     total_frequency_hz,
     wheel_rate_for_body_mode,
 )
 from evbench.design.mass_cg import apply_rollup, mass_rollup, position_battery
 from evbench.design.studies.quasi_static import steady_state_cornering
-from evbench.errors import InputError
 from evbench.maneuvers.ride import full_car_from_vehicle
 from evbench.models import ride as rm
-from evbench.units import G_MPS2
+from evbench.models.roll import roll_stiffness_budget
 
 IDS = ("tesla_ms_85d_2015", "tesla_m3_srp_2021", "peugeot_e208_2020")
 

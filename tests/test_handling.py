@@ -10,7 +10,7 @@ import pytest
 from typer.testing import CliRunner
 
 import evbench
-from evbench.errors import InputError
+from evbench.core.errors import InputError
 from evbench.maneuvers.handling import (
     MANEUVERS,
     AcceleratingCornering,

@@ -15,7 +15,7 @@ from evbench.components.inverter import (
     inverter_for_voltage,
     inverter_loss_w,
 )
-from evbench.errors import InputError
+from evbench.core.errors import InputError
 
 
 def test_loss_grows_with_current_voltage_and_frequency():

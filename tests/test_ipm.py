@@ -18,7 +18,7 @@ from evbench.components.machine.ipm import (
     operating_points,
     torque_envelope,
 )
-from evbench.errors import InputError
+from evbench.core.errors import InputError
 
 RPM = math.pi / 30.0
 

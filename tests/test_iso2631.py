@@ -10,7 +10,7 @@ from scipy import signal
 
 import evbench
 from evbench.components import iso2631 as iso
-from evbench.errors import InputError
+from evbench.core.errors import InputError
 
 F = np.geomspace(0.1, 100.0, 200)
 

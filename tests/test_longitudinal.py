@@ -9,11 +9,11 @@ import pytest
 from scipy.integrate import solve_ivp
 
 import evbench
+from evbench.core.units import G_MPS2
 from evbench.maneuvers.cycles import Cycle
 from evbench.maneuvers.drive import accel_batch, accelerate, drive, drive_batch
 from evbench.models.longitudinal import LongitudinalSettings
 from evbench.models.longitudinal_params import equivalent_mass_kg
-from evbench.units import G_MPS2
 
 RHO = LongitudinalSettings().air_density_kgpm3
 

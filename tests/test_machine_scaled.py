@@ -16,7 +16,7 @@ from evbench.components.machine.scaled import (
     scaled_machine_for,
     unsprung_mass_added_per_wheel,
 )
-from evbench.errors import InputError
+from evbench.core.errors import InputError
 
 
 @pytest.mark.parametrize("motor_type", ["PMSM", "IM", "EESM"])

@@ -7,6 +7,7 @@ import pytest
 from scipy import stats
 
 import evbench
+from evbench.core.errors import InputError
 from evbench.design.mass_model import (
     SECONDARY_MASS_SHARE,
     SIGNIFICANCE_ALPHA,
@@ -16,7 +17,6 @@ from evbench.design.mass_model import (
     predict_mass,
     shipped_mass_model,
 )
-from evbench.errors import InputError
 
 FLEET = evbench.builtin_vehicles()
 

@@ -9,6 +9,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import evbench
+from evbench.core.errors import InputError
 from evbench.data.registry import provenance
 from evbench.design.packaging import PackagingOptions, cell_database, fill_cells, format_statistics, package
 from evbench.design.packaging import defaults as d
@@ -18,7 +19,6 @@ from evbench.design.packaging.cells import FillArea
 from evbench.design.packaging.drive_unit import gearbox_geometry, machine_geometry
 from evbench.design.packaging.interior import effective_headroom_m, fit_l115_2, l115_2_m, polygon_area_m2
 from evbench.design.packaging.sae import SAE_CODES, Manikin95
-from evbench.errors import InputError
 
 FLEET = evbench.builtin_vehicles()
 

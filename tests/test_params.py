@@ -10,10 +10,10 @@ import pytest
 import yaml
 
 import evbench
-from evbench.errors import InputError
+from evbench.components.tire.size import parse_tire_size
+from evbench.core.errors import InputError
 from evbench.params import read_spec_sheet, read_vehicle_file, write_vehicle_file
 from evbench.params.spec_sheet import COLUMNS, read_rows
-from evbench.params.tire_size import parse_tire_size
 
 SPECS = Path(evbench.__file__).parent / "data" / "fleet" / "specs.csv"
 

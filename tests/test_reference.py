@@ -12,9 +12,9 @@ from typer.testing import CliRunner
 
 import evbench
 from evbench.cli import app
+from evbench.core.errors import InputError
 from evbench.design.reference import METRIC_KEYS, reference_vehicle
 from evbench.design.reference_metrics import reference_metrics
-from evbench.errors import InputError
 from evbench.evaluate.evaluation import PROVIDERS, EvaluationSettings, evaluate
 
 FLEET = evbench.builtin_vehicles()

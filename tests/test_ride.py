@@ -12,7 +12,7 @@ from typer.testing import CliRunner
 
 import evbench
 from evbench.control import active_suspension as act
-from evbench.errors import InputError
+from evbench.core.errors import InputError
 from evbench.maneuvers import ride as R
 from evbench.maneuvers.ride_metrics import ride_metrics
 from evbench.models import ride as rm

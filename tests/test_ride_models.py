@@ -9,7 +9,7 @@ import pytest
 
 from evbench.components.hydraulic_actuator import HydraulicActuatorParams
 from evbench.components.road import random_road, wheel_inputs
-from evbench.errors import InputError
+from evbench.core.errors import InputError
 from evbench.maneuvers.ride import parameter_set
 from evbench.models import ride as rm
 

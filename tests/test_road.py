@@ -8,7 +8,7 @@ from scipy import signal
 
 import evbench
 from evbench.components import road as rd
-from evbench.errors import InputError
+from evbench.core.errors import InputError
 
 
 def test_class_means_are_iso8608_geometric_means():

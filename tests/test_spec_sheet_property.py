@@ -10,7 +10,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import evbench
-from evbench.errors import InputError
+from evbench.core.errors import InputError
 from evbench.params.spec_sheet import read_rows, read_spec_sheet, vehicle_from_spec
 
 SPECS = Path(evbench.__file__).parent / "data" / "fleet" / "specs.csv"

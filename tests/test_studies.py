@@ -9,7 +9,7 @@ import yaml
 from typer.testing import CliRunner
 
 import evbench
-from evbench.errors import InputError
+from evbench.core.errors import InputError
 from evbench.studies import derive as dv
 from evbench.studies.evaluation import EvalJob, evaluate_metrics, evaluate_metrics_batch, run_chunk
 from evbench.studies.results import pareto_rows

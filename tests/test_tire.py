@@ -16,8 +16,8 @@ from evbench.components.tire import (
     parse_tir_text,
     quadratic_tire,
 )
+from evbench.core.errors import InputError
 from evbench.data.registry import data_path
-from evbench.errors import InputError
 
 
 @pytest.fixture(scope="module")

@@ -11,7 +11,7 @@ from importlib import import_module
 
 import typer
 
-from ..errors import InputError, SimulationError
+from ..core.errors import InputError, SimulationError
 
 COMMAND_MODULES = (
     "vehicles",

@@ -28,7 +28,7 @@ def register(app: typer.Typer) -> None:
     ) -> None:  # fmt: skip
         """Rank a fleet by Engineering score: deviations of each real car from its reference model -> 0-100
         scores -> weighted sum (Table 2 weights by default)."""
-        from ..errors import InputError
+        from ..core.errors import InputError
         from ..evaluate.benchmark import load_definition, load_weights, run_benchmark
         from ..params import builtin_vehicles, load_vehicle, read_spec_sheet
 

@@ -7,7 +7,8 @@ import math
 import sys
 from typing import Any
 
-from ..errors import InputError
+from ..core.errors import InputError
+from ..core.result import clean_json
 
 
 def select_vehicles(ids: list[str] | None, all_: bool, specs: str | None):
@@ -21,17 +22,6 @@ def select_vehicles(ids: list[str] | None, all_: bool, specs: str | None):
     if not ids:
         raise InputError("name at least one vehicle (a built-in id, a YAML path, or a --specs row id) or --all")
     return [load_vehicle(i, specs=specs) for i in ids]
-
-
-def clean_json(obj: Any) -> Any:
-    """Replace non-finite floats by None so JSON output never carries NaN."""
-    if isinstance(obj, float):
-        return obj if math.isfinite(obj) else None
-    if isinstance(obj, dict):
-        return {k: clean_json(v) for k, v in obj.items()}
-    if isinstance(obj, list | tuple):
-        return [clean_json(v) for v in obj]
-    return obj
 
 
 def print_json(obj: Any) -> None:

@@ -25,7 +25,7 @@ def register(app: typer.Typer) -> None:
         """Drive a cycle: distance, battery and grid consumption, whether the trace was followed."""
         from rich.table import Table
 
-        from ..errors import InputError
+        from ..core.errors import InputError
         from ..maneuvers.cycles import load_cycle
         from ..maneuvers.drive import drive
         from ..models.longitudinal import BatteryMode, LongitudinalSettings

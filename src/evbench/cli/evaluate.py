@@ -54,7 +54,7 @@ def register(app: typer.Typer) -> None:
 
         from rich.table import Table
 
-        from ..errors import InputError
+        from ..core.errors import InputError
         from ..evaluate.evaluation import PROVIDERS, EvaluationSettings
 
         providers = None

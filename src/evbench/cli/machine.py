@@ -77,7 +77,7 @@ def register(app: typer.Typer) -> None:
         from rich.table import Table
 
         from ..components.machine import MACHINE_MODELS, machine_map_for
-        from ..errors import InputError
+        from ..core.errors import InputError
 
         if model not in MACHINE_MODELS:
             raise InputError(f"unknown machine model {model!r}; accepted: {', '.join(MACHINE_MODELS)}", field="--model")

@@ -14,7 +14,7 @@ _SEARCHABLE = ("slalom", "lane-change")
 
 
 def _parse_set(items: list[str] | None) -> dict:
-    from ..errors import InputError
+    from ..core.errors import InputError
 
     out: dict = {}
     for item in items or []:
@@ -79,7 +79,7 @@ def _make_command(name: str):
             str | None, typer.Option("--plot", help="write a figure (PNG/SVG); id added for several")
         ] = None,
     ) -> None:
-        from ..errors import InputError
+        from ..core.errors import InputError
         from ..maneuvers.handling import maneuver_from_dict
         from .common import select_vehicles
 
@@ -145,7 +145,7 @@ def register(app: typer.Typer) -> None:
 
         man = load_maneuver(path)
         if search and not hasattr(man, "max_speed"):
-            from ..errors import InputError
+            from ..core.errors import InputError
 
             raise InputError(f"--search works for {', '.join(_SEARCHABLE)} only", field="--search")
         _run_and_report(man.name, man, select_vehicles(vehicles, all_, specs), search, json_, plot)

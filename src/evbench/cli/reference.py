@@ -45,8 +45,8 @@ def register(app: typer.Typer) -> None:
         """State-of-the-art reference model (seed 004): real vs reference mass, battery, interior, trunk."""
         from pathlib import Path
 
+        from ..core.errors import InputError
         from ..design.reference import reference_vehicle
-        from ..errors import InputError
 
         vehicles = select_vehicles(vehicle, all_, specs)
         opts = _options(integration, battery_width, second_level)

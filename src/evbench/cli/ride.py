@@ -60,10 +60,10 @@ def register(app: typer.Typer) -> None:
         plot: Annotated[str | None, typer.Option(help="write a plot of the time histories to this file")] = None,
     ) -> None:  # fmt: skip
         """Run one vehicle over a road at constant speed and print the ride metrics."""
-        from ..errors import SimulationError
+        from ..core.errors import SimulationError
+        from ..core.units import KMH_PER_MPS
         from ..maneuvers.ride import RideScenario, ride
         from ..params import load_vehicle
-        from ..units import KMH_PER_MPS
 
         v = load_vehicle(vehicle, specs=specs)
         s = RideScenario(road=road, speed_mps=speed / KMH_PER_MPS, duration_s=duration, seed=seed,
@@ -141,10 +141,10 @@ def register(app: typer.Typer) -> None:
         """Seed 001: on-board vs in-wheel motors on a sine road, body accel and tyre-load r.m.s. vs speed."""
         import numpy as np
 
-        from ..errors import InputError
+        from ..core.errors import InputError
+        from ..core.units import KMH_PER_MPS
         from ..maneuvers.ride import compare_in_wheel
         from ..params import load_vehicle
-        from ..units import KMH_PER_MPS
 
         if not (0 < speed_min < speed_max and step > 0):
             raise InputError("need 0 < speed-min < speed-max and step > 0 (km/h)", field="--speed-min/--speed-max")
@@ -213,10 +213,10 @@ def register(app: typer.Typer) -> None:
         plot: Annotated[str | None, typer.Option(help="write the frequency responses (transmissibility) to this file")] = None,
     ) -> None:  # fmt: skip
         """Natural modes of the linear 7-DOF model, quarter-car frequencies per axle, transmissibility."""
+        from ..core.units import KMH_PER_MPS
         from ..maneuvers.ride import frequency_response, full_car_from_vehicle
         from ..models import ride as rm
         from ..params import load_vehicle
-        from ..units import KMH_PER_MPS
 
         v = load_vehicle(vehicle, specs=specs)
         p = full_car_from_vehicle(v)

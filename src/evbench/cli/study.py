@@ -120,7 +120,7 @@ def _find_db() -> str:
     import sqlite3
     from pathlib import Path
 
-    from ..errors import InputError
+    from ..core.errors import InputError
 
     found = []
     for p in sorted(Path.cwd().glob("*.db")):

@@ -30,15 +30,27 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import cache
-from typing import NamedTuple
+from typing import NamedTuple, Protocol
 
 import numpy as np
 from numba import njit
 
+from ..core.errors import InputError
 from ..data.registry import data_path
-from ..errors import InputError
-from ..params.vehicle import Battery
 from .machine.maps import interp_uniform
+
+
+class Battery(Protocol):
+    """What the pack model reads of a vehicle battery (``evbench.params.Battery`` has these fields)."""
+
+    chemistry: object  # enum whose ``value`` is the chemistry name
+    cell_capacity_ah: float
+    cells_series: int
+    cells_parallel: int
+    net_energy_j: float
+    gross_energy_j: float
+    nominal_voltage_v: float
+
 
 # share of the gross-net reserve kept below the usable window (the rest above), assumption
 NET_BOTTOM_SHARE = 0.6

@@ -26,8 +26,8 @@ from functools import cache
 import numpy as np
 from numba import njit
 
+from ..core.errors import InputError
 from ..data.registry import data_path
-from ..errors import InputError
 from .battery import PackEcm, _interp_soc
 
 SEED_CHARGING_EFFICIENCY = 0.95  # eta_charg of seed 004 eq. 2 (coulombic/charging efficiency)

@@ -22,10 +22,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import yaml
 from numba import njit
 
-from ..errors import InputError
+from ..core.errors import InputError
+from ..core.yaml_io import read_yaml
 
 VALVE_GAIN_M_PER_N = 2.0e-6  # spool metres per newton of force error (assumed, see module docstring)
 
@@ -67,8 +67,7 @@ class HydraulicActuatorParams:
     @classmethod
     def from_yaml(cls, path: str | Path) -> HydraulicActuatorParams:
         """Read the ``actuator:`` mapping of a ride parameter set YAML."""
-        with Path(path).open(encoding="utf-8") as fh:
-            data = yaml.safe_load(fh) or {}
+        data = read_yaml(path, expect=dict)
         act = data.get("actuator", {})
         try:
             return cls(**{k: float(v) for k, v in act.items()})

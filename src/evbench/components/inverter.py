@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import InputError
+from ..core.errors import InputError
 
 SIMPLE_MODE_EFFICIENCY = 0.97  # average inverter efficiency on a cycle (assumption, typical 2020 Si IGBT)
 

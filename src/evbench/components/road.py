@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import InputError
+from ..core.errors import InputError
 
 ISO8608_CLASSES = "ABCDEFGH"
 ISO8608_N0_CYCLES_PER_M = 0.1

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 
-from ..units import G_MPS2
+from ..core.units import G_MPS2
 
 
 def ride_rate_for_frequency(sprung_corner_mass_kg: float, frequency_hz: float) -> float:

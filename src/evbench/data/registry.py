@@ -6,7 +6,7 @@ from functools import cache
 from importlib import resources
 from pathlib import Path
 
-import yaml
+from ..core.yaml_io import read_yaml
 
 _ROOT = Path(str(resources.files("evbench.data")))
 
@@ -19,8 +19,7 @@ def data_path(relative: str) -> Path:
 @cache
 def provenance() -> dict[str, str]:
     """Provenance line of every shipped data file (relative path -> text)."""
-    with (_ROOT / "provenance.yaml").open(encoding="utf-8") as fh:
-        return dict(yaml.safe_load(fh))
+    return dict(read_yaml(_ROOT / "provenance.yaml", expect=dict))
 
 
 def provenance_of(relative: str) -> str:

@@ -50,10 +50,11 @@ from pydantic import Field
 from scipy.optimize import brentq
 
 from ..components import suspension as susp
-from ..errors import InputError
+from ..core.errors import InputError
+from ..core.units import G_MPS2
+from ..models.roll import front_roll_travel_per_accel, series
 from ..params.base import Frozen, PositiveFloat
 from ..params.vehicle import Vehicle
-from ..units import G_MPS2
 
 LARGE_ROLL_STEER_RAD_PER_M = 0.1  # |toe gain| above which the report warns (about 6 deg/m; assumption)
 DESIGNED_NOTE = "designed: seed 000 chassis adaption ({target})"
@@ -220,11 +221,6 @@ def arb_ratio(front_load_frac: float, t: DesignTargets) -> float:
     return max(t.arb_ratio_min, t.arb_ratio_balanced - slope * d)
 
 
-def series(a: float, b: float) -> float:
-    """Series combination of two stiffnesses (seed 000 eq. 20)."""
-    return a * b / (a + b)
-
-
 @dataclass(frozen=True)
 class _Geometry:
     mass_kg: float
@@ -256,42 +252,6 @@ def _geometry(vehicle: Vehicle) -> _Geometry:
         {"front": vehicle.dimensions.track_front_m, "rear": vehicle.dimensions.track_rear_m}, mu,
         {"front": ch.front.tire_vertical_stiffness_n_per_m, "rear": ch.rear.tire_vertical_stiffness_n_per_m},
     )  # fmt: skip
-
-
-def roll_stiffness_budget(vehicle: Vehicle, roll_center_height_m: float | None = None) -> dict[str, float]:
-    """Axle roll stiffnesses of ``vehicle`` as designed by seed 000 eqs. 18-24 (N m/rad) and the resulting
-    body roll gradient (rad per m/s^2): suspension ``susp_f/r``, reduced tyre ``tire_f/r``, series axle
-    ``axle_f/r``, ``total``, ``roll_arm_m`` and ``roll_gradient_rad_per_mps2``."""
-    g = _geometry(vehicle)
-    ch = vehicle.chassis
-    out: dict[str, float] = {}
-    for ax, key in (("front", "f"), ("rear", "r")):
-        a = getattr(ch, ax)
-        h_rc = a.roll_center_height_m if roll_center_height_m is None else roll_center_height_m
-        arm = g.sprung_cg_height_m - h_rc
-        k_s = susp.spring_roll_stiffness(a.spring_rate_n_per_m, g.track[ax]) + a.anti_roll_bar_nm_per_rad  # eq. 19
-        k_t = 0.5 * g.tire_rate[ax] * g.track[ax] ** 2 * arm / g.sprung_cg_height_m  # eq. 18
-        out[f"susp_{key}"], out[f"tire_{key}"], out[f"axle_{key}"] = k_s, k_t, series(k_s, k_t)  # eq. 20
-    h_rc = 0.5 * (ch.front.roll_center_height_m + ch.rear.roll_center_height_m)
-    if roll_center_height_m is not None:
-        h_rc = roll_center_height_m
-    arm = g.sprung_cg_height_m - h_rc
-    out["total"] = out["axle_f"] + out["axle_r"]
-    out["roll_arm_m"] = arm
-    out["roll_gradient_rad_per_mps2"] = susp.roll_gradient(g.sprung_kg, arm, out["total"])  # eqs. 21-23
-    return out
-
-
-def roll_gradient_deg_per_g(vehicle: Vehicle) -> float:
-    """Design-model roll gradient (tyre compliance in series, gravity term), deg/g."""
-    return math.degrees(roll_stiffness_budget(vehicle)["roll_gradient_rad_per_mps2"]) * G_MPS2
-
-
-def front_roll_travel_per_accel(vehicle: Vehicle) -> float:
-    """Front suspension travel of the outer wheel per lateral acceleration, m per m/s^2 (eqs. 30-31)."""
-    b = roll_stiffness_budget(vehicle)
-    susp_roll = b["roll_gradient_rad_per_mps2"] * b["axle_f"] / b["susp_f"]
-    return susp_roll * 0.5 * vehicle.dimensions.track_front_m
 
 
 def single_track_understeer_gradient(vehicle: Vehicle, ks: float, tires=None) -> float:

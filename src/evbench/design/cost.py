@@ -28,9 +28,9 @@ from dataclasses import dataclass
 
 from pydantic import Field, ValidationError
 
+from ..core.units import J_PER_KWH
 from ..params.base import Frozen, NonNegativeFloat, PositiveFloat, validation_error_to_input_error
 from ..params.vehicle import DriveLayout, Vehicle
-from ..units import J_PER_KWH
 
 COS_PHI = 0.9  # inverter apparent power S = P / (eta cos phi); assumption for PM/IM drives
 
@@ -111,7 +111,7 @@ def powertrain_cost(vehicle: Vehicle, model: CostModel = DEFAULT_COST_MODEL) -> 
     Drive-unit power and torque are axle totals; for in-wheel units they are shared by two machines
     (each priced with half the power and torque, plus the fixed cost, times ``in_wheel_premium``).
     """
-    from ..errors import InputError
+    from ..core.errors import InputError
 
     b = vehicle.battery
     chem, fmt = b.chemistry.value, b.cell_format.value

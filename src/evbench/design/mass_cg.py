@@ -27,7 +27,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from ..errors import InputError
+from ..core.errors import InputError
 from ..params.vehicle import DriveLayout, Vehicle
 
 # --- named assumptions -----------------------------------------------------------------------------------

@@ -28,7 +28,7 @@ from functools import cache
 
 import numpy as np
 
-from ..errors import InputError
+from ..core.errors import InputError
 from ..params.vehicle import DriveLayout, Vehicle
 from .packaging.cells import format_statistics
 from .packaging.drive_unit import INVERTER_MASS_PER_KW_KG, gearbox_geometry, machine_geometry

@@ -15,8 +15,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from ..core.units import J_PER_KWH
 from ..params.vehicle import Vehicle
-from ..units import J_PER_KWH
 from .mass_model import MassBreakdown, MassModelFit, predict_mass, shipped_mass_model
 from .packaging.calibration import PackageFactorFit
 from .packaging.layout import Package, PackagingOptions, package
@@ -150,7 +150,7 @@ def reference_vehicle(
 
     ``mass_fit`` and ``factors`` replace the shipped-fleet mass model and package factors (refits on a user's
     fleet: :func:`~evbench.design.mass_model.fit_mass_model`,
-    :func:`~evbench.design.packaging.fit_package_factors`). Raises :class:`~evbench.errors.InputError` when
+    :func:`~evbench.design.packaging.fit_package_factors`). Raises :class:`~evbench.core.errors.InputError` when
     the package geometry does not close.
     """  # fmt: skip
     pkg = package(vehicle, options, package_factor=package_factor, factors=factors)

@@ -23,9 +23,9 @@ from pathlib import Path
 
 import yaml
 
-from ..errors import EvbenchError, InputError
+from ..core.errors import EvbenchError, InputError
+from ..core.units import J_PER_KWH
 from ..params.vehicle import Vehicle
-from ..units import J_PER_KWH
 from .evaluation import PROVIDERS, EvaluationSettings, evaluate
 
 DEFAULT_DEFINITION = "benchmark/default.yaml"

@@ -38,7 +38,7 @@ class EvaluationSettings:
     mode: str = "specified"  # "specified": the vehicle as given; "reference": its state-of-the-art reference
 
     def __post_init__(self) -> None:
-        from ..errors import InputError
+        from ..core.errors import InputError
 
         if self.mode not in EVALUATION_MODES:
             raise InputError(f"unknown mode {self.mode!r}; accepted: {', '.join(EVALUATION_MODES)}", field="mode")
@@ -80,7 +80,7 @@ def evaluate_vehicle(vehicle: Vehicle, settings: EvaluationSettings | None = Non
 
 def evaluate(vehicle: Vehicle, settings: EvaluationSettings | None = None) -> Evaluation:
     """Run every registered provider (or ``settings.providers``) on ``vehicle``."""
-    from ..errors import EvbenchError
+    from ..core.errors import EvbenchError
 
     settings = settings or EvaluationSettings()
     names: Iterable[str] = settings.providers or PROVIDERS.keys()

@@ -16,7 +16,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from ..errors import EvbenchError
+from ..core.errors import EvbenchError
 from ..params.vehicle import Vehicle
 from .evaluation import EvaluationSettings, evaluate
 

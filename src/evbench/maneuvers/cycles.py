@@ -13,9 +13,9 @@ from pathlib import Path
 
 import numpy as np
 
+from ..core.errors import InputError
+from ..core.units import KMH_PER_MPS
 from ..data.registry import data_path, names, provenance_of
-from ..errors import InputError
-from ..units import KMH_PER_MPS
 
 # seed 004 §2.2.3 / shared data README: the TUM tool cuts the WLTC at 1723 s and appends a motorway tail
 ECOTEST_WLTC_CUT_S = 1723.0

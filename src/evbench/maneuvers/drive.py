@@ -12,11 +12,11 @@ from functools import cached_property
 
 import numpy as np
 
-from ..errors import InputError
+from ..core.errors import InputError
+from ..core.units import J_PER_KWH, KMH_PER_MPS
 from ..models import longitudinal as lm
 from ..models.longitudinal_params import LongitudinalArrays, pack_vehicles
 from ..params.vehicle import Vehicle
-from ..units import J_PER_KWH, KMH_PER_MPS
 from .cycles import Cycle, load_cycle
 
 DEFAULT_SETTINGS = lm.LongitudinalSettings()

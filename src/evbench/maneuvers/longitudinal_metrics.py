@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from ..errors import SimulationError
+from ..core.errors import SimulationError
 from ..models.longitudinal import LongitudinalSettings
 from ..params.vehicle import Vehicle
 from .drive import accel_batch, drive

@@ -6,7 +6,7 @@ import math
 
 from ..components.inverter import check_battery_voltage
 from ..components.machine import machine_map_for
-from ..errors import SimulationError
+from ..core.errors import SimulationError
 from ..models.longitudinal import LongitudinalSettings
 from ..params.vehicle import Vehicle
 from .charging import charge_ecm, charge_seed

@@ -29,10 +29,10 @@ from ..control.active_suspension import (
     sas_gain_matrix,
     skyhook_gain_matrix,
 )
+from ..core.errors import InputError
+from ..core.units import KMH_PER_MPS
 from ..data.registry import data_path, names
-from ..errors import InputError
 from ..models import ride as rm
-from ..units import KMH_PER_MPS
 
 SUSPENSIONS = ("passive", "sas", "skyhook", "groundhook")
 ACTUATORS = ("hydraulic", "ideal", "semi-active")
@@ -612,7 +612,7 @@ def compare_conversion(
     }  # fmt: skip
     for name, r in res.items():
         if not r.ok:
-            from ..errors import SimulationError
+            from ..core.errors import SimulationError
 
             raise SimulationError(f"{name}: {r.message}")
     return ConversionComparison(res, {k: list(v) for k, v in d.get("table4", {}).items()})

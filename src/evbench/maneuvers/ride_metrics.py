@@ -8,9 +8,9 @@ model, see :func:`evbench.models.ride.body_bounce_and_wheel_hop_hz`).
 
 from __future__ import annotations
 
-from ..errors import SimulationError
+from ..core.errors import SimulationError
+from ..core.units import KMH_PER_MPS
 from ..models.ride import body_bounce_and_wheel_hop_hz
-from ..units import KMH_PER_MPS
 from .ride import RideScenario, full_car_from_vehicle, ride
 
 EVALUATION_SCENARIO = RideScenario(road="iso8608:C", speed_mps=80.0 / KMH_PER_MPS, duration_s=30.0, seed=2631)

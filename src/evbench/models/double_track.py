@@ -32,7 +32,7 @@ from numba import njit
 
 from ..components.tire.kernel import borrowed_view, tire_forces
 from ..components.tire.magic_formula import fast_atan, fast_sincos
-from ..units import G_MPS2
+from ..core.units import G_MPS2
 
 WHEELS = ("fl", "fr", "rl", "rr")
 LOAD_TRANSFER_TAU_S = 0.005

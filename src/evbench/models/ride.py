@@ -26,8 +26,8 @@ import numpy as np
 from numba import njit
 
 from ..components.hydraulic_actuator import actuator_force_rate, spool_rate
-from ..errors import InputError
-from ..units import G_MPS2
+from ..core.errors import InputError
+from ..core.units import G_MPS2
 
 FL, FR, RL, RR = range(4)
 CORNERS = ("fl", "fr", "rl", "rr")

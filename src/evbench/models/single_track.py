@@ -18,7 +18,7 @@ import numpy as np
 from numba import njit
 
 from ..components.tire.kernel import tire_forces
-from ..units import G_MPS2
+from ..core.units import G_MPS2
 
 
 class LinearSingleTrack(NamedTuple):

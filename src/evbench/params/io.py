@@ -17,14 +17,15 @@ from typing import Any
 import yaml
 from pydantic import ValidationError
 
+from ..core.errors import InputError
+from ..core.units import to_si_key
+from ..core.yaml_io import read_yaml
 from ..data.registry import data_path, names
-from ..errors import InputError
-from ..units import to_si_key
 from .base import validation_error_to_input_error
 from .spec_sheet import read_spec_sheet, vehicle_from_spec
 from .vehicle import Vehicle
 
-# SI suffix -> I/O suffix used when writing files (the reverse of evbench.units.IO_SUFFIXES)
+# SI suffix -> I/O suffix used when writing files (the reverse of evbench.core.units.IO_SUFFIXES)
 _OUT_SUFFIX = {"_j": ("_kwh", 1 / 3.6e6), "_w": ("_kw", 1e-3), "_radps": ("_rpm", 60 / (2 * 3.141592653589793)),
                "_mps": ("_kmh", 3.6)}  # fmt: skip
 _KEEP = {"regen_max_decel_mps2"}
@@ -85,19 +86,6 @@ def vehicle_from_dict(data: dict[str, Any], source: str) -> Vehicle:
         return Vehicle.model_validate(_to_si(body, source))
     except ValidationError as exc:
         raise validation_error_to_input_error(exc, source) from None
-
-
-def read_yaml(path: str | Path) -> Any:
-    """Parse a YAML file; a missing file or bad YAML raises a one-line :class:`InputError`."""
-    p = Path(path)
-    if not p.is_file():
-        raise InputError("file not found", source=str(path))
-    try:
-        return yaml.safe_load(p.read_text(encoding="utf-8"))
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}" if mark else ""
-        raise InputError(f"not valid YAML{where}", source=str(path)) from None
 
 
 def read_vehicle_file(path: str | Path) -> Vehicle:

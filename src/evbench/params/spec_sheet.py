@@ -1,7 +1,7 @@
 """Spec-sheet import: one row a vehicle, the exact column names of ``shared/data/fleet/specs.csv``.
 
 Empty cells are estimated (fleet regression or documented default, see :mod:`evbench.params.estimate`)
-and recorded in ``Vehicle.estimated``. Bad cells raise a one-line :class:`~evbench.errors.InputError`
+and recorded in ``Vehicle.estimated``. Bad cells raise a one-line :class:`~evbench.core.errors.InputError`
 naming file, row and column.
 """
 
@@ -14,12 +14,12 @@ from pathlib import Path
 
 from pydantic import ValidationError
 
-from ..errors import InputError
-from ..units import J_PER_KWH, KMH_PER_MPS, RADPS_PER_RPM
+from ..components.tire.size import parse_tire_size
+from ..core.errors import InputError
+from ..core.units import J_PER_KWH, KMH_PER_MPS, RADPS_PER_RPM
 from . import estimate as est
 from .base import validation_error_to_input_error
 from .chassis import estimate_chassis
-from .tire_size import parse_tire_size
 from .vehicle import BodyType, CellChemistry, CellFormat, MotorType, Vehicle
 
 NUMERIC_COLUMNS = (

@@ -13,9 +13,9 @@ from functools import cached_property
 
 from pydantic import Field, ValidationError, field_validator, model_validator
 
+from ..components.tire.size import TireGeometry, parse_tire_size
 from .base import Efficiency, Fraction, Frozen, NonNegativeFloat, PositiveFloat, validation_error_to_input_error
 from .chassis import Chassis
-from .tire_size import TireGeometry, parse_tire_size
 
 
 class MotorType(StrEnum):
@@ -369,6 +369,6 @@ def _list_index(items: list, key: str, path: str) -> int:
     for i, item in enumerate(items):
         if isinstance(item, dict) and item.get("axle") in (key, Axle(key) if key in ("front", "rear") else None):
             return i
-    from ..errors import InputError
+    from ..core.errors import InputError
 
     raise InputError(f"no list item {key!r}", field=path)

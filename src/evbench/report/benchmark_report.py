@@ -300,7 +300,7 @@ def _weights_table(result) -> str:
 
 def render_html(result) -> str:
     """The report as one self-contained HTML string (plots embedded as base64 PNG)."""
-    from .. import __version__
+    from ..core.version import __version__
 
     tmpl = Template(resources.files("evbench.report").joinpath("templates/benchmark_report.html").read_text("utf-8"))
     ranked = [v for v in result.vehicles if v.rank]

@@ -159,7 +159,7 @@ def plot_package(pkg, path: str | Path | None = None):
     if path is not None:
         p = Path(path)
         if p.suffix.lower() not in (".png", ".svg", ".pdf"):
-            from ..errors import InputError
+            from ..core.errors import InputError
 
             raise InputError("plot file must end in .png, .svg or .pdf", source=str(path))
         p.parent.mkdir(parents=True, exist_ok=True)

@@ -37,12 +37,12 @@ from typing import Any
 
 from pydantic import ValidationError
 
-from ..errors import InputError
+from ..core.errors import InputError
+from ..core.units import J_PER_KWH, RADPS_PER_RPM
 from ..params import estimate as est
 from ..params.base import validation_error_to_input_error
 from ..params.chassis import estimate_chassis
 from ..params.vehicle import CellChemistry, CellFormat, DriveLayout, MotorType, Vehicle
-from ..units import J_PER_KWH, RADPS_PER_RPM
 
 TOPOLOGIES: dict[str, tuple[tuple[str, ...], str]] = {
     "FWD": (("front",), "central"),

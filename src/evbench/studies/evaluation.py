@@ -81,7 +81,7 @@ def _check(metrics: Any, required: Sequence[str]) -> tuple[dict[str, float] | No
 
 
 def _error_text(exc: BaseException) -> str:
-    from ..errors import EvbenchError
+    from ..core.errors import EvbenchError
 
     if isinstance(exc, EvbenchError):
         return f"{type(exc).__name__}: {exc}"
@@ -212,7 +212,7 @@ def steady_state_metrics(vehicle: Vehicle) -> dict[str, float]:
 
 def raise_missing(required: Sequence[str], metrics: Mapping[str, Any], failures: str) -> None:
     """Raise a :class:`SimulationError` naming the missing metrics and the provider failures."""
-    from ..errors import SimulationError
+    from ..core.errors import SimulationError
 
     missing = [k for k in required if k not in metrics]
     raise SimulationError(f"metric(s) not produced: {', '.join(missing)} ({failures})")
@@ -226,7 +226,7 @@ def evaluate_metrics_batch(vehicles: Sequence[Vehicle], options: Mapping[str, An
     """
     import numpy as np
 
-    from ..errors import SimulationError
+    from ..core.errors import SimulationError
     from ..evaluate.evaluation import PROVIDERS
 
     providers = options.get("providers")

@@ -22,7 +22,7 @@ from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 from typing import Any
 
-from ..errors import InputError
+from ..core.errors import InputError
 
 EXECUTORS = ("serial", "local", "dask")
 WAIT_FOR_WORKERS_S = 60.0

@@ -17,8 +17,8 @@ from functools import partial
 from pathlib import Path
 from typing import Any
 
-from .. import __version__
-from ..errors import InputError
+from ..core.errors import InputError
+from ..core.version import __version__
 from .evaluation import EvalJob, run_chunk
 from .executors import Executor, TaskFailure, make_executor
 from .space import OptimizeMethod, SensitivityMethod, Study

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import InputError
+from ..core.errors import InputError
 
 Point = dict[str, Any]
 MAX_GRID_POINTS = 10_000_000

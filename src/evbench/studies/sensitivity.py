@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from ..errors import InputError, SimulationError
+from ..core.errors import InputError, SimulationError
 from .sampling import points_from_unit
 from .space import SensitivityMethod
 

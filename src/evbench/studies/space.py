@@ -18,7 +18,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import Field, ValidationError, field_validator, model_validator
 
-from ..errors import InputError
+from ..core.errors import InputError
 from ..params.base import Frozen, validation_error_to_input_error
 
 
@@ -293,7 +293,7 @@ def study_from_dict(data: dict, source: str = "<study>") -> Study:
 
 def load_study(path: str | Path) -> Study:
     """Read a study YAML file (see ``examples/powertrain_study.yaml``)."""
-    from ..params.io import read_yaml
+    from ..core.yaml_io import read_yaml
 
     study = study_from_dict(read_yaml(path), str(path))
     base = study.base

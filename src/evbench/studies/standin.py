@@ -15,7 +15,7 @@ longitudinal provider, values only indicative):
 
 Options for tests: ``delay_s`` (sleep per evaluation), ``nan_above_power_kw`` (return NaN consumption
 above that total power), ``fail_above_power_kw`` (raise). A vehicle that cannot reach 100 km/h raises
-:class:`~evbench.errors.SimulationError`.
+:class:`~evbench.core.errors.SimulationError`.
 """
 
 from __future__ import annotations
@@ -27,9 +27,9 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import SimulationError
+from ..core.errors import SimulationError
+from ..core.units import G_MPS2, J_PER_KWH
 from ..params.vehicle import DriveLayout, Vehicle
-from ..units import G_MPS2, J_PER_KWH
 
 AIR_DENSITY_KGPM3 = 1.20
 WLTC_EFFECTIVE_SPEED_MPS = 12.9  # sqrt(mean v^2) of the WLTC class 3b, ~46.5 km/h

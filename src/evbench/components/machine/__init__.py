@@ -43,7 +43,7 @@ def machine_map_for(drive_unit, model: str = "scaled", dc_voltage_v: float | Non
     """
     n = drive_unit.n_machines
     if model == "ipm":
-        from ...errors import InputError
+        from ...core.errors import InputError
         from .ipm import ipm_from_rating, ipm_map
 
         if dc_voltage_v is None:
@@ -61,7 +61,7 @@ def machine_map_for(drive_unit, model: str = "scaled", dc_voltage_v: float | Non
             drive_unit.max_speed_radps,
         )
     else:
-        from ...errors import InputError
+        from ...core.errors import InputError
 
         raise InputError(f"unknown machine model {model!r}; accepted: {', '.join(MACHINE_MODELS)}", field="model")
     return single.scaled(n)

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from ...errors import InputError
+from ...core.errors import InputError
 from .maps import STANDARD_SPEED_POINTS, STANDARD_TORQUE_POINTS, MachineMap
 
 SQRT3 = math.sqrt(3.0)

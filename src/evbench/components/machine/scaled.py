@@ -43,7 +43,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ...errors import InputError
+from ...core.errors import InputError
 from .maps import STANDARD_SPEED_POINTS, STANDARD_TORQUE_POINTS, MachineMap
 
 ALUMINIUM_DENSITY_KGPM3 = 2700.0  # housing material

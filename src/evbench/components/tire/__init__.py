@@ -6,23 +6,26 @@ camber_rad=0.0)`` returns Fx, Fy, Mz in the ISO W-axis convention (positive slip
 
 from __future__ import annotations
 
-from .coefficients import MFCoefficients
-from .kernel import LINEAR, MAGIC_FORMULA, QUADRATIC, SimpleTireParams, tire_forces
-from .tir import TirData, parse_tir_text, read_tir
-from .tire import (
-    SHIPPED,
-    MagicFormulaTire,
-    SimpleTire,
-    TireForces,
-    default_tire,
-    linear_tire,
-    load_tire,
-    quadratic_tire,
-    tires_for_vehicle,
-)
+from importlib import import_module
+from typing import Any
 
-__all__ = [
-    "LINEAR", "MAGIC_FORMULA", "QUADRATIC", "SHIPPED", "MFCoefficients", "MagicFormulaTire", "SimpleTire",
-    "SimpleTireParams", "TirData", "TireForces", "default_tire", "linear_tire", "load_tire", "parse_tir_text",
-    "quadratic_tire", "read_tir", "tire_forces", "tires_for_vehicle",
-]  # fmt: skip
+_LAZY = {
+    "MFCoefficients": "coefficients",
+    "LINEAR": "kernel", "MAGIC_FORMULA": "kernel", "QUADRATIC": "kernel", "SimpleTireParams": "kernel",
+    "tire_forces": "kernel",
+    "TirData": "tir", "parse_tir_text": "tir", "read_tir": "tir",
+    "SHIPPED": "tire", "MagicFormulaTire": "tire", "SimpleTire": "tire", "TireForces": "tire",
+    "default_tire": "tire", "linear_tire": "tire", "load_tire": "tire", "quadratic_tire": "tire",
+    "tires_for_vehicle": "tire",
+    "TireGeometry": "size", "parse_tire_size": "size",
+}  # fmt: skip
+
+
+def __getattr__(name: str) -> Any:
+    # names load on first use, so that importing the tyre size parser does not import numba
+    if name in _LAZY:
+        return getattr(import_module(f"{__name__}.{_LAZY[name]}"), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+__all__ = sorted(_LAZY)

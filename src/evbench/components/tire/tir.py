@@ -2,7 +2,7 @@
 
 The format: ``[SECTION]`` headers, ``KEY = value $comment`` lines, comments starting with ``!`` or ``$``,
 and tabular sections (``[SHAPE]``) whose rows are skipped. Values are numbers or quoted strings.
-Bad input raises :class:`~evbench.errors.InputError` naming the file, the key and the line.
+Bad input raises :class:`~evbench.core.errors.InputError` naming the file, the key and the line.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ...errors import InputError
+from ...core.errors import InputError
 from .coefficients import (
     GENERIC_GROUP_VALUES,
     GROUPS,

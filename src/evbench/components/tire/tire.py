@@ -16,7 +16,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ...errors import InputError
+from ...core.errors import InputError
 from . import magic_formula as mf
 from .coefficients import MFCoefficients
 from .kernel import LINEAR, MAGIC_FORMULA, QUADRATIC, SimpleTireParams, placeholder_params, tire_forces
@@ -153,7 +153,7 @@ class MagicFormulaTire:
         (D/D_ref); vertical stiffness ~ F_z0 / sidewall^0.5 relative to the reference. Friction, shape
         and load-normalised stiffness coefficients are kept (they are per unit of F_z0 or R0).
         """
-        from ...params.tire_size import parse_tire_size
+        from .size import parse_tire_size
 
         g = parse_tire_size(size)
         c = self.coefficients

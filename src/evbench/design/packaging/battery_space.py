@@ -8,7 +8,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from ...errors import InputError
+from ...core.errors import InputError
 from . import defaults as d
 from .drive_unit import DriveUnitPackage
 

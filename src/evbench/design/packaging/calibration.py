@@ -14,7 +14,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field
 from functools import cache
 
-from ...errors import InputError
+from ...core.errors import InputError
 from ...params.vehicle import Vehicle
 from . import defaults as d
 from .cells import FillArea, package_factor_for_energy

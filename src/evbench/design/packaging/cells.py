@@ -15,10 +15,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cache
 
-import yaml
-
+from ...core.errors import InputError
+from ...core.yaml_io import read_yaml
 from ...data.registry import data_path
-from ...errors import InputError
 from . import defaults as d
 
 
@@ -69,7 +68,7 @@ class FormatStatistics:
 @cache
 def cell_database() -> tuple[CellSpec, ...]:
     """All cells of ``data/cells.yaml`` (SI units)."""
-    raw = yaml.safe_load(data_path("cells.yaml").read_text(encoding="utf-8"))
+    raw = read_yaml(data_path("cells.yaml"), expect=dict)
     out = []
     for fmt, cells in raw.items():
         for c in cells:

@@ -21,10 +21,9 @@ from dataclasses import dataclass, field, fields, replace
 from functools import cache
 from typing import TYPE_CHECKING
 
-import yaml
-
+from ...core.errors import InputError
+from ...core.yaml_io import read_yaml
 from ...data.registry import data_path
-from ...errors import InputError
 from ...params.vehicle import Axle, DriveLayout, Vehicle
 from . import defaults as d
 from .battery_space import (
@@ -104,7 +103,7 @@ class PackagingOptions:
 @cache
 def vehicle_package_data() -> dict[str, dict]:
     """Per-vehicle package facts of ``data/packaging/vehicles.yaml`` (id -> dict)."""
-    return yaml.safe_load(data_path("packaging/vehicles.yaml").read_text(encoding="utf-8")) or {}
+    return read_yaml(data_path("packaging/vehicles.yaml"), expect=dict)
 
 
 @dataclass(frozen=True)
@@ -216,7 +215,7 @@ def package(
 
     ``package_factor`` (cell pitch / cell size) and ``net_over_gross`` default to the shipped-fleet fits;
     ``factors`` replaces the shipped package-factor fit (e.g. one refitted on a user's fleet).
-    Geometry that does not close raises :class:`~evbench.errors.InputError` naming the chain.
+    Geometry that does not close raises :class:`~evbench.core.errors.InputError` naming the chain.
     """  # fmt: skip
     opts = options or PackagingOptions()
     space = _space(vehicle, opts)

@@ -22,8 +22,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ...models.roll import roll_stiffness_budget
 from ...params.vehicle import Vehicle
-from ..chassis_adaption import DesignTargets, design_chassis, roll_stiffness_budget
+from ..chassis_adaption import DesignTargets, design_chassis
 from ..mass_cg import Component, MassRollup, apply_rollup, mass_rollup
 from ._common import default_targets as _default_targets
 from ._common import finite
@@ -96,8 +97,8 @@ class LaneChange:
 
 def lane_change(vehicle: Vehicle, steering_amplitude_rad: float, speed_mps: float = SPEED_MPS) -> LaneChange:
     """Open-loop single-sine lane change of the linear single-track + roll model (see module docstring)."""
+    from ...core.units import G_MPS2
     from ...models.single_track import linear_single_track
-    from ...units import G_MPS2
 
     lst = linear_single_track(vehicle)
     A2, B2, _, _ = lst.state_space(speed_mps)

@@ -28,10 +28,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ...core.units import KMH_PER_MPS
 from ...params.vehicle import DriveLayout, Vehicle
-from ...units import KMH_PER_MPS
 from ..chassis_adaption import DesignTargets, design_chassis
-from ..mass_cg import Component, MassRollup, apply_rollup, mass_rollup
+from ..variants import in_wheel_conversion
 from ._common import default_targets as _default_targets
 from ._common import finite, with_chassis_of
 from .quasi_static import steady_state_cornering
@@ -39,53 +39,8 @@ from .quasi_static import steady_state_cornering
 DEFAULT_VEHICLE = "tesla_m3_srp_2021"
 RADIUS_M = 50.0  # constant radius of the cornering-while-accelerating test (assumption)
 LATERAL_ACCELS_MPS2 = (1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0)
-IN_WHEEL_GEARBOX_EFFICIENCY = 0.99  # direct drive: bearings only (assumption)
 SPEEDS_KMH = np.linspace(5.0, 120.0, 116)
 CASES = ("on_board", "in_wheel", "in_wheel_fixed")
-
-
-def in_wheel_variant(vehicle: Vehicle) -> Vehicle:
-    """Four in-wheel machines replacing the central drive unit(s): same total power and wheel torque, split
-    equally over the axles; roll-up mass/CG/inertias updated (not chassis-designed yet)."""
-    from ...components.machine.scaled import added_unsprung_mass_kg, scaled_machine_for
-    from ...params.vehicle import Axle, DriveUnit
-
-    power = sum(du.peak_power_w for du in vehicle.drive_units)
-    wheel_torque = sum(du.peak_torque_nm * du.gear_ratio for du in vehicle.drive_units)
-    r = min(vehicle.tires.front.dynamic_radius_m, vehicle.tires.rear.dynamic_radius_m)
-    w_max = vehicle.max_speed_mps / r * 1.02
-    ref = vehicle.drive_units[0]
-    units = []
-    for axle in (Axle.FRONT, Axle.REAR):
-        du = DriveUnit(axle=axle, motor_type=ref.motor_type, layout=DriveLayout.IN_WHEEL, peak_power_w=power / 2,
-                       peak_torque_nm=wheel_torque / 2, max_speed_radps=max(w_max, power / wheel_torque * 1.01),
-                       gear_ratio=1.0, gearbox_efficiency=IN_WHEEL_GEARBOX_EFFICIENCY,
-                       inverter_efficiency=ref.inverter_efficiency, rotor_inertia_kgm2=0.0)  # fmt: skip
-        m = scaled_machine_for(du)
-        units.append(du.model_copy(update={"rotor_inertia_kgm2": 2 * m.rotor_inertia_kgm2}))
-    added = {u.axle.value: added_unsprung_mass_kg(u) for u in units}
-    roll = mass_rollup(vehicle)
-    comps: list[Component] = []
-    for c in roll.components:
-        if c.name.startswith("drive_unit_"):
-            continue  # the central unit leaves the body
-        if c.name.startswith("wheel_"):
-            axle = c.name.split("_")[1]
-            c = Component(**{**c.__dict__, "mass_kg": c.mass_kg + added[axle]})
-        comps.append(c)
-    new = MassRollup(tuple(comps), roll.wheelbase_m, roll.battery_x_bounds_m)
-    dm = new.total_mass_kg - roll.total_mass_kg
-    changes = {
-        "drive_units": [u.model_dump() for u in units],
-        "mass.test_mass_kg": vehicle.mass.test_mass_kg + dm,
-        "mass.curb_mass_kg": vehicle.mass.curb_mass_kg + dm,
-        "chassis.front.unsprung_mass_kg": vehicle.chassis.front.unsprung_mass_kg + added["front"],
-        "chassis.rear.unsprung_mass_kg": vehicle.chassis.rear.unsprung_mass_kg + added["rear"],
-        "id": f"{vehicle.id}_in_wheel",
-        "name": f"{vehicle.name} (4 in-wheel machines)",
-    }
-    v = vehicle.with_changes(changes, note="in-wheel concept (design.studies.in_wheel)")
-    return apply_rollup(v, new)
 
 
 def _wheel_mu(tire, fz: np.ndarray) -> np.ndarray:
@@ -291,7 +246,7 @@ def run_in_wheel(vehicle: Vehicle | None = None, targets: DesignTargets | None =
     base = vehicle if vehicle is not None else load_vehicle(DEFAULT_VEHICLE)
     t = targets or _default_targets()
     on_board, _ = design_chassis(base, t)
-    iw_shell = in_wheel_variant(base)
+    iw_shell = in_wheel_conversion(base)
     in_wheel, _ = design_chassis(iw_shell, t)
     fixed = with_chassis_of(iw_shell, on_board)
     vehicles = {"on_board": on_board, "in_wheel": in_wheel, "in_wheel_fixed": fixed}
@@ -313,4 +268,4 @@ def run_in_wheel(vehicle: Vehicle | None = None, targets: DesignTargets | None =
     return InWheelResult(vehicles, accel, curves, sine, handling)
 
 
-__all__ = ["InWheelResult", "accel_while_cornering", "in_wheel_variant", "run_in_wheel"]
+__all__ = ["InWheelResult", "accel_while_cornering", "in_wheel_conversion", "run_in_wheel"]

@@ -25,8 +25,8 @@ from enum import StrEnum
 
 import numpy as np
 
+from ...core.units import G_MPS2, KMH_PER_MPS
 from ...params.vehicle import Vehicle
-from ...units import G_MPS2, KMH_PER_MPS
 from ..chassis_adaption import DesignTargets, UndersteerModel, design_chassis
 from ._common import finite, vary_mass_and_split, with_chassis_of
 from .quasi_static import SteadyStateCurve, equivalent_single_track, steady_state_cornering
@@ -290,7 +290,7 @@ def run_parameter_adaption(
     base_in = vehicle if vehicle is not None else load_vehicle(DEFAULT_VEHICLE)
     t = targets or DesignTargets()
     if model == StudyModel.DOUBLE_TRACK and tires is not None:
-        from ...errors import InputError
+        from ...core.errors import InputError
 
         raise InputError("custom tyres are supported with model='quasi_static' only", field="tires")
     if model == StudyModel.DOUBLE_TRACK:

@@ -7,7 +7,7 @@ algebraically instead of simulating it:
 * axle side forces from the moment balance F_yf = m a_y b/l, F_yr = m a_y a/l (drive forces neglected);
 * sprung-mass roll about the roll axis with the gravity term, split over the axles by their series
   (suspension + reduced tyre) roll stiffness exactly as in the seed-000 design model
-  (``chassis_adaption.roll_stiffness_budget``), plus the roll-centre (link) and unsprung load transfer
+  (``models.roll.roll_stiffness_budget``), plus the roll-centre (link) and unsprung load transfer
   -> per-wheel vertical loads (a lifted wheel is clipped at zero);
 * roll steer: toe change = toe gain x suspension travel (outer wheel compresses by phi_S t/2);
 * tyres: Magic Formula (symmetric copy of the vehicle's default tyres), one slip angle per axle solved so
@@ -26,8 +26,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ...core.units import G_MPS2
+from ...models.roll import roll_stiffness_budget
 from ...params.vehicle import Vehicle
-from ...units import G_MPS2
 
 LINEAR_RANGE_MPS2 = 4.0  # upper end of the linear range used for the gradients
 LINEAR_RANGE_START_MPS2 = 0.5
@@ -127,7 +128,6 @@ def steady_state_cornering(
     in the returned channels.
     """
     from ...components.tire import tires_for_vehicle
-    from ..chassis_adaption import roll_stiffness_budget
 
     ay = np.arange(0.25, 12.01, 0.25) if lateral_accel_mps2 is None else np.asarray(lateral_accel_mps2, float)
     tf, tr = tires if tires is not None else tires_for_vehicle(vehicle)

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from dataclasses import fields
 
-from ...errors import InputError
+from ...core.errors import InputError
 from .course import AcceleratingCornering, DoubleLaneChange, Fishhook, Slalom
 from .result import HandlingResult
 from .setup import HandlingSetup, as_setup, setup_for
@@ -55,17 +55,10 @@ def maneuver_from_dict(data: dict):
 
 def load_maneuver(path) -> object:
     """Manoeuvre from a YAML/JSON file with ``maneuver: NAME`` and its parameters."""
-    from pathlib import Path
+    from ...core.yaml_io import read_yaml
 
-    import yaml
-
-    p = Path(path)
-    try:
-        data = yaml.safe_load(p.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise InputError(f"cannot read manoeuvre file: {exc.strerror}", source=str(p)) from None
-    except yaml.YAMLError as exc:
-        raise InputError(f"not valid YAML: {str(exc).splitlines()[0]}", source=str(p)) from None
+    p = str(path)
+    data = read_yaml(path)
     if not isinstance(data, dict):
         raise InputError("expected a mapping with 'maneuver: NAME' and parameters", source=str(p))
     try:

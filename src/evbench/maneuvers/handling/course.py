@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...control.driver import path_from_points
-from ...units import KMH_PER_MPS
+from ...core.units import KMH_PER_MPS
 from .common import run, speed_coast, speed_constant, speed_track, steer_fishhook, steer_path, steer_table
 from .result import HandlingResult
 from .setup import as_setup

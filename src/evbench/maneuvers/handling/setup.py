@@ -5,9 +5,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, replace
 
+from ...components.drivetrain import Drivetrain
 from ...control.driver import DEFAULT_DRIVER, DriverParams
 from ...models.double_track import DoubleTrackParams, double_track_params
-from .simulate import Drivetrain, Limits
+from .simulate import Limits
 
 BRAKE_FRONT_SHARE = 0.7  # friction brake balance (assumption: typical passenger car)
 DEFAULT_LIMITS = Limits(beta_max_rad=math.radians(20.0), roll_max_rad=math.radians(20.0), v_min_mps=1.0)
@@ -60,7 +61,7 @@ def setup_for(vehicle, tires=None, *, dt_s: float = 1e-3, driver: DriverParams =
               with_mz: bool = True, rolling_resistance: float | None = None) -> HandlingSetup:  # fmt: skip
     """Handling setup of ``vehicle`` (tyres default to its ISO sizes scaled from the 245/40 R18 file)."""
     from ...components.tire import tires_for_vehicle
-    from ...errors import InputError
+    from ...core.errors import InputError
 
     if not 1e-4 <= dt_s <= 5e-3:
         raise InputError(f"time step {dt_s} s outside 0.0001-0.005 s", field="dt_s")

@@ -14,8 +14,10 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
+from ...components.drivetrain import wheel_torques
 from ...components.tire.kernel import borrowed_view
 from ...control.driver import preview_steer, speed_pi, steer_actuate, table_value
+from ...core.units import G_MPS2
 from ...models.double_track import (
     A_BETA,
     A_N,
@@ -34,7 +36,6 @@ from ...models.double_track import (
     derivatives_into,
     rk4_step_into,
 )  # fmt: skip
-from ...units import G_MPS2
 
 STEER_TABLE, STEER_PATH, STEER_FISHHOOK = 0, 1, 2
 SPEED_COAST, SPEED_TRACK = 0, 1
@@ -69,53 +70,12 @@ class SpeedInput(NamedTuple):
     table_v_mps: np.ndarray
 
 
-class Drivetrain(NamedTuple):
-    """Axle torque limits at the wheels and the split of a total torque demand (SI)."""
-
-    drive_front_share: float
-    torque_max_front_nm: float  # axle, at the wheels
-    power_max_front_w: float
-    torque_max_rear_nm: float
-    power_max_rear_w: float
-    brake_front_share: float
-    wheel_radius_m: float
-
-
 class Limits(NamedTuple):
     """Stop criteria."""
 
     beta_max_rad: float
     roll_max_rad: float
     v_min_mps: float
-
-
-@njit(cache=True)
-def _axle_torque(demand, t_max, p_max, omega):
-    if demand <= 0.0:
-        return demand
-    lim = t_max
-    if omega > 1.0:
-        lim = min(lim, p_max / omega)
-    return min(demand, lim)
-
-
-@njit(cache=True)
-def wheel_torques(total_nm, x, tr):
-    """Per-wheel torques FL, FR, RL, RR from a total demand: drive split by axle (equal left/right, open
-    differential or two in-wheel machines), limited by each axle's torque/power envelope; braking split by
-    ``brake_front_share`` (friction brakes, unlimited)."""
-    out = np.zeros(4)
-    if total_nm >= 0.0:
-        wf = 0.5 * (x[S_OMEGA] + x[S_OMEGA + 1])
-        wr = 0.5 * (x[S_OMEGA + 2] + x[S_OMEGA + 3])
-        tf = _axle_torque(total_nm * tr.drive_front_share, tr.torque_max_front_nm, tr.power_max_front_w, wf)
-        trr = _axle_torque(total_nm * (1.0 - tr.drive_front_share), tr.torque_max_rear_nm, tr.power_max_rear_w, wr)
-    else:
-        tf = total_nm * tr.brake_front_share
-        trr = total_nm * (1.0 - tr.brake_front_share)
-    out[0] = out[1] = 0.5 * tf
-    out[2] = out[3] = 0.5 * trr
-    return out
 
 
 @njit(cache=True)
@@ -188,7 +148,7 @@ def simulate(x0, p, cf, sf, cr, sr, dt_s, n_steps, steer, speed, drv, tr, lim, w
             a_cmd, integral = speed_pi(v_ref, x[S_VX], integral, dt_s, drv)
             f_res = 0.5 * p.air_density_kgpm3 * p.cda_m2 * x[S_VX] ** 2 + p.rolling_resistance * p.mass_kg * G_MPS2
             total = (p.mass_kg * (a_cmd + a_ref) + f_res) * tr.wheel_radius_m
-        tq = wheel_torques(total, x, tr)
+        tq = wheel_torques(total, 0.5 * (x[S_OMEGA] + x[S_OMEGA + 1]), 0.5 * (x[S_OMEGA + 2] + x[S_OMEGA + 3]), tr)
         for j in range(4):
             u[U_TORQUE + j] = tq[j]
         us[k] = u

@@ -14,7 +14,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from ...control.driver import path_from_points
-from ...units import G_MPS2, KMH_PER_MPS
+from ...core.units import G_MPS2, KMH_PER_MPS
 from .common import linear_fit, moving_average, run, speed_constant, speed_track, steer_path, steer_table
 from .result import HandlingResult
 from .setup import as_setup

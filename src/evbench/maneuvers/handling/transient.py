@@ -15,7 +15,7 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from ...units import KMH_PER_MPS
+from ...core.units import KMH_PER_MPS
 from .common import run, speed_constant, steer_table
 from .result import HandlingResult
 from .setup import as_setup

@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from ..errors import InputError
+from ...core.errors import InputError
 
 _INCH_M = 0.0254
 _ISO_RE = re.compile(
