@@ -16,7 +16,21 @@ from .vehicle import (
 )
 
 __all__ = [
-    "Axle", "Battery", "BodyType", "CellChemistry", "CellFormat", "DriveLayout", "DriveUnit", "MotorType",
-    "Tire", "Vehicle", "builtin_vehicles", "load_vehicle", "read_spec_sheet", "read_vehicle_file",
-    "vehicle_from_spec", "vehicle_to_dict", "write_vehicle_file",
-]  # fmt: skip
+    "Axle",
+    "Battery",
+    "BodyType",
+    "CellChemistry",
+    "CellFormat",
+    "DriveLayout",
+    "DriveUnit",
+    "MotorType",
+    "Tire",
+    "Vehicle",
+    "builtin_vehicles",
+    "load_vehicle",
+    "read_spec_sheet",
+    "read_vehicle_file",
+    "vehicle_from_spec",
+    "vehicle_to_dict",
+    "write_vehicle_file",
+]

@@ -1,7 +1,7 @@
 """Chassis parameters: suspension per axle, steering, inertias, seat position (SI).
 
 The spec-sheet import fills these with a simple documented rule set (:func:`estimate_chassis`); the
-automatic chassis parameterisation of seed 000 (design layer) replaces them deliberately.
+automatic chassis parameterisation of Angerer et al. (2019) (design layer) replaces them deliberately.
 Sign conventions: ISO 8855 (x forward, y left, z up); wheel travel positive in bump (compression).
 """
 
@@ -12,6 +12,7 @@ import math
 from pydantic import Field
 
 from ..components import suspension as susp
+from ..core.units import G_MPS2
 from .base import Frozen, NonNegativeFloat, PositiveFloat
 
 
@@ -48,15 +49,15 @@ class Chassis(Frozen):
     seat_y_m: float = Field(description="driver seat lateral position, + left (ISO)")
 
 
-# --- documented defaults of the simple estimate (the design layer offers the full seed-000 adaption) ---
+# --- documented defaults of the simple estimate (the design layer offers the full Angerer et al. (2019) adaption) ---
 RIDE_FREQUENCY_HZ = {"front": 1.3, "rear": 1.4}  # flat-ride rule: rear ~8 % above front
-DAMPING_RATIO = 0.3  # seed 000 Table 1
+DAMPING_RATIO = 0.3  # Angerer et al. (2019), Table 1
 REBOUND_TO_BUMP = 2.0  # rebound : compression damping
 ROLL_GRADIENT_DEG_PER_G = 3.0
 FRONT_ROLL_STIFFNESS_EXTRA = (
-    0.15  # front share = static front load + 15 % (typical 0.55-0.65 front; seed 000 biases further)
+    0.15  # front share = static front load + 15 % (typical 0.55-0.65 front; Angerer et al. (2019) bias further)
 )
-ROLL_CENTER_HEIGHT_M = 0.09  # seed 000: roll centres 90 mm
+ROLL_CENTER_HEIGHT_M = 0.09  # Angerer et al. (2019): roll centres 90 mm
 UNSPRUNG_BASE_KG, UNSPRUNG_PER_KG = 15.0, 0.015  # per wheel: 15 kg + 1.5 % of test mass
 TIRE_VERTICAL_STIFFNESS = 260e3
 TIRE_VERTICAL_DAMPING = 100.0
@@ -78,8 +79,7 @@ def estimate_chassis(
     height_m: float,
     length_m: float,
 ) -> tuple[Chassis, dict[str, str]]:
-    """Simple chassis from mass, load split and dimensions; returns the chassis and estimate notes."""  # fmt: skip
-    g = 9.80665
+    """Simple chassis from mass (kg), load split and dimensions (m); returns the chassis and estimate notes."""
     m_us = UNSPRUNG_BASE_KG + UNSPRUNG_PER_KG * mass_kg
     m_s = mass_kg - 4 * m_us
     corner = {"front": mass_kg * front_frac / 2 - m_us, "rear": mass_kg * (1 - front_frac) / 2 - m_us}
@@ -101,7 +101,7 @@ def estimate_chassis(
             "toe_per_travel_rad_per_m": 0.0,
         }
     roll_arm = max(cg_height_m - ROLL_CENTER_HEIGHT_M, 0.05)
-    grad = math.radians(ROLL_GRADIENT_DEG_PER_G) / g
+    grad = math.radians(ROLL_GRADIENT_DEG_PER_G) / G_MPS2
     k_total = susp.total_roll_stiffness_for_gradient(m_s, roll_arm, grad)
     share = {"front": min(front_frac + FRONT_ROLL_STIFFNESS_EXTRA, 0.8)}
     share["rear"] = 1 - share["front"]

@@ -14,10 +14,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..core.units import KMH_PER_MPS
+
 Row = Mapping[str, object]
 
 # --- documented defaults -------------------------------------------------------------------------
-# Seed 004 Table 1 constant reference efficiencies.
+# Rosenberger et al., Table 1: constant reference efficiencies.
 BATTERY_EFFICIENCY = 0.9627
 INVERTER_EFFICIENCY = 0.9748
 GEARBOX_EFFICIENCY = 0.9564
@@ -40,11 +42,9 @@ WHEEL_GYRATION_FRACTION = 0.45  # J = k m r0^2
 CELL_VOLTAGE_V = {"NMC": 3.65, "NCA": 3.6, "LFP": 3.2}
 CELL_CAPACITY_DEFAULT_AH = {"cylindrical": 4.8, "pouch": 60.0, "prismatic": 78.0}
 PACK_VOLTAGE_DEFAULT_V = 355.0
-DC_MEAN_OVER_MAX_DEFAULT = (
-    0.75  # typical 10-80 % mean/max of 2020-22 BEVs (centre of the seed curves 0.64-0.89); assumption
-)
+DC_MEAN_OVER_MAX_DEFAULT = 0.75  # typical 10-80 % mean/max of 2020-22 BEVs (centre of the four charging curves of Rosenberger et al., 0.64-0.89); assumption
 REGEN_MAX_DECEL_MPS2 = 2.5  # above ~0.25 g the brake blending hands over to friction brakes
-REGEN_FADE_SPEED_MPS = 5.0 / 3.6
+REGEN_FADE_SPEED_MPS = 5.0 / KMH_PER_MPS
 TOP_SPEED_DEFAULT_KMH = 160.0
 TIRE_BY_MASS = ((1500.0, "195/55 R16"), (1900.0, "215/55 R17"), (2300.0, "235/50 R19"), (1e9, "255/45 R20"))
 

@@ -18,7 +18,7 @@ import yaml
 from pydantic import ValidationError
 
 from ..core.errors import InputError
-from ..core.units import to_si_key
+from ..core.units import J_PER_KWH, KMH_PER_MPS, RADPS_PER_RPM, to_si_key
 from ..core.yaml_io import read_yaml
 from ..data.registry import data_path, names
 from .base import validation_error_to_input_error
@@ -26,8 +26,12 @@ from .spec_sheet import read_spec_sheet, vehicle_from_spec
 from .vehicle import Vehicle
 
 # SI suffix -> I/O suffix used when writing files (the reverse of evbench.core.units.IO_SUFFIXES)
-_OUT_SUFFIX = {"_j": ("_kwh", 1 / 3.6e6), "_w": ("_kw", 1e-3), "_radps": ("_rpm", 60 / (2 * 3.141592653589793)),
-               "_mps": ("_kmh", 3.6)}  # fmt: skip
+_OUT_SUFFIX = {
+    "_j": ("_kwh", 1 / J_PER_KWH),
+    "_w": ("_kw", 1e-3),
+    "_radps": ("_rpm", 1 / RADPS_PER_RPM),
+    "_mps": ("_kmh", KMH_PER_MPS),
+}
 _KEEP = {"regen_max_decel_mps2"}
 # sub-trees kept as written: real-vehicle comparison values are stored in their published units
 _VERBATIM = {"real", "estimated"}
@@ -75,8 +79,9 @@ def _to_io(obj: Any) -> Any:
 def vehicle_from_dict(data: dict[str, Any], source: str) -> Vehicle:
     """Validate a vehicle mapping (``{"vehicle": {...}}`` or ``{"spec": {...}}``)."""
     if not isinstance(data, dict) or len(data) != 1 or next(iter(data)) not in ("vehicle", "spec"):
-        raise InputError("top level must be a single key 'vehicle' (full parameters) or 'spec' (a spec row)",
-                         source=source)  # fmt: skip
+        raise InputError(
+            "top level must be a single key 'vehicle' (full parameters) or 'spec' (a spec row)", source=source
+        )
     kind, body = next(iter(data.items()))
     if not isinstance(body, dict):
         raise InputError(f"'{kind}' must be a mapping", source=source)

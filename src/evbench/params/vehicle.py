@@ -215,7 +215,7 @@ class DriveUnit(Frozen):
 
 
 class Battery(Frozen):
-    """Traction battery: energy, cells and the simple-mode efficiency (seed 004 Table 1: 96.27 %)."""
+    """Traction battery: energy, cells and the simple-mode efficiency (Rosenberger et al., Table 1: 96.27 %)."""
 
     gross_energy_j: PositiveFloat
     net_energy_j: PositiveFloat
