@@ -10,6 +10,7 @@ from typing import Annotated
 import typer
 
 from .common import console, fmt, print_json
+from .options import JsonOpt, OutOpt
 
 study_app = typer.Typer(
     help="Design studies: sweeps, sensitivity, multi-objective optimisation; resumable, local or on Dask.",
@@ -56,49 +57,69 @@ def run_cmd(
     scheduler: Annotated[str | None, typer.Option(help="Dask scheduler tcp://host:port (implies dask)")] = None,
     db: Annotated[str | None, typer.Option("--db", help="result database (default: <study name>.db)")] = None,
     retry_failed: Annotated[bool, typer.Option(help="re-evaluate points stored as failed")] = False,
-    json_: Annotated[bool, typer.Option("--json", help="print the summary as JSON, no progress bar")] = False,
+    json_: JsonOpt = False,
 ) -> None:
-    """Run or resume a study: completed points in the database are not evaluated again."""
-    import time
+    """Run or resume a study: completed points in the database are not evaluated again (--json: no bar)."""
+    from contextlib import nullcontext
 
     from ..studies.runner import default_db_path, run_study
     from ..studies.space import load_study
 
     study = load_study(file)
     db_path = db or str(default_db_path(study))
-    if json_:
-        res = run_study(study, executor=executor, workers=workers, scheduler=scheduler, db=db_path,
-                        retry_failed=retry_failed)  # fmt: skip
-    else:
-        bar = _progress_bar()
-        state = {"task": None, "t0": time.perf_counter(), "start": 0}
-
-        def progress(done: int, total: int, failed: int) -> None:
-            if state["task"] is None:
-                state["task"] = bar.add_task(study.name, total=total, completed=done, rate="-", failed=failed)
-                state["start"], state["t0"] = done, time.perf_counter()
-                return
-            dt = time.perf_counter() - state["t0"]
-            rate = (done - state["start"]) / dt if dt > 0 else 0.0
-            bar.update(state["task"], total=total, completed=done, rate=f"{rate:.1f}", failed=failed)
-
-        with bar:
-            res = run_study(study, executor=executor, workers=workers, scheduler=scheduler, db=db_path,
-                            progress=_batched(progress), retry_failed=retry_failed)  # fmt: skip
+    bar = None if json_ else _progress_bar()
+    with bar if bar is not None else nullcontext():
+        res = run_study(
+            study,
+            executor=executor,
+            workers=workers,
+            scheduler=scheduler,
+            db=db_path,
+            progress=None if bar is None else _batched(_bar_progress(bar, study.name)),
+            retry_failed=retry_failed,
+        )
     out = {"study": study.name, "db": db_path, "metrics": res.metrics}
-    if res.stats is not None:
-        out["run"] = {"evaluated": res.stats.evaluated, "skipped": res.stats.skipped, "failed": res.stats.failed,
-                      "wall_s": res.stats.wall_s, "executor": res.stats.executor}  # fmt: skip
+    st = res.stats
+    if st is not None:
+        out["run"] = {
+            "evaluated": st.evaluated,
+            "skipped": st.skipped,
+            "failed": st.failed,
+            "wall_s": st.wall_s,
+            "executor": st.executor,
+        }
     if json_:
         print_json(out)
-    else:
-        c = console()
-        m = res.metrics
-        c.print(f"[bold]{study.name}[/]: {int(m['n_completed'])} completed, {int(m['n_failed'])} failed, "
-                f"{int(m.get('n_pareto', 0))} on the Pareto front -> {db_path}")  # fmt: skip
-        if res.stats is not None:
-            c.print(f"this run: {res.stats.evaluated} evaluated, {res.stats.skipped} already stored, "
-                    f"{fmt(res.stats.rate_per_s, 1)} eval/s on {res.stats.executor}")  # fmt: skip
+        return
+    c = console()
+    m = res.metrics
+    c.print(
+        f"[bold]{study.name}[/]: {int(m['n_completed'])} completed, {int(m['n_failed'])} failed, "
+        f"{int(m.get('n_pareto', 0))} on the Pareto front -> {db_path}"
+    )
+    if st is not None:
+        c.print(
+            f"this run: {st.evaluated} evaluated, {st.skipped} already stored, "
+            f"{fmt(st.rate_per_s, 1)} eval/s on {st.executor}"
+        )
+
+
+def _bar_progress(bar, name: str):
+    """A ``progress(done, total, failed)`` callback that drives ``bar`` (rate from the first call on)."""
+    import time
+
+    state = {"task": None, "t0": time.perf_counter(), "start": 0}
+
+    def progress(done: int, total: int, failed: int) -> None:
+        if state["task"] is None:
+            state["task"] = bar.add_task(name, total=total, completed=done, rate="-", failed=failed)
+            state["start"], state["t0"] = done, time.perf_counter()
+            return
+        dt = time.perf_counter() - state["t0"]
+        rate = (done - state["start"]) / dt if dt > 0 else 0.0
+        bar.update(state["task"], total=total, completed=done, rate=f"{rate:.1f}", failed=failed)
+
+    return progress
 
 
 def _batched(progress):
@@ -132,15 +153,16 @@ def _find_db() -> str:
         except sqlite3.DatabaseError:
             continue
     if len(found) != 1:
-        raise InputError(f"{'no' if not found else len(found)} study databases in the working directory"
-                         f"{': ' + ', '.join(found) if found else ''}; name one with --db FILE", field="--db")  # fmt: skip
+        listed = ": " + ", ".join(found) if found else ""
+        n = len(found) or "no"
+        raise InputError(f"{n} study databases in the working directory{listed}; name one with --db FILE", field="--db")
     return found[0]
 
 
 @study_app.command("status")
 def status_cmd(
     db: Annotated[str | None, typer.Option("--db", help="result database (default: the only one here)")] = None,
-    json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
+    json_: JsonOpt = False,
 ) -> None:
     """Counts of planned/completed/failed/pending evaluations, frequent errors and the best points."""
     from ..studies.results import StudyResult
@@ -155,8 +177,8 @@ def status_cmd(
         mv = s.get_meta("model_version")
     res = StudyResult.from_db(db)
     if json_:
-        print_json({"study": name, "model_version": mv, "counts": counts, "metrics": res.metrics,
-                    "errors": [{"error": e, "count": n} for e, n in errors]})  # fmt: skip
+        errs = [{"error": e, "count": n} for e, n in errors]
+        print_json({"study": name, "model_version": mv, "counts": counts, "metrics": res.metrics, "errors": errs})
         return
     from rich.table import Table
 
@@ -180,15 +202,15 @@ def status_cmd(
             t.add_column(k)
         key0 = objs[0]
         for r in sorted(front, key=lambda r: r["metrics"][key0])[:20]:
-            t.add_row(r["point_id"][:10], *[fmt(r["inputs"].get(k)) for k in keys],
-                      *[fmt(r["metrics"].get(k)) for k in objs])  # fmt: skip
+            values = [fmt(r["inputs"].get(k)) for k in keys] + [fmt(r["metrics"].get(k)) for k in objs]
+            t.add_row(r["point_id"][:10], *values)
         c.print(t)
 
 
 @study_app.command("export")
 def export_cmd(
     db: DbOpt,
-    out: Annotated[str, typer.Option("--out", help="output file")],
+    out: OutOpt,
     format_: Annotated[str, typer.Option("--format", help="csv | parquet")] = "csv",
 ) -> None:
     """Write one row per evaluation (point_id, status, inputs, metrics, error, timing) to CSV or Parquet."""
@@ -202,12 +224,12 @@ def export_cmd(
 @study_app.command("plot")
 def plot_cmd(
     db: DbOpt,
-    out: Annotated[str, typer.Option("--out", help="image file (.png, .svg, .pdf)")],
+    out: OutOpt,
     kind: Annotated[str, typer.Option("--kind", help="pareto | parallel | sensitivity")] = "pareto",
 ) -> None:
     """Pareto front (first two objectives), parallel coordinates, or sensitivity bars."""
     from ..studies.results import StudyResult
 
-    fig, _ = StudyResult.from_db(db).plot(kind)
+    fig, _ = StudyResult.from_db(db).plot(kind=kind)
     fig.savefig(out, dpi=130)
     console().print(f"{kind} plot -> {out}")

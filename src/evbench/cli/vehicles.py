@@ -6,7 +6,9 @@ from typing import Annotated
 
 import typer
 
+from ..core.units import kwh
 from .common import console, fmt, print_json
+from .options import JsonOpt, SpecsOpt, VehicleArg
 
 
 def register(app: typer.Typer) -> None:
@@ -16,8 +18,8 @@ def register(app: typer.Typer) -> None:
 
     @app.command("vehicles")
     def vehicles_cmd(
-        specs: Annotated[str | None, typer.Option(help="spec sheet (CSV/xlsx) instead of the built-in fleet")] = None,
-        json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
+        specs: SpecsOpt = None,
+        json_: JsonOpt = False,
     ) -> None:
         """List the built-in vehicles (or the rows of a spec sheet)."""
         from rich.table import Table
@@ -32,15 +34,23 @@ def register(app: typer.Typer) -> None:
         for c in ("id", "name", "drive", "test mass kg", "battery net kWh", "power kW", "estimated"):
             t.add_column(c)
         for v in fleet.values():
-            t.add_row(v.id, v.name, v.drive, fmt(v.mass.test_mass_kg, 0), fmt(v.battery.net_energy_j / 3.6e6, 1),
-                      fmt(sum(d.peak_power_w for d in v.drive_units) / 1e3, 0), str(len(v.estimated)))  # fmt: skip
+            power_kw = sum(d.peak_power_w for d in v.drive_units) / 1e3
+            t.add_row(
+                v.id,
+                v.name,
+                v.drive,
+                fmt(v.mass.test_mass_kg, 0),
+                fmt(kwh(v.battery.net_energy_j), 1),
+                fmt(power_kw, 0),
+                str(len(v.estimated)),
+            )
         console().print(t)
 
     @vehicle_app.command("show")
     def show_cmd(
-        vehicle: Annotated[str, typer.Argument(help="built-in id, YAML path, or --specs row id")],
-        specs: Annotated[str | None, typer.Option(help="spec sheet the id refers to")] = None,
-        json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
+        vehicle: VehicleArg,
+        specs: SpecsOpt = None,
+        json_: JsonOpt = False,
         yaml_: Annotated[bool, typer.Option("--yaml", help="print a complete vehicle YAML file")] = False,
     ) -> None:
         """Show all parameters of a vehicle; estimated values are marked with how they were obtained."""
@@ -62,8 +72,8 @@ def register(app: typer.Typer) -> None:
         for path, value in _flatten(v.model_dump(mode="json")):
             if path.startswith(("estimated", "real.")) or path == "source":
                 continue
-            t.add_row(path, str(round(value, 6) if isinstance(value, float) else value),
-                      _estimate_note(v, path))  # fmt: skip
+            shown = str(round(value, 6) if isinstance(value, float) else value)
+            t.add_row(path, shown, _estimate_note(v, path))
         console().print(t)
         console().print(f"source: {v.source}")
 

@@ -21,6 +21,7 @@ from importlib import import_module
 from typing import Any
 
 from ..params.vehicle import Vehicle
+from .store import PointStatus
 
 
 @dataclass(frozen=True)
@@ -106,9 +107,9 @@ def run_chunk(job: EvalJob, items: Sequence[tuple[str, Mapping[str, Any]]]) -> l
         res = {"point_id": pid, "inputs": dict(point), "started_at": t0, "worker": worker}
         try:
             vehicles.append((len(results), derive_vehicle(job.base, point, job.chassis_hook)))
-            res["status"] = "pending"
+            res["status"] = PointStatus.PENDING
         except Exception as exc:  # noqa: BLE001 - every failure is recorded, never raised
-            res.update(status="failed", error="derive: " + _error_text(exc), metrics=None)
+            res.update(status=PointStatus.FAILED, error="derive: " + _error_text(exc), metrics=None)
         res["elapsed_s"] = time.time() - t0
         results.append(res)
 
@@ -151,13 +152,13 @@ def _finish(res: dict[str, Any], out: Any, required: Sequence[str], elapsed_s: f
     res["elapsed_s"] = res.get("elapsed_s", 0.0) + elapsed_s
     res.pop("batch_error", None)
     if isinstance(out, BaseException):
-        res.update(status="failed", error=_error_text(out), metrics=None)
+        res.update(status=PointStatus.FAILED, error=_error_text(out), metrics=None)
         return
     metrics, err = _check(out, required)
     if err:
-        res.update(status="failed", error=err, metrics=None)
+        res.update(status=PointStatus.FAILED, error=err, metrics=None)
     else:
-        res.update(status="completed", error=None, metrics=metrics)
+        res.update(status=PointStatus.COMPLETED, error=None, metrics=metrics)
     res["finished_at"] = time.time()
 
 

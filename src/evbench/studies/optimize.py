@@ -16,6 +16,7 @@ import numpy as np
 from ..core.errors import InputError
 from .sampling import points_from_unit
 from .space import OptimizeMethod
+from .store import PointStatus
 
 FAILED_PENALTY = 1e9
 
@@ -47,7 +48,7 @@ def run_optimization(session) -> dict:
             g = np.full((len(points), max(len(constraints), 1)), FAILED_PENALTY)
             for i, pid in enumerate(ids):
                 r = rows[pid]
-                if r["status"] != "completed":
+                if r["status"] != PointStatus.COMPLETED:
                     continue
                 met = r["metrics"]
                 f[i] = [o.minimised(met[o.metric]) for o in objectives]
@@ -55,7 +56,9 @@ def run_optimization(session) -> dict:
             out["F"] = f
             if constraints:
                 out["G"] = g[:, : len(constraints)]
-            history.append({"n": len(points), "n_failed": int(sum(rows[p]["status"] != "completed" for p in ids))})
+            history.append(
+                {"n": len(points), "n_failed": int(sum(rows[p]["status"] != PointStatus.COMPLETED for p in ids))}
+            )
 
     algorithm = NSGA2(pop_size=m.population)
     res = minimize(_Problem(), algorithm, ("n_gen", m.generations), seed=m.seed, verbose=False)

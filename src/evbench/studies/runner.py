@@ -22,7 +22,7 @@ from ..core.version import __version__
 from .evaluation import EvalJob, run_chunk
 from .executors import Executor, TaskFailure, make_executor
 from .space import OptimizeMethod, SensitivityMethod, Study
-from .store import ResultStore, dumps
+from .store import PointStatus, ResultStore, dumps
 
 # bump when a change of the study layer (derive rules) changes results
 STUDIES_MODEL_REVISION = "1"
@@ -101,6 +101,20 @@ class RunStats:
         return self.evaluated / self.wall_s if self.wall_s > 0 else 0.0
 
 
+def _task_failure_row(pid: str, point: Mapping[str, Any], error: str) -> dict[str, Any]:
+    """The stored row of a point whose whole task failed (worker died, task raised)."""
+    return {
+        "point_id": pid,
+        "inputs": dict(point),
+        "status": PointStatus.FAILED,
+        "error": f"task: {error}",
+        "metrics": None,
+        "elapsed_s": None,
+        "started_at": None,
+        "worker": None,
+    }
+
+
 @dataclass
 class StudySession:
     """An open study: definition, job, store and executor (``evaluate`` points with caching)."""
@@ -149,14 +163,14 @@ class StudySession:
                 continue
             seen.add(pid)
             st = have.get(pid)
-            if st == "completed" or (st == "failed" and not self.retry_failed):
+            if st == PointStatus.COMPLETED or (st == PointStatus.FAILED and not self.retry_failed):
                 continue
             todo.append((pid, p))
         total = len(seen)
         done = total - len(todo)
         self.stats.total += total
         self.stats.skipped += done
-        failed = sum(1 for pid in seen if have.get(pid) == "failed" and not self.retry_failed)
+        failed = sum(1 for pid in seen if have.get(pid) == PointStatus.FAILED and not self.retry_failed)
         if self.progress:
             self.progress(done, total, failed)
         t0 = time.perf_counter()
@@ -165,13 +179,9 @@ class StudySession:
         fn = partial(run_chunk, self.job)
         for res in self.executor.imap_unordered(fn, chunks):
             if isinstance(res, TaskFailure):
-                res = [
-                    {"point_id": pid, "inputs": dict(p), "status": "failed", "error": f"task: {res.error}",
-                     "metrics": None, "elapsed_s": None, "started_at": None, "worker": None}
-                    for pid, p in res.task
-                ]  # fmt: skip
+                res = [_task_failure_row(pid, p, res.error) for pid, p in res.task]
             self.store.record_many(res, MODEL_VERSION)
-            n_failed = sum(1 for r in res if r["status"] == "failed")
+            n_failed = sum(1 for r in res if r["status"] == PointStatus.FAILED)
             done += len(res)
             failed += n_failed
             self.stats.evaluated += len(res)
@@ -182,26 +192,40 @@ class StudySession:
         return self.store.rows_for(ids)
 
 
-def open_session(
-    study: Study,
-    *,
-    executor: str | Executor = "local",
-    workers: int | None = None,
-    scheduler: str | None = None,
-    db: str | Path | None = None,
-    progress: Progress | None = None,
-    retry_failed: bool = False,
-    chunk_size: int | None = None,
-) -> StudySession:
-    """Open the store and the executor of a study (close with :func:`close_session`)."""
+@dataclass(frozen=True)
+class RunOptions:
+    """How a study runs: the keyword arguments of :func:`run_study` and :func:`open_session`.
+
+    ``executor`` is ``serial``, ``local`` (default, all cores) or ``dask`` (``scheduler`` = ``tcp://host:port``
+    or a LocalCluster on 127.0.0.1), or an :class:`Executor` instance (kept open); ``workers`` = worker
+    processes (default: all cores); ``db`` = result database (default ``<study name>.db``); ``progress`` =
+    ``callback(done, total, failed)``; ``retry_failed`` re-evaluates points stored as failed;
+    ``chunk_size`` = points per task (default: about eight tasks per worker, at most 64 points).
+    """
+
+    executor: str | Executor = "local"
+    workers: int | None = None
+    scheduler: str | None = None
+    db: str | Path | None = None
+    progress: Progress | None = None
+    retry_failed: bool = False
+    chunk_size: int | None = None
+
+
+def open_session(study: Study, **options: Any) -> StudySession:
+    """Open the store and the executor of a study (close with :func:`close_session`).
+
+    ``options``: the fields of :class:`RunOptions` (an unknown name raises ``TypeError``).
+    """
+    o = RunOptions(**options)
     job = make_job(study)
-    store = ResultStore(db or default_db_path(study))
+    store = ResultStore(o.db or default_db_path(study))
     try:
-        ex = executor if isinstance(executor, Executor) else make_executor(executor, workers, scheduler)
+        ex = o.executor if isinstance(o.executor, Executor) else make_executor(o.executor, o.workers, o.scheduler)
     except BaseException:
         store.close()
         raise
-    return StudySession(study, store, ex, job, progress, retry_failed, chunk_size)
+    return StudySession(study, store, ex, job, o.progress, o.retry_failed, o.chunk_size)
 
 
 def close_session(session: StudySession, close_executor: bool = True) -> None:
@@ -213,26 +237,16 @@ def close_session(session: StudySession, close_executor: bool = True) -> None:
         session.store.close()
 
 
-def run_study(
-    study: Study,
-    *,
-    executor: str | Executor = "local",
-    workers: int | None = None,
-    scheduler: str | None = None,
-    db: str | Path | None = None,
-    progress: Progress | None = None,
-    retry_failed: bool = False,
-    chunk_size: int | None = None,
-):
+def run_study(study: Study, **options: Any):
     """Run (or resume) a study; returns a :class:`~evbench.studies.results.StudyResult`.
 
-    ``executor`` is ``serial``, ``local`` (default, all cores) or ``dask`` (``scheduler`` =
-    ``tcp://host:port`` or a LocalCluster on 127.0.0.1), or an :class:`Executor` instance (kept open).
+    ``options``: the fields of :class:`RunOptions` (``executor``, ``workers``, ``scheduler``, ``db``,
+    ``progress``, ``retry_failed``, ``chunk_size``); an unknown name raises ``TypeError``.
     """
-    from .results import StudyResult
+    from .results import StudyResult, pareto_rows
 
-    s = open_session(study, executor=executor, workers=workers, scheduler=scheduler, db=db,
-                     progress=progress, retry_failed=retry_failed, chunk_size=chunk_size)  # fmt: skip
+    o = RunOptions(**options)
+    s = open_session(study, **options)
     try:
         m = study.method
         if isinstance(m, OptimizeMethod):
@@ -248,11 +262,9 @@ def run_study(
 
             s.evaluate(sweep_points(study))
         if study.objectives:
-            from .results import pareto_rows
-
-            front = pareto_rows(list(s.store.rows("completed")), study)
+            front = pareto_rows(list(s.store.rows(PointStatus.COMPLETED)), study)
             s.store.set_analysis("pareto", [r["point_id"] for r in front])
         stats = s.stats
     finally:
-        close_session(s, close_executor=not isinstance(executor, Executor))
-    return StudyResult.from_db(db or default_db_path(study), study=study, stats=stats)
+        close_session(s, close_executor=not isinstance(o.executor, Executor))
+    return StudyResult.from_db(o.db or default_db_path(study), study=study, stats=stats)

@@ -16,6 +16,7 @@ import numpy as np
 from ..core.errors import InputError, SimulationError
 from .sampling import points_from_unit
 from .space import SensitivityMethod
+from .store import PointStatus
 
 MAX_IMPUTED_FRAC = 0.10
 
@@ -56,7 +57,7 @@ def run_sensitivity(session) -> dict:
     prob = problem(study.variables)
     out: dict = {"analysis": m.analysis, "n_points": len(points), "indices": {}}
     for obj in study.objectives:
-        y = np.array([rows[i]["metrics"].get(obj.metric, math.nan) if rows[i]["status"] == "completed" else math.nan
+        y = np.array([rows[i]["metrics"].get(obj.metric, math.nan) if rows[i]["status"] == PointStatus.COMPLETED else math.nan
                       for i in ids], dtype=float)  # fmt: skip
         bad = ~np.isfinite(y)
         if bad.mean() > MAX_IMPUTED_FRAC:

@@ -20,6 +20,7 @@ import math
 import sqlite3
 import time
 from collections.abc import Iterable, Iterator, Mapping
+from enum import StrEnum
 from pathlib import Path
 from typing import Any
 
@@ -27,12 +28,23 @@ from ..core.errors import InputError
 
 SCHEMA_VERSION = "2"
 
+
+class PointStatus(StrEnum):
+    """Status of one design point. ``completed`` and ``failed`` are the values stored in the database."""
+
+    COMPLETED = "completed"  # every required metric produced, all finite
+    FAILED = "failed"  # derive or evaluation raised, or a metric missing / not finite (``error`` says why)
+    PENDING = "pending"  # inside a worker only: derived, not yet evaluated (never stored)
+
+
+STORED_STATUSES = (PointStatus.COMPLETED, PointStatus.FAILED)
+
 _SCHEMA = """
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS evaluations (
     point_id TEXT PRIMARY KEY,
     inputs TEXT NOT NULL,
-    status TEXT NOT NULL CHECK (status IN ('completed', 'failed')),
+    status TEXT NOT NULL CHECK (status IN ({statuses})),
     metrics TEXT,
     error TEXT,
     elapsed_s REAL,
@@ -44,7 +56,7 @@ CREATE TABLE IF NOT EXISTS evaluations (
 );
 CREATE TABLE IF NOT EXISTS plan (point_id TEXT PRIMARY KEY, seq INTEGER NOT NULL, inputs TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS analysis (name TEXT PRIMARY KEY, value TEXT NOT NULL);
-"""
+""".replace("{statuses}", ", ".join(f"'{s}'" for s in STORED_STATUSES))
 
 
 def _json_default(obj: Any) -> Any:
@@ -67,10 +79,18 @@ _COLUMNS = (
 def _decode(row: tuple) -> dict[str, Any]:
     pid, inputs, st, metrics, err, el, cpu, t0, t1, worker, mv = row
     return {
-        "point_id": pid, "status": st, "inputs": json.loads(inputs),
-        "metrics": json.loads(metrics) if metrics else {}, "error": err, "elapsed_s": el, "cpu_s": cpu,
-        "started_at": t0, "finished_at": t1, "worker": worker, "model_version": mv,
-    }  # fmt: skip
+        "point_id": pid,
+        "status": PointStatus(st),
+        "inputs": json.loads(inputs),
+        "metrics": json.loads(metrics) if metrics else {},
+        "error": err,
+        "elapsed_s": el,
+        "cpu_s": cpu,
+        "started_at": t0,
+        "finished_at": t1,
+        "worker": worker,
+        "model_version": mv,
+    }
 
 
 class ResultStore:
@@ -134,14 +154,14 @@ class ResultStore:
             )
 
     # --- evaluations ---
-    def status_of(self, point_ids: Iterable[str]) -> dict[str, str]:
+    def status_of(self, point_ids: Iterable[str]) -> dict[str, PointStatus]:
         """``point_id -> status`` of the given points that have a row."""
         ids = list(point_ids)
-        out: dict[str, str] = {}
+        out: dict[str, PointStatus] = {}
         for i in range(0, len(ids), 900):
             chunk = ids[i : i + 900]
             q = f"SELECT point_id, status FROM evaluations WHERE point_id IN ({','.join('?' * len(chunk))})"
-            out.update(dict(self.con.execute(q, chunk).fetchall()))
+            out.update({pid: PointStatus(st) for pid, st in self.con.execute(q, chunk).fetchall()})
         return out
 
     def record(self, result: Mapping[str, Any], model_version: str) -> None:
@@ -155,11 +175,24 @@ class ResultStore:
             metrics = r.get("metrics")
             if metrics is not None and any(not math.isfinite(float(v)) for v in metrics.values()):
                 raise ValueError("non-finite metric reached the store")  # evaluation guards this
-            rows.append((
-                r["point_id"], dumps(r["inputs"]), r["status"], None if metrics is None else dumps(metrics),
-                r.get("error"), r.get("elapsed_s"), r.get("cpu_s"), r.get("started_at"), r.get("finished_at", time.time()),
-                r.get("worker"), model_version,
-            ))  # fmt: skip
+            status = PointStatus(r["status"])
+            if status not in STORED_STATUSES:
+                raise ValueError(f"status {status!r} cannot be stored")  # only finished points reach the store
+            rows.append(
+                (
+                    r["point_id"],
+                    dumps(r["inputs"]),
+                    status.value,
+                    None if metrics is None else dumps(metrics),
+                    r.get("error"),
+                    r.get("elapsed_s"),
+                    r.get("cpu_s"),
+                    r.get("started_at"),
+                    r.get("finished_at", time.time()),
+                    r.get("worker"),
+                    model_version,
+                )
+            )
         with self.con:
             self.con.execute("BEGIN IMMEDIATE")
             self.con.executemany(
@@ -173,13 +206,13 @@ class ResultStore:
                 rows,
             )
 
-    def rows(self, status: str | None = None) -> Iterator[dict[str, Any]]:
-        """All evaluation rows (inputs and metrics decoded), in plan order when planned."""
+    def rows(self, status: PointStatus | str | None = None) -> Iterator[dict[str, Any]]:
+        """All evaluation rows (inputs and metrics decoded), in plan order when planned; ``status`` filters."""
         q = f"SELECT {_COLUMNS} FROM evaluations e LEFT JOIN plan p ON p.point_id = e.point_id"
         args: tuple = ()
         if status:
             q += " WHERE e.status = ?"
-            args = (status,)
+            args = (PointStatus(status).value,)
         q += " ORDER BY coalesce(p.seq, 1e18), e.finished_at"
         for row in self.con.execute(q, args):
             yield _decode(row)
@@ -210,27 +243,31 @@ class ResultStore:
         ).fetchone()[0]
         return {
             "planned": planned,
-            "completed": c.get("completed", 0),
-            "failed": c.get("failed", 0),
+            "completed": c.get(PointStatus.COMPLETED.value, 0),
+            "failed": c.get(PointStatus.FAILED.value, 0),
             "pending": planned - done_planned,
         }
 
     def errors(self, limit: int = 10) -> list[tuple[str, str]]:
         """Most frequent error messages of failed evaluations with their counts."""
-        q = "SELECT error, count(*) n FROM evaluations WHERE status='failed' GROUP BY error ORDER BY n DESC LIMIT ?"
-        return [(e or "", n) for e, n in self.con.execute(q, (limit,)).fetchall()]
+        q = "SELECT error, count(*) n FROM evaluations WHERE status=? GROUP BY error ORDER BY n DESC LIMIT ?"
+        return [(e or "", n) for e, n in self.con.execute(q, (PointStatus.FAILED.value, limit)).fetchall()]
 
-    def to_dataframe(self, status: str | None = None):
-        """One row per evaluation: ``point_id``, ``status``, inputs, metrics, ``error``, ``elapsed_s``."""
+    def to_dataframe(self, status: PointStatus | str | None = None):
+        """One row per evaluation: ``point_id``, ``status`` (the stored string), inputs, metrics, ``error``,
+        timing, worker and model version; ``status`` filters."""
         import pandas as pd
 
         recs = []
         for r in self.rows(status):
-            rec = {"point_id": r["point_id"], "status": r["status"]}
-            rec.update({f"{k}": v for k, v in r["inputs"].items()})
-            rec.update(r["metrics"])
-            rec.update({"error": r["error"], "elapsed_s": r["elapsed_s"], "cpu_s": r["cpu_s"], "worker": r["worker"],
-                        "model_version": r["model_version"]})  # fmt: skip
+            rec = {"point_id": r["point_id"], "status": r["status"].value, **r["inputs"], **r["metrics"]}
+            rec.update(
+                error=r["error"],
+                elapsed_s=r["elapsed_s"],
+                cpu_s=r["cpu_s"],
+                worker=r["worker"],
+                model_version=r["model_version"],
+            )
             recs.append(rec)
         return pd.DataFrame.from_records(recs)
 
@@ -243,8 +280,9 @@ class ResultStore:
             try:
                 import pyarrow  # noqa: F401
             except ImportError:
-                raise InputError("Parquet export needs pyarrow (pip install 'evbench[studies]')",
-                                 field="--format") from None  # fmt: skip
+                raise InputError(
+                    "Parquet export needs pyarrow (pip install 'evbench[studies]')", field="--format"
+                ) from None
             df.to_parquet(out, index=False)
         else:
             raise InputError(f"unknown format {fmt!r}; accepted: csv, parquet", field="--format")
