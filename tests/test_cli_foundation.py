@@ -1,4 +1,4 @@
-"""CLI of the foundation: JSON keys as stated in the issue, exit code 2 with one line on bad input."""
+"""CLI of the foundation: JSON keys as stated in the README, exit code 2 with one line on bad input; the API facade."""
 
 from __future__ import annotations
 
@@ -8,10 +8,23 @@ import sys
 
 import pytest
 
-DRIVE_KEYS = {"cycle", "distance_km", "battery_energy_kwh", "consumption_battery_kwh_100km",
-              "consumption_grid_kwh_100km", "trace_missed", "max_speed_shortfall_kmh"}  # fmt: skip
-EVAL_KEYS = {"accel_0_100_s", "top_speed_kmh", "consumption_wltp_battery_kwh_100km",
-             "consumption_wltp_grid_kwh_100km", "range_wltp_km", "range_ecotest_km"}  # fmt: skip
+DRIVE_KEYS = {
+    "cycle",
+    "distance_km",
+    "battery_energy_kwh",
+    "consumption_battery_kwh_100km",
+    "consumption_grid_kwh_100km",
+    "trace_missed",
+    "max_speed_shortfall_kmh",
+}
+EVAL_KEYS = {
+    "accel_0_100_s",
+    "top_speed_kmh",
+    "consumption_wltp_battery_kwh_100km",
+    "consumption_wltp_grid_kwh_100km",
+    "range_wltp_km",
+    "range_ecotest_km",
+}
 
 
 def run(*args: str) -> subprocess.CompletedProcess:
@@ -66,9 +79,11 @@ def test_bad_input_exit_2_one_line(args, pattern):
 
 def test_bad_vehicle_file_exit_2(tmp_path):
     f = tmp_path / "bad.yaml"
-    f.write_text("spec:\n  id: x\n  name: X\n  length_mm: 4000\n  width_mm: 1800\n  wheelbase_mm: 2600\n"
-                 "  drive: RWD\n  motor_rear_type: PMSM\n  motor_rear_power_kw: 100\n  battery_net_kwh: 50\n"
-                 "  curb_mass_kg: -3\n")  # fmt: skip
+    f.write_text(
+        "spec:\n  id: x\n  name: X\n  length_mm: 4000\n  width_mm: 1800\n  wheelbase_mm: 2600\n"
+        "  drive: RWD\n  motor_rear_type: PMSM\n  motor_rear_power_kw: 100\n  battery_net_kwh: 50\n"
+        "  curb_mass_kg: -3\n"
+    )
     p = run("vehicle", "validate", str(f))
     assert p.returncode == 2 and "curb_mass_kg: negative value" in p.stderr
 
@@ -78,3 +93,43 @@ def test_vehicles_and_show():
     assert p.returncode == 0 and len(json.loads(p.stdout)["vehicles"]) == 9
     p = run("vehicle", "show", "hyundai_ioniq5_726_awd_2021")
     assert p.returncode == 0 and "regression" in p.stdout
+
+
+# --- the Python API facade (``evbench.<name>``) ---------------------------------------------------------
+
+# one valid call of every public function of the facade; the guard adds an unknown keyword to it
+FACADE_CALLS = {
+    "load_vehicle": lambda m: (("tesla_m3_srp_2021",), {}),
+    "read_spec_sheet": lambda m: ((m.__file__.replace("__init__.py", "data/fleet/specs.csv"),), {}),
+    "builtin_vehicles": lambda m: ((), {}),
+    "load_cycle": lambda m: (("udds",), {}),
+    "drive": lambda m: ((m.load_vehicle("tesla_m3_srp_2021"), "udds"), {}),
+    "evaluate_vehicle": lambda m: ((m.load_vehicle("tesla_m3_srp_2021"),), {}),
+    "iso2631_weighting": lambda m: (("Wk", 1.0), {}),
+    "iso8608_road": lambda m: (("C", 10.0, 0.1, 0), {}),
+    "load_tire": lambda m: (("pac2002_185_80R14",), {}),
+}
+
+
+def test_facade_names_exist():
+    """Every lazy name of ``evbench`` resolves, is listed in ``__all__`` and in ``dir(evbench)``."""
+    import inspect
+
+    import evbench
+
+    for name in evbench._LAZY:
+        obj = getattr(evbench, name)
+        assert name in evbench.__all__ and name in dir(evbench)
+        assert inspect.isclass(obj) or name in FACADE_CALLS, f"public function {name} has no guard call"
+    with pytest.raises(AttributeError):
+        evbench.no_such_name  # noqa: B018
+
+
+@pytest.mark.parametrize("name", sorted(FACADE_CALLS))
+def test_facade_functions_reject_unknown_keywords(name):
+    """A misspelt keyword is an error, never silently ignored (as python-control's kwarg test)."""
+    import evbench
+
+    args, kwargs = FACADE_CALLS[name](evbench)
+    with pytest.raises(TypeError, match="not_an_option"):
+        getattr(evbench, name)(*args, **kwargs, not_an_option=1)

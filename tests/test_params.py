@@ -61,7 +61,7 @@ def test_tire_geometry_closed_form():
     g = parse_tire_size("235/45 R18")
     assert math.isclose(g.width_m, 0.235)
     assert math.isclose(g.unloaded_radius_m, 0.5 * 18 * 0.0254 + 0.235 * 0.45)
-    assert g.dynamic_radius_m < g.unloaded_radius_m
+    assert math.isclose(g.dynamic_radius_m, 3.05 * 2 * g.unloaded_radius_m / (2 * math.pi))  # ETRTO C = 3.05 D
     assert parse_tire_size("255/45ZR20 101Y").code == "255/45 R20"
 
 
@@ -174,3 +174,51 @@ def _is_num(v) -> bool:
     except (TypeError, ValueError):
         return False
     return True
+
+
+def test_estimation_steps_closed_form():
+    """A minimal row: every estimated value follows its documented rule (fleet statistics of the shipped sheet)."""
+    from evbench.core.units import KMH_PER_MPS, RADPS_PER_RPM
+    from evbench.params import estimate as est
+    from evbench.params.spec_sheet import shipped_fleet_statistics, vehicle_from_spec
+
+    row = {
+        "id": "x",
+        "name": "X",
+        "length_mm": 4000,
+        "width_mm": 1800,
+        "wheelbase_mm": 2600,
+        "drive": "RWD",
+        "motor_rear_power_kw": 100,
+        "battery_net_kwh": 50,
+        "curb_mass_kg": 1500,
+    }
+    st = shipped_fleet_statistics()
+    v = vehicle_from_spec(row, "t")
+    assert v.dimensions.height_m == 1.45 and v.body_type == "sedan"  # sedan default
+    assert v.dimensions.track_front_m == pytest.approx(1.8 * st.track_over_width.value, rel=1e-12)
+    assert v.dimensions.ground_clearance_m == pytest.approx(est.GROUND_CLEARANCE_OTHER_M, rel=1e-12)
+    assert v.mass.test_mass_kg == 1500 + est.TEST_MASS_ADDER_KG
+    assert v.mass.front_axle_load_frac == est.FRONT_LOAD_DEFAULT["RWD"]
+    assert v.mass.cg_height_m == pytest.approx(est.CG_HEIGHT_PER_HEIGHT * 1.45, rel=1e-12)
+    assert v.aero.frontal_area_m2 == pytest.approx(st.area_over_wh.value * 1.8 * 1.45, rel=1e-12)
+    gross_kwh = 50 / st.net_over_gross.value
+    assert v.battery.gross_energy_j == pytest.approx(gross_kwh * 3.6e6, rel=1e-12)
+    assert v.battery.nominal_voltage_v == est.PACK_VOLTAGE_DEFAULT_V
+    assert v.battery.cells_series == round(355.0 / 3.65) == 97
+    assert v.battery.cells_parallel == round(gross_kwh * 1e3 / (355.0 * 60.0))
+    assert v.tires.front.size == v.tires.rear.size == "215/55 R17"  # 1500 <= test mass 1600 kg < 1900
+    top_kmh = st.top_speed(math.log(100.0))
+    assert v.max_speed_mps == pytest.approx(top_kmh / KMH_PER_MPS, rel=1e-12)
+    du = v.drive_units[0]
+    assert du.peak_torque_nm == pytest.approx(100.0 * st.torque_per_kw["PMSM"].value, rel=1e-12)
+    assert du.max_speed_radps == pytest.approx(16000.0 * RADPS_PER_RPM, rel=1e-12)
+    r_dyn = v.tires.rear.dynamic_radius_m
+    assert du.gear_ratio == pytest.approx(du.max_speed_radps * r_dyn / v.max_speed_mps, rel=1e-12)
+    assert v.charging.dc_max_power_w == pytest.approx(st.dc_max_per_kwh.value * gross_kwh * 1e3, rel=1e-12)
+    assert v.brakes.regen_max_power_w == v.charging.dc_max_power_w
+    r0 = v.tires.rear.unloaded_radius_m
+    j = est.WHEEL_GYRATION_FRACTION * est.WHEEL_MASS_AT_R034_KG * (r0 / 0.34) ** 2 * r0**2
+    assert v.mass.wheel_inertia_kgm2 == pytest.approx(j, rel=1e-12)
+    assert v.estimated["drive_units.rear.gearbox_efficiency"] == "Rosenberger et al., Table 1: 0.9564"
+    assert "mass.curb_mass_kg" not in v.estimated and "dimensions.height_m" in v.estimated

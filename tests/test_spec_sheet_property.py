@@ -16,12 +16,30 @@ from evbench.params.spec_sheet import read_rows, read_spec_sheet, vehicle_from_s
 SPECS = Path(evbench.__file__).parent / "data" / "fleet" / "specs.csv"
 BASE = read_rows(SPECS)
 OPTIONAL = [
-    "curb_mass_kg", "test_mass_kg", "front_axle_load_fraction", "track_front_mm", "track_rear_mm",
-    "ground_clearance_mm", "drag_coefficient", "frontal_area_m2", "rolling_resistance_coefficient",
-    "auxiliary_power_kw", "tire_front", "tire_rear", "motor_rear_torque_nm", "gear_ratio_rear", "top_speed_kmh",
-    "cells_series", "cells_parallel", "pack_nominal_voltage_v", "dc_charge_max_kw", "dc_charge_mean_kw",
-    "cell_chemistry", "cell_format", "height_mm",
-]  # fmt: skip
+    "curb_mass_kg",
+    "test_mass_kg",
+    "front_axle_load_fraction",
+    "track_front_mm",
+    "track_rear_mm",
+    "ground_clearance_mm",
+    "drag_coefficient",
+    "frontal_area_m2",
+    "rolling_resistance_coefficient",
+    "auxiliary_power_kw",
+    "tire_front",
+    "tire_rear",
+    "motor_rear_torque_nm",
+    "gear_ratio_rear",
+    "top_speed_kmh",
+    "cells_series",
+    "cells_parallel",
+    "pack_nominal_voltage_v",
+    "dc_charge_max_kw",
+    "dc_charge_mean_kw",
+    "cell_chemistry",
+    "cell_format",
+    "height_mm",
+]
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -44,10 +62,20 @@ def test_blanking_optional_cells_always_estimates(blank, idx):
 
 @settings(max_examples=80, deadline=None)
 @given(
-    st.sampled_from(["curb_mass_kg", "length_mm", "drag_coefficient", "battery_net_kwh", "motor_rear_power_kw",
-                     "cells_series", "gear_ratio_rear", "top_speed_kmh"]),
-    st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=6), st.integers(-10**6, 10**6)),
-)  # fmt: skip
+    st.sampled_from(
+        [
+            "curb_mass_kg",
+            "length_mm",
+            "drag_coefficient",
+            "battery_net_kwh",
+            "motor_rear_power_kw",
+            "cells_series",
+            "gear_ratio_rear",
+            "top_speed_kmh",
+        ]
+    ),
+    st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=6), st.integers(-(10**6), 10**6)),
+)
 def test_arbitrary_cell_values_never_crash(col, value):
     row = dict(BASE[0])
     row[col] = str(value)

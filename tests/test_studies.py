@@ -10,13 +10,14 @@ from typer.testing import CliRunner
 
 import evbench
 from evbench.core.errors import InputError
+from evbench.core.result import Status
 from evbench.studies import derive as dv
 from evbench.studies.evaluation import EvalJob, evaluate_metrics, evaluate_metrics_batch, run_chunk
 from evbench.studies.results import pareto_rows
 from evbench.studies.runner import context_hash, make_job, point_id, run_study
 from evbench.studies.sampling import full_factorial, latin_hypercube, sobol_sequence
 from evbench.studies.space import load_study, study_from_dict
-from evbench.studies.store import ResultStore
+from evbench.studies.store import PointStatus, ResultStore
 
 STANDIN = "evbench.studies.standin:analytic_metrics"
 ROOT = Path(__file__).resolve().parents[1]
@@ -161,8 +162,12 @@ def test_derive_topologies(id3):
 
 
 def test_run_chunk_records_raise_and_nan_as_failed(id3):
-    job = EvalJob(base=id3, evaluator=STANDIN, options={"nan_above_power_kw": 250.0, "fail_above_power_kw": 330.0},
-                  required=("accel_0_100_s",))  # fmt: skip
+    job = EvalJob(
+        base=id3,
+        evaluator=STANDIN,
+        options={"nan_above_power_kw": 250.0, "fail_above_power_kw": 330.0},
+        required=("accel_0_100_s",),
+    )
     items = [
         ("ok", {"rear_power_kw": 150.0}),
         ("nan", {"topology": "AWD", "rear_power_kw": 150.0, "front_power_kw": 120.0}),
@@ -195,6 +200,29 @@ def test_store_never_replaces_completed(tmp_path):
         ResultStore(tmp_path / "missing.db", readonly=True)
 
 
+def test_point_status_is_stored_as_its_string(tmp_path):
+    """The persisted status keeps the strings of existing databases and reads back as :class:`PointStatus`."""
+    db = tmp_path / "s.db"
+    with ResultStore(db) as st:
+        st.record({"point_id": "a", "inputs": {}, "status": PointStatus.COMPLETED, "metrics": {"m": 1.0}}, "v")
+        st.record({"point_id": "b", "inputs": {}, "status": "failed", "error": "boom", "metrics": None}, "v")
+        with pytest.raises(ValueError, match="cannot be stored"):
+            st.record({"point_id": "p", "inputs": {}, "status": PointStatus.PENDING, "metrics": None}, "v")
+    con = sqlite3.connect(db)
+    assert sorted(con.execute("SELECT point_id, status FROM evaluations")) == [("a", "completed"), ("b", "failed")]
+    with con:  # a row written as a plain string, as by an older evbench
+        con.execute("INSERT INTO evaluations (point_id, inputs, status) VALUES ('c', '{}', 'completed')")
+    con.close()
+    with ResultStore(db, readonly=True) as st:
+        status = {r["point_id"]: r["status"] for r in st.rows()}
+        assert status == {"a": PointStatus.COMPLETED, "b": PointStatus.FAILED, "c": PointStatus.COMPLETED}
+        assert all(type(v) is PointStatus for v in status.values())
+        assert list(st.to_dataframe(status="failed")["point_id"]) == ["b"]
+        assert sorted(st.to_dataframe(status=PointStatus.COMPLETED)["point_id"]) == ["a", "c"]
+        assert sorted(st.to_dataframe()["status"]) == ["completed", "completed", "failed"]
+        assert st.counts()["completed"] == 2 and st.errors() == [("boom", 1)]
+
+
 def test_sweep_resume_and_export(tmp_path):
     db = tmp_path / "sweep.db"
     s = study_from_dict(spec(evaluation={"evaluator": STANDIN, "options": {"fail_above_power_kw": 330.0}}))
@@ -202,6 +230,9 @@ def test_sweep_resume_and_export(tmp_path):
     assert r1.stats.evaluated == 18
     n_failed = r1.metrics["n_failed"]
     assert n_failed == 3  # AWD with 200 kW rear + 200 kW front copied from it = 400 kW > 330 kW
+    assert r1.status == Status.LIMITED and r1.message == "3 of 18 evaluations failed"
+    out = r1.to_json()
+    assert out["status"] == "limited" and out["study"] == "t" and out["metrics"]["n_completed"] == 15.0
     r2 = run_study(s, executor="serial", db=db)
     assert r2.stats.evaluated == 0 and r2.stats.skipped == 18
     r3 = run_study(s, executor="serial", db=db, retry_failed=True)
@@ -228,11 +259,11 @@ def test_sweep_resume_and_export(tmp_path):
 
 def test_pareto_rows_closed_form():
     s = study_from_dict(spec(constraints=[]))
+    key = "consumption_wltp_battery_kwh_100km"
     rows = [
-        {"point_id": str(i), "status": "completed", "inputs": {},
-         "metrics": {"consumption_wltp_battery_kwh_100km": c, "accel_0_100_s": a}}
+        {"point_id": str(i), "status": "completed", "inputs": {}, "metrics": {key: c, "accel_0_100_s": a}}
         for i, (c, a) in enumerate([(1, 5), (2, 4), (3, 3), (2.5, 4.5), (3, 5)])
-    ]  # fmt: skip
+    ]
     assert {r["point_id"] for r in pareto_rows(rows, s)} == {"0", "1", "2"}
     smax = study_from_dict(spec(constraints=[], objectives=[{"metric": "accel_0_100_s", "sense": "max"}]))
     assert [r["point_id"] for r in pareto_rows(rows, smax)] == ["0", "4"]
@@ -253,13 +284,24 @@ def test_default_evaluator_batch_equals_one_by_one(id3):
 
 
 def test_cost_overrides_reach_the_metric(id3, tmp_path):
-    base = spec(variables=[{"kind": "continuous", "name": "battery_net_kwh", "low": 50, "high": 60, "levels": 2}],
-                objectives=[{"metric": "powertrain_cost_eur"}], constraints=[],
-                evaluation={"providers": ["cost"]})  # fmt: skip
+    base = spec(
+        variables=[{"kind": "continuous", "name": "battery_net_kwh", "low": 50, "high": 60, "levels": 2}],
+        objectives=[{"metric": "powertrain_cost_eur"}],
+        constraints=[],
+        evaluation={"providers": ["cost"]},
+    )
     a = run_study(study_from_dict(base), executor="serial", db=tmp_path / "a.db").to_dataframe()
-    b = run_study(study_from_dict({**base, "cost": {"battery_eur_per_kwh": {"NMC": 60.0}}}), executor="serial",
-                  db=tmp_path / "b.db").to_dataframe()  # fmt: skip
-    assert (b["powertrain_cost_eur"] < a["powertrain_cost_eur"] - 2000).all()
+    cheap = study_from_dict({**base, "cost": {"battery_eur_per_kwh": {"NMC": 60.0}}})
+    b = run_study(cheap, executor="serial", db=tmp_path / "b.db").to_dataframe()
+    from evbench.design.cost import DEFAULT_COST_MODEL as model
+
+    id3 = evbench.params.load_vehicle(base["base"])
+    assert id3.battery.chemistry == "NMC" and len(a) == len(b) == 2
+    for (_, ra), (_, rb) in zip(a.iterrows(), b.iterrows(), strict=True):
+        v = dv.derive_vehicle(id3, {"battery_net_kwh": ra["battery_net_kwh"]})
+        factor = model.cell_format_factor[v.battery.cell_format.value]
+        saving = v.battery.gross_energy_j / 3.6e6 * (model.battery_eur_per_kwh["NMC"] - 60.0) * factor
+        assert ra["powertrain_cost_eur"] - rb["powertrain_cost_eur"] == pytest.approx(saving, rel=1e-9)
 
 
 # --- CLI ---------------------------------------------------------------------------------------------

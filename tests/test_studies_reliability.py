@@ -52,8 +52,21 @@ def test_sigkill_parent_mid_run_then_resume(tmp_path):
     f = tmp_path / "s.yaml"
     f.write_text(yaml.safe_dump(spec(delay_s=0.02, levels=5)))
     db = tmp_path / "s.db"
-    cmd = [sys.executable, "-c", "from evbench.cli import main; main()", "study", "run", str(f),
-           "--executor", "local", "--workers", "2", "--db", str(db), "--json"]  # fmt: skip
+    cmd = [
+        sys.executable,
+        "-c",
+        "from evbench.cli import main; main()",
+        "study",
+        "run",
+        str(f),
+        "--executor",
+        "local",
+        "--workers",
+        "2",
+        "--db",
+        str(db),
+        "--json",
+    ]
     proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     try:
         t0 = time.time()
@@ -125,10 +138,12 @@ def test_local_processes_match_serial(tmp_path):
 
 @pytest.mark.parametrize("analysis", ["sobol", "morris"])
 def test_sensitivity_ranks_battery_for_range(tmp_path, analysis):
-    s = study_from_dict(spec(
-        objectives=[{"metric": "range_wltp_km"}],
-        method={"type": "sensitivity", "analysis": analysis, "n_base": 32 if analysis == "sobol" else 20},
-    ))  # fmt: skip
+    s = study_from_dict(
+        spec(
+            objectives=[{"metric": "range_wltp_km"}],
+            method={"type": "sensitivity", "analysis": analysis, "n_base": 32 if analysis == "sobol" else 20},
+        )
+    )
     res = run_study(s, executor="serial", db=tmp_path / f"{analysis}.db")
     ind = res.analysis["sensitivity"]["indices"]["range_wltp_km"]
     key = "ST" if analysis == "sobol" else "mu_star"
@@ -139,10 +154,12 @@ def test_sensitivity_ranks_battery_for_range(tmp_path, analysis):
 
 
 def test_nsga2_front_is_feasible_and_resumes_from_cache(tmp_path):
-    s = study_from_dict(spec(
-        constraints=[{"metric": "range_wltp_km", "min": 350}],
-        method={"type": "optimize", "population": 12, "generations": 4, "seed": 2},
-    ))  # fmt: skip
+    s = study_from_dict(
+        spec(
+            constraints=[{"metric": "range_wltp_km", "min": 350}],
+            method={"type": "optimize", "population": 12, "generations": 4, "seed": 2},
+        )
+    )
     db = tmp_path / "o.db"
     r1 = run_study(s, executor="serial", db=db)
     front = r1.pareto()

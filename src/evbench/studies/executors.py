@@ -168,8 +168,9 @@ class LocalExecutor(Executor):
     def _new_pool(self):
         from concurrent.futures import ProcessPoolExecutor
 
-        return ProcessPoolExecutor(max_workers=self.workers, mp_context=self.ctx, initializer=_watch_parent,
-                                   initargs=(os.getpid(),))  # fmt: skip
+        return ProcessPoolExecutor(
+            max_workers=self.workers, mp_context=self.ctx, initializer=_watch_parent, initargs=(os.getpid(),)
+        )
 
     def close(self) -> None:
         self.pool.shutdown(wait=True, cancel_futures=True)
@@ -184,8 +185,9 @@ class DaskExecutor(Executor):
         try:
             from distributed import Client, LocalCluster
         except ImportError:
-            raise InputError("the dask executor needs dask[distributed] (pip install 'evbench[studies]')",
-                             field="--executor") from None  # fmt: skip
+            raise InputError(
+                "the dask executor needs dask[distributed] (pip install 'evbench[studies]')", field="--executor"
+            ) from None
         self.cluster = None
         if scheduler:
             if "://" not in scheduler:
@@ -198,16 +200,22 @@ class DaskExecutor(Executor):
                 self.client.wait_for_workers(1, timeout=WAIT_FOR_WORKERS_S)
             except TimeoutError:
                 self.client.close()
-                raise InputError(f"Dask scheduler {scheduler} has no workers (waited {WAIT_FOR_WORKERS_S:.0f} s)",
-                                 field="--scheduler") from None  # fmt: skip
+                raise InputError(
+                    f"Dask scheduler {scheduler} has no workers (waited {WAIT_FOR_WORKERS_S:.0f} s)",
+                    field="--scheduler",
+                ) from None
             n = len(self.client.scheduler_info().get("workers", {}))
             super().__init__(workers or max(n, 1))
         else:
             super().__init__(workers)
             self.cluster = LocalCluster(
-                n_workers=self.workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-                dashboard_address=None, silence_logs=40,
-            )  # fmt: skip
+                n_workers=self.workers,
+                threads_per_worker=1,
+                processes=True,
+                host="127.0.0.1",
+                dashboard_address=None,
+                silence_logs=40,
+            )
             self.client = Client(self.cluster)
         self.scheduler = self.client.scheduler.address
         self.window = self.workers * window_per_worker

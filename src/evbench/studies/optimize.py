@@ -37,8 +37,7 @@ def run_optimization(session) -> dict:
 
     class _Problem(Problem):
         def __init__(self) -> None:
-            super().__init__(n_var=len(variables), n_obj=len(objectives), n_ieq_constr=len(constraints),
-                             xl=0.0, xu=1.0)  # fmt: skip
+            super().__init__(n_var=len(variables), n_obj=len(objectives), n_ieq_constr=len(constraints), xl=0.0, xu=1.0)
 
         def _evaluate(self, x, out, *args, **kwargs):
             points = points_from_unit(variables, np.asarray(x))
@@ -66,7 +65,12 @@ def run_optimization(session) -> dict:
     if res.X is not None:
         x = np.atleast_2d(res.X)
         front_ids = session.ids(points_from_unit(variables, x))
-    summary = {"algorithm": m.algorithm, "population": m.population, "generations": m.generations,
-               "front": front_ids, "batches": history}  # fmt: skip
+    summary = {
+        "algorithm": m.algorithm,
+        "population": m.population,
+        "generations": m.generations,
+        "front": front_ids,
+        "batches": history,
+    }
     session.store.set_analysis("optimization", summary)
     return summary

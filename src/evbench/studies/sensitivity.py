@@ -57,8 +57,13 @@ def run_sensitivity(session) -> dict:
     prob = problem(study.variables)
     out: dict = {"analysis": m.analysis, "n_points": len(points), "indices": {}}
     for obj in study.objectives:
-        y = np.array([rows[i]["metrics"].get(obj.metric, math.nan) if rows[i]["status"] == PointStatus.COMPLETED else math.nan
-                      for i in ids], dtype=float)  # fmt: skip
+        y = np.array(
+            [
+                rows[i]["metrics"].get(obj.metric, math.nan) if rows[i]["status"] == PointStatus.COMPLETED else math.nan
+                for i in ids
+            ],
+            dtype=float,
+        )
         bad = ~np.isfinite(y)
         if bad.mean() > MAX_IMPUTED_FRAC:
             raise SimulationError(f"sensitivity of {obj.metric}: {int(bad.sum())} of {len(y)} evaluations failed")

@@ -272,15 +272,21 @@ def study_from_dict(data: dict, source: str = "<study>") -> Study:
 
         unknown = [p for p in study.evaluation.providers if p not in PROVIDERS]
         if unknown:
-            raise InputError(f"unknown provider(s) {', '.join(unknown)}; accepted: {', '.join(PROVIDERS)}",
-                             source=source, field="evaluation.providers")  # fmt: skip
+            raise InputError(
+                f"unknown provider(s) {', '.join(unknown)}; accepted: {', '.join(PROVIDERS)}",
+                source=source,
+                field="evaluation.providers",
+            )
     try:
         from .evaluation import resolve
 
         resolve(study.evaluation.evaluator)
     except (ImportError, AttributeError) as exc:
-        raise InputError(f"cannot import evaluator {study.evaluation.evaluator!r} ({exc})", source=source,
-                         field="evaluation.evaluator") from None  # fmt: skip
+        raise InputError(
+            f"cannot import evaluator {study.evaluation.evaluator!r} ({exc})",
+            source=source,
+            field="evaluation.evaluator",
+        ) from None
     if study.cost:
         from ..design.cost import DEFAULT_COST_MODEL
 
