@@ -4,7 +4,7 @@ WLTC + Ecotest + 0-100 + cost per point) with the serial, local (2 processes) an
 
 ``python benchmarks/run.py studies`` prints the harness table (median of repeats, warm: executors are
 started before timing). ``python benchmarks/bench_studies.py`` prints throughput and speedups against
-the issue's targets; ``python benchmarks/bench_studies.py --nsga`` runs the 100 x 50 NSGA-II on the
+the targets of docs/studies.md; ``python benchmarks/bench_studies.py --nsga`` runs the 100 x 50 NSGA-II on the
 longitudinal + steady-state objectives once (minutes; not part of the default set).
 """
 
@@ -36,9 +36,8 @@ def sweep_spec(n: int = N_POINTS, vectorise: bool = True, chunk: int | None = 64
         ],
         "objectives": [{"metric": "consumption_wltp_battery_kwh_100km"}, {"metric": "accel_0_100_s"}],
         "method": {"type": "sweep", "sampler": "lhs", "n_samples": n, "seed": 7},
-        "evaluation": {"providers": ["longitudinal", "cost"], "chunk_size": chunk,
-                       "options": {}},
-    }  # fmt: skip
+        "evaluation": {"providers": ["longitudinal", "cost"], "chunk_size": chunk, "options": {}},
+    }
 
 
 def _run(study, executor, vectorise: bool = True):
@@ -91,7 +90,7 @@ def cases() -> list[Case]:
         Case("sweep 200 serial one-by-one (chunk 1, no batch)", lambda: _run(small_one, _EX["serial"], False), None, 3),
         Case("sweep 200 serial vectorised (chunk 64)", lambda: _run(small_batch, _EX["serial"]), None, 3),
         Case("sweep 2000 serial one-by-one (chunk 1, no batch)", lambda: _run(one, _EX["serial"], False), None, 1),
-    ]  # fmt: skip
+    ]
 
 
 def summary() -> None:
@@ -118,8 +117,10 @@ def summary() -> None:
             cpus.append(st.cpu_s)
         rows[name] = statistics.median(times)
         cpu[name] = statistics.median(cpus)
-        print(f"{name:<22} {rows[name]:7.2f} s  {N_POINTS / rows[name]:8.1f} eval/s  "
-              f"worker CPU {cpu[name]:6.2f} s", flush=True)  # fmt: skip
+        print(
+            f"{name:<22} {rows[name]:7.2f} s  {N_POINTS / rows[name]:8.1f} eval/s  worker CPU {cpu[name]:6.2f} s",
+            flush=True,
+        )
     base = rows["serial vectorised"]
     print(f"local speedup  {base / rows['local x2 vectorised']:.2f}x  (target >= 1.7x)")
     print(f"dask speedup   {base / rows['dask x2 vectorised']:.2f}x  (target >= 1.7x)")
@@ -154,9 +155,11 @@ def nsga() -> None:
         res = run_study(study_from_dict(d), executor="local", db=Path(tmp) / "nsga.db")
         wall = time.perf_counter() - t0
     m = res.metrics
-    print(f"NSGA-II 100x50: {wall:.1f} s wall ({wall / 60:.1f} min, target <= 10 min), "
-          f"{int(m['n_evaluations'])} unique evaluations, {int(m['n_failed'])} failed, "
-          f"{int(m.get('n_pareto', 0))} on the front")  # fmt: skip
+    print(
+        f"NSGA-II 100x50: {wall:.1f} s wall ({wall / 60:.1f} min, target <= 10 min), "
+        f"{int(m['n_evaluations'])} unique evaluations, {int(m['n_failed'])} failed, "
+        f"{int(m.get('n_pareto', 0))} on the front"
+    )
 
 
 if __name__ == "__main__":

@@ -2,7 +2,7 @@
 
 Run all with ``python benchmarks/run.py`` (or ``python benchmarks/run.py ride`` for one file).
 Each case is warmed up once (numba compilation excluded), then timed ``repeats`` times; the table shows
-the median and the issue's target. Benchmarks are not tests: nothing fails on a missed target.
+the median and the area's target (README, docs/<area>.md). Benchmarks are not tests: nothing fails on a missed target.
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 @dataclass
 class Case:
-    """One benchmark: ``fn`` is timed; ``target_s`` is the issue's target (None = informational)."""
+    """One benchmark: ``fn`` is timed; ``target_s`` is the area's target in s (None = informational)."""
 
     name: str
     fn: Callable[[], object]

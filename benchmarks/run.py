@@ -39,8 +39,10 @@ def main(argv: list[str]) -> int:
     print(f"{'area':<14} {'benchmark':<{w}} {'median':>12} {'min':>12} {'target':>12}  meets")
     for r in rows:
         meets = "-" if r["meets"] is None else ("yes" if r["meets"] else "NO")
-        print(f"{r['file']:<14} {r['name']:<{w}} {_fmt(r['median_s']):>12} {_fmt(r['min_s']):>12} "
-              f"{_fmt(r['target_s']):>12}  {meets}{('  ' + r['note']) if r['note'] else ''}")  # fmt: skip
+        print(
+            f"{r['file']:<14} {r['name']:<{w}} {_fmt(r['median_s']):>12} {_fmt(r['min_s']):>12} "
+            f"{_fmt(r['target_s']):>12}  {meets}{('  ' + r['note']) if r['note'] else ''}"
+        )
     return 0
 
 

@@ -1,6 +1,6 @@
 """Multi-objective design optimisation with pymoo (optional extra): NSGA-II by default.
 
-Seed 000 Fig. 1: design variables -> parameter adaption -> simulation -> objectives, inside the
+Angerer et al. (2019), Fig. 1: design variables -> parameter adaption -> simulation -> objectives, inside the
 optimiser's loop. Every variable is encoded in [0, 1] (integer and categorical variables decode through
 equal-probability bins, so SBX crossover and polynomial mutation work on mixed spaces). Each generation
 is one batch on the executor; points already in the store are not re-evaluated, so a killed optimisation

@@ -201,8 +201,8 @@ class EvaluationSpec(Frozen):
 class DeriveSpec(Frozen):
     """Hooks of the re-derivation of dependent parameters (``"simple"`` or ``"module:function"``).
 
-    ``chassis``: ``simple`` (``params.chassis.estimate_chassis``, default, fast), ``adaption`` (seed-000
-    chassis adaption, ``design.chassis_adaption.design_chassis``) or ``"module:function"``,
+    ``chassis``: ``simple`` (``params.chassis.estimate_chassis``, default, fast), ``adaption`` (the chassis
+    adaption of Angerer et al. (2019), ``design.chassis_adaption.design_chassis``) or ``"module:function"``,
     ``f(vehicle) -> Vehicle``.
     """
 
