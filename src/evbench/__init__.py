@@ -6,9 +6,7 @@ Stable Python API (used by scripts): :func:`load_vehicle`, :func:`read_spec_shee
 
 from __future__ import annotations
 
-from importlib import import_module
-from typing import Any
-
+from .core.lazy import lazy_attributes
 from .core.version import __version__ as __version__
 
 _LAZY = {
@@ -27,14 +25,6 @@ _LAZY = {
 }
 
 
-def __getattr__(name: str) -> Any:
-    if name in _LAZY:
-        return getattr(import_module(_LAZY[name]), name)
-    raise AttributeError(f"module 'evbench' has no attribute {name!r}")
-
-
-def __dir__() -> list[str]:
-    return sorted([*globals(), *_LAZY])
-
+__getattr__, __dir__ = lazy_attributes(globals(), _LAZY)
 
 __all__ = list(_LAZY)

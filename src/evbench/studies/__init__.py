@@ -10,8 +10,7 @@ Python API::
 
 from __future__ import annotations
 
-from importlib import import_module
-from typing import Any
+from ..core.lazy import lazy_attributes
 
 _LAZY = {
     "Study": "evbench.studies.space",
@@ -19,17 +18,15 @@ _LAZY = {
     "study_from_dict": "evbench.studies.space",
     "run_study": "evbench.studies.runner",
     "open_session": "evbench.studies.runner",
+    "RunOptions": "evbench.studies.runner",
     "StudyResult": "evbench.studies.results",
     "ResultStore": "evbench.studies.store",
+    "PointStatus": "evbench.studies.store",
     "make_executor": "evbench.studies.executors",
     "derive_vehicle": "evbench.studies.derive",
 }
 
 
-def __getattr__(name: str) -> Any:
-    if name in _LAZY:
-        return getattr(import_module(_LAZY[name]), name)
-    raise AttributeError(f"module 'evbench.studies' has no attribute {name!r}")
-
+__getattr__, __dir__ = lazy_attributes(globals(), _LAZY)
 
 __all__ = list(_LAZY)
