@@ -130,7 +130,8 @@ def test_local_processes_match_serial(tmp_path):
     a = run_study(s, executor="serial", db=tmp_path / "a.db").to_dataframe().set_index("point_id")
     with LocalExecutor(2) as ex:
         b = run_study(s, executor=ex, db=tmp_path / "b.db").to_dataframe().set_index("point_id")
-        assert len({w for w in b["worker"]}) >= 1
+        pids = {int(w.rsplit(":", 1)[1]) for w in b["worker"]}
+        assert pids and os.getpid() not in pids  # evaluated in the worker processes, not in the parent
     assert set(a.index) == set(b.index) and len(a) == 54
     cols = ["consumption_wltp_battery_kwh_100km", "accel_0_100_s", "powertrain_cost_eur"]
     assert (a.loc[b.index, cols] - b[cols]).abs().max().max() < 1e-9
