@@ -2,6 +2,9 @@
 
 To add commands, write ``cli/<group>.py`` with ``register(app: typer.Typer) -> None`` and add the module
 name to ``COMMAND_MODULES``. Heavy imports go inside the command functions so ``evbench --help`` is fast.
+Repeated arguments and options (vehicle, ``--all``, ``--specs``, ``--json``, ``--plot``, ``--out``) are the
+shared types of :mod:`evbench.cli.options`; ``cli.common`` selects vehicles and prints JSON.
+Exit codes: 0 ok, 1 failed simulation, 2 bad input (one line on stderr).
 """
 
 from __future__ import annotations
