@@ -379,3 +379,10 @@ def test_cli_status_finds_the_only_database(tmp_path, monkeypatch):
     run_study(study_from_dict(spec()), executor="serial", db=tmp_path / "one.db")
     res = r.invoke(app, ["study", "status", "--json"])
     assert res.exit_code == 0 and '"completed": 18' in res.output
+
+
+def test_run_options_reject_unknown_keywords(tmp_path):
+    """A misspelt run option is a TypeError before anything is opened or written."""
+    with pytest.raises(TypeError, match="executr"):
+        run_study(study_from_dict(spec()), executr="serial", db=tmp_path / "x.db")
+    assert not (tmp_path / "x.db").exists()
