@@ -195,7 +195,7 @@ def test_estimation_steps_closed_form():
     }
     st = shipped_fleet_statistics()
     v = vehicle_from_spec(row, "t")
-    assert v.dimensions.height_m == 1.45 and v.body_type == "sedan"  # sedan default
+    assert v.dimensions.height_m == est.HEIGHT_OTHER_M == 1.45 and v.body_type == "sedan"  # sedan default
     assert v.dimensions.track_front_m == pytest.approx(1.8 * st.track_over_width.value, rel=1e-12)
     assert v.dimensions.ground_clearance_m == pytest.approx(est.GROUND_CLEARANCE_OTHER_M, rel=1e-12)
     assert v.mass.test_mass_kg == 1500 + est.TEST_MASS_ADDER_KG

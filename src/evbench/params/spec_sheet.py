@@ -25,8 +25,6 @@ from .vehicle import BodyType, CellChemistry, CellFormat, MotorType, Vehicle
 
 __all__ = ["COLUMNS", "REQUIRED", "read_rows", "read_spec_sheet", "shipped_fleet_statistics", "vehicle_from_spec"]
 
-HEIGHT_DEFAULT_M = {"suv": 1.65, "van": 1.85, "pickup": 1.80, "hatchback": 1.50}
-HEIGHT_OTHER_M = 1.45
 DRIVES = ("FWD", "RWD", "AWD")
 TABLE_1 = "Rosenberger et al., Table 1"  # constant reference efficiencies
 # notes of the values that always take their documented default
@@ -87,7 +85,7 @@ def _outer_dimensions(b: _Build, body: BodyType) -> dict[str, float]:
         height = r.num("frontal_area_m2") / (stats.area_over_wh.value * width)
         b.estimated["dimensions.height_m"] = "frontal area / (" + stats.area_over_wh.note + " x width)"
     else:
-        height = HEIGHT_DEFAULT_M.get(body.value, HEIGHT_OTHER_M)
+        height = est.HEIGHT_DEFAULT_M.get(body.value, est.HEIGHT_OTHER_M)
         b.estimated["dimensions.height_m"] = f"default {height:.2f} m for {body.value}"
     return {
         "length_m": r.num("length_mm") * 1e-3,
