@@ -15,7 +15,7 @@ import evbench
 from evbench.components.tire.magic_formula import mf_forces, mf_forces_fast
 from evbench.maneuvers.handling import Slalom, setup_for
 from evbench.maneuvers.handling.common import run, speed_constant, steer_table
-from evbench.maneuvers.handling_metrics import handling_metrics
+from evbench.evaluate.providers.handling import handling_metrics
 from evbench.models.double_track import U, double_track_params, initial_state, simulate_open_loop
 from harness import Case
 

@@ -15,7 +15,7 @@ from harness import Case
 def cases() -> list[Case]:
     import evbench
     from evbench.maneuvers import ride as R
-    from evbench.maneuvers.ride_metrics import ride_metrics
+    from evbench.evaluate.providers.ride import ride_metrics
 
     v = evbench.load_vehicle("tesla_m3_srp_2021")
     p = R.full_car_from_vehicle(v)

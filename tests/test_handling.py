@@ -140,7 +140,7 @@ def test_maneuver_from_dict():
 
 
 def test_provider_keys():
-    from evbench.maneuvers.handling_metrics import KEYS, handling_metrics
+    from evbench.evaluate.providers.handling import KEYS, handling_metrics
 
     out = handling_metrics(evbench.load_vehicle("peugeot_e208_2020"))
     assert set(out) == set(KEYS) | {"fishhook_completed"}

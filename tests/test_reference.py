@@ -14,7 +14,7 @@ import evbench
 from evbench.cli import app
 from evbench.core.errors import InputError
 from evbench.design.reference import METRIC_KEYS, reference_vehicle
-from evbench.design.reference_metrics import reference_metrics
+from evbench.evaluate.providers.reference import reference_metrics
 from evbench.evaluate.evaluation import PROVIDERS, EvaluationSettings, evaluate
 
 FLEET = evbench.builtin_vehicles()
@@ -68,7 +68,7 @@ def test_provider_keys_exact():
     assert tuple(m) == METRIC_KEYS
     assert METRIC_KEYS == ("reference_mass_kg", "reference_battery_net_kwh", "h61_1_mm", "h61_2_mm", "l50_2_mm",
                            "trunk_volume_l")  # fmt: skip
-    assert PROVIDERS["reference"] == "evbench.design.reference_metrics:reference_metrics"
+    assert PROVIDERS["reference"].function is reference_metrics
     ev = evaluate(v, EvaluationSettings(providers=("reference",)))
     assert not ev.failures
     assert ev.metrics == pytest.approx(m)

@@ -14,7 +14,7 @@ import evbench
 from evbench.control import active_suspension as act
 from evbench.core.errors import InputError
 from evbench.maneuvers import ride as R
-from evbench.maneuvers.ride_metrics import ride_metrics
+from evbench.evaluate.providers.ride import ride_metrics
 from evbench.models import ride as rm
 
 ISSUE_KEYS = {

@@ -1,4 +1,4 @@
-"""``evbench benchmark``: Engineering score ranking of a fleet (seed 004 §5), terminal/CSV/JSON/HTML."""
+"""``evbench benchmark``: Engineering score ranking of a fleet (Rosenberger et al., §5), terminal/CSV/JSON/HTML."""
 
 from __future__ import annotations
 
@@ -8,66 +8,110 @@ import typer
 
 from .common import console, fmt, print_json
 
+VehiclesArg = Annotated[
+    list[str] | None,
+    typer.Argument(help="vehicles to benchmark (default: every built-in vehicle or every --specs row)"),
+]
+SpecsOpt = Annotated[str | None, typer.Option(help="spec sheet (CSV/xlsx) with the fleet and its real values")]
+WeightsOpt = Annotated[
+    str | None,
+    typer.Option(
+        help="weights YAML ('weights:'), or a survey ('rankings:'/'votes:' YAML, or CSV) turned into weights by eq. 5"
+    ),
+]
+DefinitionOpt = Annotated[
+    str | None,
+    typer.Option(help="benchmark definition YAML (criteria, weights); default: Rosenberger et al. with Table 2"),
+]
+JsonOpt = Annotated[bool, typer.Option("--json", help="print one JSON object")]
+ReportOpt = Annotated[
+    str | None, typer.Option(help="write benchmark_report.html (self-contained) and ranking.csv to this folder")
+]
+CsvOpt = Annotated[str | None, typer.Option(help="write the ranking table to this CSV file")]
+MissingOpt = Annotated[
+    str, typer.Option(help="criteria without a value: exclude (weights renormalised) | median (fleet median)")
+]
+ModeOpt = Annotated[
+    str, typer.Option(help="auto | reference (state-of-the-art reference model) | specified (vehicles as given)")
+]
+CoverageOpt = Annotated[
+    float, typer.Option(help="rank only vehicles whose known criteria cover this share of the scored weight")
+]
+ExplainOpt = Annotated[
+    bool, typer.Option("--explain/--no-explain", help="parameter-swap explanations and energy breakdowns")
+]
+
+SHORT = {
+    "acceleration": "accel",
+    "consumption": "cons.",
+    "charging": "charge",
+    "head_space": "head Z",
+    "leg_space": "leg X",
+}  # column titles of the terminal table
+
 
 def register(app: typer.Typer) -> None:
     """Add ``benchmark`` to ``app``."""
-
-    @app.command("benchmark")
-    def benchmark_cmd(
-        vehicle: Annotated[list[str] | None, typer.Argument(help="vehicles to benchmark (default: every built-in vehicle or every --specs row)")] = None,
-        specs: Annotated[str | None, typer.Option(help="spec sheet (CSV/xlsx) with the fleet and its real values")] = None,
-        weights: Annotated[str | None, typer.Option(help="weights YAML ('weights:'), or a survey ('rankings:'/'votes:' YAML, or CSV) turned into weights by eq. 5")] = None,
-        definition: Annotated[str | None, typer.Option(help="benchmark definition YAML (criteria, weights); default: seed 004 with Table 2")] = None,
-        json_: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
-        report: Annotated[str | None, typer.Option(help="write benchmark_report.html (self-contained) and ranking.csv to this folder")] = None,
-        csv: Annotated[str | None, typer.Option(help="write the ranking table to this CSV file")] = None,
-        missing: Annotated[str, typer.Option(help="criteria without a value: exclude (weights renormalised) | median (fleet median)")] = "exclude",
-        mode: Annotated[str, typer.Option(help="auto | reference (state-of-the-art reference model) | specified (vehicles as given)")] = "auto",
-        min_coverage: Annotated[float, typer.Option(help="rank only vehicles whose known criteria cover this share of the scored weight")] = 0.5,
-        explain: Annotated[bool, typer.Option("--explain/--no-explain", help="parameter-swap explanations and energy breakdowns")] = True,
-    ) -> None:  # fmt: skip
-        """Rank a fleet by Engineering score: deviations of each real car from its reference model -> 0-100
-        scores -> weighted sum (Table 2 weights by default)."""
-        from ..core.errors import InputError
-        from ..evaluate.benchmark import load_definition, load_weights, run_benchmark
-        from ..params import builtin_vehicles, load_vehicle, read_spec_sheet
-
-        if vehicle:
-            vehicles = [load_vehicle(i, specs=specs) for i in vehicle]
-        else:
-            vehicles = list((read_spec_sheet(specs) if specs else builtin_vehicles()).values())
-        if len(vehicles) < 2:
-            raise InputError(f"a benchmark needs at least 2 vehicles, got {len(vehicles)}", field="vehicles")
-        defn = load_definition(definition)
-        w = load_weights(weights, defn) if weights else None
-        from rich.console import Console
-
-        status = Console(stderr=True).status
-        with status(f"simulating {len(vehicles)} vehicles and their reference models (the first run compiles "
-                    "the numba kernels: 1-2 min)"):  # fmt: skip
-            result = run_benchmark(
-                vehicles, defn, w, missing=missing, mode=mode, min_coverage=min_coverage, explain=explain
-            )
-        html_path = None
-        if report:
-            from ..report.benchmark_report import write_report
-
-            with status("writing the HTML report"):
-                html_path = write_report(result, report)
-        if csv:
-            result.write_csv(csv)
-        if json_:
-            print_json(result.to_json())
-            return
-        _print_table(result)
-        if html_path:
-            console().print(f"report: {html_path}")
-        if csv:
-            console().print(f"ranking CSV: {csv}")
+    app.command("benchmark")(benchmark_cmd)
 
 
-SHORT = {"acceleration": "accel", "consumption": "cons.", "charging": "charge", "head_space": "head Z",
-         "leg_space": "leg X"}  # fmt: skip
+def _fleet(vehicle: list[str] | None, specs: str | None) -> list:
+    from ..core.errors import InputError
+    from ..params import builtin_vehicles, load_vehicle, read_spec_sheet
+
+    if vehicle:
+        vehicles = [load_vehicle(i, specs=specs) for i in vehicle]
+    else:
+        vehicles = list((read_spec_sheet(specs) if specs else builtin_vehicles()).values())
+    if len(vehicles) < 2:
+        raise InputError(f"a benchmark needs at least 2 vehicles, got {len(vehicles)}", field="vehicles")
+    return vehicles
+
+
+def benchmark_cmd(
+    vehicle: VehiclesArg = None,
+    specs: SpecsOpt = None,
+    weights: WeightsOpt = None,
+    definition: DefinitionOpt = None,
+    json_: JsonOpt = False,
+    report: ReportOpt = None,
+    csv: CsvOpt = None,
+    missing: MissingOpt = "exclude",
+    mode: ModeOpt = "auto",
+    min_coverage: CoverageOpt = 0.5,
+    explain: ExplainOpt = True,
+) -> None:
+    """Rank a fleet by Engineering score: deviations of each real car from its reference model -> 0-100
+    scores -> weighted sum (Table 2 weights by default)."""
+    from rich.console import Console
+
+    from ..evaluate.benchmark import load_definition, load_weights, run_benchmark
+
+    vehicles = _fleet(vehicle, specs)
+    defn = load_definition(definition)
+    w = load_weights(weights, defn) if weights else None
+    status = Console(stderr=True).status
+    first_run = "the first run compiles the numba kernels: 1-2 min"
+    with status(f"simulating {len(vehicles)} vehicles and their reference models ({first_run})"):
+        result = run_benchmark(
+            vehicles, defn, w, missing=missing, mode=mode, min_coverage=min_coverage, explain=explain
+        )
+    html_path = None
+    if report:
+        from ..report.benchmark_report import write_report
+
+        with status("writing the HTML report"):
+            html_path = write_report(result, report)
+    if csv:
+        result.write_csv(csv)
+    if json_:
+        print_json(result.to_json())
+        return
+    _print_table(result)
+    if html_path:
+        console().print(f"report: {html_path}")
+    if csv:
+        console().print(f"ranking CSV: {csv}")
 
 
 def _print_table(result) -> None:
@@ -75,7 +119,7 @@ def _print_table(result) -> None:
     from rich.table import Table
 
     keys = [k for k in result.weights if any(k in v.scores for v in result.vehicles)]  # drop unscored columns
-    table = Table(title="Engineering score ranking (seed 004 §5; points 0-100)")
+    table = Table(title="Engineering score ranking (Rosenberger et al., §5; points 0-100)")
     for col in ("rank", "vehicle", "Engin.", "perf.", "comf.", "cover"):
         table.add_column(col, justify="left" if col == "vehicle" else "right", no_wrap=col == "vehicle")
     for k in keys:
@@ -91,20 +135,21 @@ def _print_table(result) -> None:
             *[fmt(v.scores.get(k), 0) for k in keys],
             style=None if v.rank else "dim",
         )
-    width = Console().width
     con = console()
-    con.width = max(width, 120)
+    con.width = max(Console().width, 120)
     con.print(table)
+    _print_notes(con, result)
+
+
+def _print_notes(con, result) -> None:
     modes = sorted({v.mode for v in result.vehicles})
-    con.print(
-        f"simulated on: {', '.join(modes)} model(s); weights from "
-        f"{'--weights' if result.weights != result.definition.weights else 'the definition (seed 004 Table 2)'}"
-    )
+    source = "--weights" if result.weights != result.definition.weights else "the definition (Table 2)"
+    con.print(f"simulated on: {', '.join(modes)} model(s); weights from {source}")
     for n in result.notes:
         con.print(f"[yellow]note:[/] {n}")
-    fleet_skips = [s for s in result.skipped if s.get("vehicle") is None]
-    for s in fleet_skips:
-        con.print(f"[yellow]skipped[/] {s['criterion']}: {s['reason']}")
+    for s in result.skipped:
+        if s.get("vehicle") is None:
+            con.print(f"[yellow]skipped[/] {s['criterion']}: {s['reason']}")
     per = [s for s in result.skipped if s.get("vehicle") is not None]
     if per:
         con.print(f"{len(per)} vehicle/criterion pairs without a value ({result.missing_policy}); see --json 'skipped'")

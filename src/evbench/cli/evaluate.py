@@ -8,23 +8,26 @@ import typer
 
 from .common import console, fmt, print_json, select_vehicles
 
+VehiclesArg = Annotated[list[str] | None, typer.Argument(help="built-in ids, YAML paths or --specs row ids")]
+AllOpt = Annotated[bool, typer.Option("--all", help="every built-in vehicle (or every --specs row)")]
+SpecsOpt = Annotated[str | None, typer.Option(help="spec sheet (CSV/xlsx)")]
+JsonOpt = Annotated[bool, typer.Option("--json", help="print one JSON object")]
+ReportOpt = Annotated[str | None, typer.Option(help="write evaluation.json and metrics.csv to this folder")]
+OnlyOpt = Annotated[str | None, typer.Option(help="comma-separated provider names (default: all)")]
+BatteryOpt = Annotated[str, typer.Option(help="battery model in the cycles: simple | ecm")]
+ModeOpt = Annotated[
+    str, typer.Option(help="specified (vehicle as given) | reference (its state-of-the-art reference model)")
+]
+ValidateSpecsOpt = Annotated[str | None, typer.Option(help="spec sheet with real_* columns (default: built-in fleet)")]
+ValidateOnlyOpt = Annotated[str | None, typer.Option(help="comma-separated provider names")]
+ValidateJsonOpt = Annotated[bool, typer.Option("--json", help="print JSON")]
+PerVehicleOpt = Annotated[bool, typer.Option("--per-vehicle", help="also print each vehicle's deviation")]
 
-def _evaluate_all(vehicles, settings, show_progress: bool):
-    from ..evaluate.evaluation import evaluate
 
-    if not show_progress or len(vehicles) < 2:
-        return [evaluate(v, settings) for v in vehicles]
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-
-    out = []
-    with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
-                  console=console_err(), transient=True) as prog:  # fmt: skip
-        task = prog.add_task("evaluating", total=len(vehicles))
-        for v in vehicles:
-            prog.update(task, description=f"evaluating {v.id}")
-            out.append(evaluate(v, settings))
-            prog.advance(task)
-    return out
+def register(app: typer.Typer) -> None:
+    """Add ``evaluate`` and ``validate`` to ``app``."""
+    app.command("evaluate")(evaluate_cmd)
+    app.command("validate")(validate_cmd)
 
 
 def console_err():
@@ -34,97 +37,124 @@ def console_err():
     return Console(stderr=True)
 
 
-def register(app: typer.Typer) -> None:
-    """Add ``evaluate`` and ``validate`` to ``app``."""
+def _evaluate_all(vehicles, settings, show_progress: bool):
+    from ..evaluate.evaluation import evaluate
 
-    @app.command("evaluate")
-    def evaluate_cmd(
-        vehicle: Annotated[list[str] | None, typer.Argument(help="built-in ids, YAML paths or --specs row ids")] = None,
-        all_: Annotated[bool, typer.Option("--all", help="every built-in vehicle (or every --specs row)")] = False,
-        specs: Annotated[str | None, typer.Option(help="spec sheet (CSV/xlsx)")] = None,
-        json_: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
-        report: Annotated[str | None, typer.Option(help="write evaluation.json and metrics.csv to this folder")] = None,
-        only: Annotated[str | None, typer.Option(help="comma-separated provider names (default: all)")] = None,
-        battery: Annotated[str, typer.Option(help="battery model in the cycles: simple | ecm")] = "simple",
-        mode: Annotated[str, typer.Option(help="specified (vehicle as given) | reference (its state-of-the-art reference model)")] = "specified",
-    ) -> None:  # fmt: skip
-        """Evaluate vehicles: acceleration, top speed, consumption, range (+ every registered metric)."""
-        import json
-        from pathlib import Path
+    if not show_progress or len(vehicles) < 2:
+        return [evaluate(v, settings) for v in vehicles]
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
-        from rich.table import Table
+    out = []
+    columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn())
+    with Progress(*columns, console=console_err(), transient=True) as prog:
+        task = prog.add_task("evaluating", total=len(vehicles))
+        for v in vehicles:
+            prog.update(task, description=f"evaluating {v.id}")
+            out.append(evaluate(v, settings))
+            prog.advance(task)
+    return out
 
-        from ..core.errors import InputError
-        from ..evaluate.evaluation import PROVIDERS, EvaluationSettings
 
-        providers = None
-        if only:
-            providers = tuple(p.strip() for p in only.split(",") if p.strip())
-            bad = [p for p in providers if p not in PROVIDERS]
-            if bad:
-                raise InputError(
-                    f"unknown provider(s) {', '.join(bad)}; accepted: {', '.join(PROVIDERS)}", field="--only"
-                )
-        if battery not in ("simple", "ecm"):
-            raise InputError(f"unknown battery model {battery!r}; accepted: simple, ecm", field="--battery")
-        vehicles = select_vehicles(vehicle, all_, specs)
-        settings = EvaluationSettings(battery_mode=battery, providers=providers, mode=mode)
-        evals = _evaluate_all(vehicles, settings, show_progress=not json_)
-        payload = {"vehicles": [e.to_json() for e in evals]}
-        if report:
-            out = Path(report)
-            out.mkdir(parents=True, exist_ok=True)
-            (out / "evaluation.json").write_text(json.dumps(payload, indent=2), encoding="utf-8")
-            import pandas as pd
+def _providers(only: str | None) -> tuple[str, ...] | None:
+    """Provider names of ``--only`` (None = all), checked against the registry."""
+    from ..core.errors import InputError
+    from ..evaluate.evaluation import PROVIDERS
 
-            pd.DataFrame([{"id": e.vehicle_id, **e.metrics} for e in evals]).to_csv(out / "metrics.csv", index=False)
-        if json_:
-            print_json(payload)
-            return
-        keys = list(dict.fromkeys(k for e in evals for k in e.metrics))
-        t = Table(title="evaluation")
-        t.add_column("metric")
-        for e in evals:
-            t.add_column(e.vehicle_id, justify="right")
-        for k in keys:
-            t.add_row(k, *[fmt(e.metrics.get(k)) for e in evals])
-        t.add_row("estimated inputs", *[str(len(e.estimated)) for e in evals])
-        console().print(t)
-        for e in evals:
-            for name, msg in e.failures.items():
-                console().print(f"[yellow]{e.vehicle_id}: {name} failed: {msg}[/yellow]")
-        if report:
-            console().print(f"wrote {report}/evaluation.json and metrics.csv")
+    if not only:
+        return None
+    providers = tuple(p.strip() for p in only.split(",") if p.strip())
+    bad = [p for p in providers if p not in PROVIDERS]
+    if bad:
+        raise InputError(f"unknown provider(s) {', '.join(bad)}; accepted: {', '.join(PROVIDERS)}", field="--only")
+    return providers
 
-    @app.command("validate")
-    def validate_cmd(
-        specs: Annotated[str | None, typer.Option(help="spec sheet with real_* columns (default: built-in fleet)")] = None,
-        only: Annotated[str | None, typer.Option(help="comma-separated provider names")] = None,
-        json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
-        per_vehicle: Annotated[bool, typer.Option("--per-vehicle", help="also print each vehicle's deviation")] = False,
-    ) -> None:  # fmt: skip
-        """Validation against the real_* columns: mean and max deviation per metric."""
-        from rich.table import Table
 
-        from ..evaluate.evaluation import EvaluationSettings
-        from ..evaluate.validation import validate
-        from ..params import builtin_vehicles, read_spec_sheet
+def _write_report(report: str, payload: dict, evals) -> None:
+    import json
+    from pathlib import Path
 
-        fleet = read_spec_sheet(specs) if specs else builtin_vehicles()
-        providers = tuple(p.strip() for p in only.split(",")) if only else None
-        evals = _evaluate_all(list(fleet.values()), EvaluationSettings(providers=providers), not json_)
-        rows = validate(evals, fleet)
-        if json_:
-            print_json({"validation": [r.__dict__ for r in rows]})
-            return
-        t = Table(title="simulation vs real vehicles: deviation (sim - real) / real")
-        for c in ("metric", "n", "mean %", "mean |dev| %", "max |dev| %", "worst"):
-            t.add_column(c)
+    import pandas as pd
+
+    out = Path(report)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "evaluation.json").write_text(json.dumps(payload, indent=2), encoding="utf-8")
+    pd.DataFrame([{"id": e.vehicle_id, **e.metrics} for e in evals]).to_csv(out / "metrics.csv", index=False)
+
+
+def _print_evaluations(evals) -> None:
+    from rich.table import Table
+
+    keys = list(dict.fromkeys(k for e in evals for k in e.metrics))
+    t = Table(title="evaluation")
+    t.add_column("metric")
+    for e in evals:
+        t.add_column(e.vehicle_id, justify="right")
+    for k in keys:
+        t.add_row(k, *[fmt(e.metrics.get(k)) for e in evals])
+    t.add_row("estimated inputs", *[str(len(e.estimated)) for e in evals])
+    console().print(t)
+    for e in evals:
+        for name, msg in e.failures.items():
+            console().print(f"[yellow]{e.vehicle_id}: {name} failed: {msg}[/yellow]")
+
+
+def evaluate_cmd(
+    vehicle: VehiclesArg = None,
+    all_: AllOpt = False,
+    specs: SpecsOpt = None,
+    json_: JsonOpt = False,
+    report: ReportOpt = None,
+    only: OnlyOpt = None,
+    battery: BatteryOpt = "simple",
+    mode: ModeOpt = "specified",
+) -> None:
+    """Evaluate vehicles: acceleration, top speed, consumption, range (+ every registered metric)."""
+    from ..core.errors import InputError
+    from ..evaluate.evaluation import EvaluationSettings
+
+    providers = _providers(only)
+    if battery not in ("simple", "ecm"):
+        raise InputError(f"unknown battery model {battery!r}; accepted: simple, ecm", field="--battery")
+    vehicles = select_vehicles(vehicle, all_, specs)
+    settings = EvaluationSettings(battery_mode=battery, providers=providers, mode=mode)
+    evals = _evaluate_all(vehicles, settings, show_progress=not json_)
+    payload = {"vehicles": [e.to_json() for e in evals]}
+    if report:
+        _write_report(report, payload, evals)
+    if json_:
+        print_json(payload)
+        return
+    _print_evaluations(evals)
+    if report:
+        console().print(f"wrote {report}/evaluation.json and metrics.csv")
+
+
+def validate_cmd(
+    specs: ValidateSpecsOpt = None,
+    only: ValidateOnlyOpt = None,
+    json_: ValidateJsonOpt = False,
+    per_vehicle: PerVehicleOpt = False,
+) -> None:
+    """Validation against the real_* columns: mean and max deviation per metric."""
+    from rich.table import Table
+
+    from ..evaluate.evaluation import EvaluationSettings
+    from ..evaluate.validation import validate
+    from ..params import builtin_vehicles, read_spec_sheet
+
+    fleet = read_spec_sheet(specs) if specs else builtin_vehicles()
+    providers = tuple(p.strip() for p in only.split(",")) if only else None
+    evals = _evaluate_all(list(fleet.values()), EvaluationSettings(providers=providers), not json_)
+    rows = validate(evals, fleet)
+    if json_:
+        print_json({"validation": [r.__dict__ for r in rows]})
+        return
+    t = Table(title="simulation vs real vehicles: deviation (sim - real) / real")
+    for c in ("metric", "n", "mean %", "mean |dev| %", "max |dev| %", "worst"):
+        t.add_column(c)
+    for r in rows:
+        t.add_row(r.label, str(r.n), fmt(r.mean_pct, 1), fmt(r.mean_abs_pct, 1), fmt(r.max_abs_pct, 1), r.worst_vehicle)
+    console().print(t)
+    if per_vehicle:
         for r in rows:
-            t.add_row(
-                r.label, str(r.n), fmt(r.mean_pct, 1), fmt(r.mean_abs_pct, 1), fmt(r.max_abs_pct, 1), r.worst_vehicle
-            )
-        console().print(t)
-        if per_vehicle:
-            for r in rows:
-                console().print(r.label + ": " + ", ".join(f"{k} {v:+.1f} %" for k, v in r.per_vehicle_pct.items()))
+            console().print(r.label + ": " + ", ".join(f"{k} {v:+.1f} %" for k, v in r.per_vehicle_pct.items()))

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from ..core.stats import deviation_pct
 from ..core.units import J_PER_KWH
 from ..params.vehicle import Vehicle
 from .mass_model import MassBreakdown, MassModelFit, predict_mass, shipped_mass_model
@@ -40,7 +41,7 @@ class ComparisonRow:
         """Relative deviation of the reference from the real value, % (None when the real value is unknown)."""
         if self.real is None or self.real == 0:
             return None
-        return 100.0 * (self.reference - self.real) / self.real
+        return deviation_pct(self.reference, self.real)
 
 
 @dataclass

@@ -1,7 +1,9 @@
 """Evaluation of a vehicle: every registered metric provider contributes metric keys.
 
-A provider is a function ``provider(vehicle, settings) -> dict[str, float]`` named in ``PROVIDERS`` as
-``"module:function"`` (imported lazily). Issues add providers; the JSON keys they produce are stable.
+A provider is a :class:`~evbench.evaluate.providers.base.ProviderSpec` in :data:`PROVIDERS` (one module
+per domain in ``evbench.evaluate.providers``): its function ``(vehicle, settings, *, context)`` returns the
+values of the keys its spec declares. The JSON keys are stable. All providers of one evaluation share one
+:class:`~evbench.evaluate.context.EvaluationContext`, so a cycle (the WLTC) is simulated once per vehicle.
 A provider that fails is reported in ``Evaluation.failures`` and its keys are absent: no NaN reaches a
 metric.
 """
@@ -10,21 +12,20 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable
-from dataclasses import dataclass, field
-from importlib import import_module
+from dataclasses import dataclass, field, replace
 
+from ..core.errors import EvbenchError, InputError
+from ..design.reference import reference_vehicle
 from ..params.vehicle import Vehicle
+from .context import EvaluationContext
+from .providers import cost, handling, longitudinal, powertrain, reference, ride
+from .providers.base import ProviderSpec
 
-# name -> "module:function"; order = order of the keys in the output
-PROVIDERS: dict[str, str] = {
-    "longitudinal": "evbench.maneuvers.longitudinal_metrics:longitudinal_metrics",
-    "cost": "evbench.design.cost_metrics:cost_metrics",
-    "powertrain": "evbench.maneuvers.powertrain_metrics:powertrain_metrics",
-    "ride": "evbench.maneuvers.ride_metrics:ride_metrics",
-    "reference": "evbench.design.reference_metrics:reference_metrics",
-    "handling": "evbench.maneuvers.handling_metrics:handling_metrics",
+# name -> spec; order = order of the keys in the output
+PROVIDERS: dict[str, ProviderSpec] = {
+    spec.name: spec
+    for spec in (longitudinal.SPEC, cost.SPEC, powertrain.SPEC, ride.SPEC, reference.SPEC, handling.SPEC)
 }
-
 
 EVALUATION_MODES = ("specified", "reference")
 
@@ -38,16 +39,19 @@ class EvaluationSettings:
     mode: str = "specified"  # "specified": the vehicle as given; "reference": its state-of-the-art reference
 
     def __post_init__(self) -> None:
-        from ..core.errors import InputError
-
         if self.mode not in EVALUATION_MODES:
             raise InputError(f"unknown mode {self.mode!r}; accepted: {', '.join(EVALUATION_MODES)}", field="mode")
         if self.battery_mode not in ("simple", "ecm"):
             raise InputError(f"unknown battery mode {self.battery_mode!r}; accepted: simple, ecm", field="battery_mode")
         unknown = [p for p in (self.providers or ()) if p not in PROVIDERS]
         if unknown:
-            raise InputError(f"unknown provider(s) {', '.join(unknown)}; accepted: {', '.join(PROVIDERS)}",
-                             field="providers")  # fmt: skip
+            raise InputError(
+                f"unknown provider(s) {', '.join(unknown)}; accepted: {', '.join(PROVIDERS)}", field="providers"
+            )
+
+    def for_provider(self, name: str) -> EvaluationSettings:
+        """These settings restricted to the provider ``name``, on the vehicle as given (``specified``)."""
+        return replace(self, providers=(name,), mode="specified")
 
 
 @dataclass
@@ -68,32 +72,32 @@ class Evaluation:
         return out
 
 
-def _resolve(spec: str):
-    module, func = spec.split(":")
-    return getattr(import_module(module), func)
-
-
 def evaluate_vehicle(vehicle: Vehicle, settings: EvaluationSettings | None = None) -> Evaluation:
     """Alias of :func:`evaluate` (exposed as ``evbench.evaluate_vehicle``)."""
     return evaluate(vehicle, settings)
 
 
-def evaluate(vehicle: Vehicle, settings: EvaluationSettings | None = None) -> Evaluation:
-    """Run every registered provider (or ``settings.providers``) on ``vehicle``."""
-    from ..core.errors import EvbenchError
+def evaluate(
+    vehicle: Vehicle, settings: EvaluationSettings | None = None, context: EvaluationContext | None = None
+) -> Evaluation:
+    """Run every registered provider (or ``settings.providers``) on ``vehicle``.
 
+    ``context``: the runs already made on ``vehicle`` under ``settings`` (one is built when None; pass
+    the same one to several calls on the same vehicle to simulate each cycle once). In ``reference`` mode
+    the providers run on the reference model, a new vehicle, with a new context.
+    """
     settings = settings or EvaluationSettings()
     names: Iterable[str] = settings.providers or PROVIDERS.keys()
     notes = []
     if settings.mode == "reference":
-        from ..design.reference import reference_vehicle  # the seed-004 reference model (packaging issue)
-
         vehicle = reference_vehicle(vehicle)[0]
         notes.append("evaluated on the state-of-the-art reference model of the vehicle")
+        context = None
+    context = EvaluationContext.resolve(vehicle, settings, context)
     ev = Evaluation(vehicle.id, estimated=sorted(vehicle.estimated), notes=notes)
     for name in names:
         try:
-            values = _resolve(PROVIDERS[name])(vehicle, settings)
+            values = PROVIDERS[name].function(vehicle, settings, context=context)
         except EvbenchError as exc:
             ev.failures[name] = str(exc)
             continue

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..core.stats import deviation_pct
 from .evaluation import Evaluation
 
 # metric key -> (RealValues field, label)
@@ -14,16 +15,16 @@ VALIDATION_PAIRS: dict[str, tuple[str, str]] = {
     "consumption_wltp_grid_kwh_100km": ("wltp_consumption_kwh_100km", "WLTP consumption incl. charging [kWh/100km]"),
     "range_wltp_km": ("wltp_range_km", "WLTP range [km]"),
     "consumption_ecotest_grid_kwh_100km": ("ecotest_consumption_kwh_100km", "Ecotest consumption [kWh/100km]"),
-    "charge_10_80_min": ("dc_charge_10_80_min", "DC charge 10-80 % [min] (seed method)"),
+    "charge_10_80_min": ("dc_charge_10_80_min", "DC charge 10-80 % [min] (Rosenberger et al. method)"),
     "charge_10_80_min_ecm": ("dc_charge_10_80_min", "DC charge 10-80 % [min] (ECM CC-CV)"),
     "trunk_volume_l": ("trunk_volume_l", "trunk volume [l]"),
     "slalom_18m_kmh": ("slalom_18m_kmh", "18 m slalom [km/h]"),
-}  # fmt: skip
+}
 
 
 @dataclass
 class ValidationRow:
-    """Deviation statistics of one metric over the vehicles that have a real value."""
+    """Deviation statistics of one metric over the vehicles that have a real value (deviations in %)."""
 
     metric: str
     label: str
@@ -36,7 +37,7 @@ class ValidationRow:
 
 
 def validate(evaluations: list[Evaluation], vehicles: dict) -> list[ValidationRow]:
-    """Deviation (sim - real)/real in % per metric: mean, mean absolute, max absolute."""
+    """Deviation (sim - real) / real in % per metric: mean, mean absolute, max absolute."""
     rows = []
     for key, (real_field, label) in VALIDATION_PAIRS.items():
         dev: dict[str, float] = {}
@@ -44,11 +45,21 @@ def validate(evaluations: list[Evaluation], vehicles: dict) -> list[ValidationRo
             real = getattr(vehicles[ev.vehicle_id].real, real_field)
             sim = ev.metrics.get(key)
             if real and sim is not None:
-                dev[ev.vehicle_id] = 100.0 * (sim - real) / real
+                dev[ev.vehicle_id] = deviation_pct(sim, real)
         if not dev:
             continue
         vals = np.array(list(dev.values()))
         worst = max(dev, key=lambda k: abs(dev[k]))
-        rows.append(ValidationRow(key, label, len(vals), float(vals.mean()), float(np.abs(vals).mean()),
-                                  float(np.abs(vals).max()), worst, dev))  # fmt: skip
+        rows.append(
+            ValidationRow(
+                key,
+                label,
+                len(vals),
+                float(vals.mean()),
+                float(np.abs(vals).mean()),
+                float(np.abs(vals).max()),
+                worst,
+                dev,
+            )
+        )
     return rows

@@ -1,8 +1,9 @@
-"""Plots and the self-contained HTML report of a benchmark (seed 004 §5, Figs. 9-21).
+"""Plots and the self-contained HTML report of a benchmark (Rosenberger et al., §5, Figs. 9-21).
 
 ``write_report(result, directory)`` writes ``benchmark_report.html`` (one file, every plot embedded as
 base64 PNG) and ``ranking.csv``. The plot functions return ``(fig, ax)``; matplotlib is imported lazily
-with the Agg backend.
+with the Agg backend. Everything drawn is read from the
+:class:`~evbench.evaluate.benchmark.BenchmarkResult` (scores, typed explanations); nothing is computed here.
 """
 
 from __future__ import annotations
@@ -23,6 +24,17 @@ from .plots import _figure
 REPORT_FILE = "benchmark_report.html"
 CSV_FILE = "ranking.csv"
 GOOD, BAD, NEUTRAL = "#38a169", "#c53030", "#718096"
+ENERGY_LABELS = {
+    "aero": "aerodynamic drag",
+    "rolling": "rolling resistance",
+    "grade": "grade",
+    "friction_brake": "friction braking",
+    "machine_loss": "machine losses",
+    "inverter_loss": "inverter losses",
+    "gearbox_loss": "gearbox losses",
+    "battery_loss": "battery losses",
+    "auxiliaries": "auxiliaries",
+}
 
 
 def _esc(x: object) -> str:
@@ -62,8 +74,8 @@ def plot_ranking(result, ax=None):
     y = np.arange(len(vs))[::-1]
     for yi, v in zip(y, vs, strict=True):
         ranked = v.rank is not None
-        ax.barh(yi, v.engineering_score, color="#2b6cb0" if ranked else "#cbd5e0", hatch=None if ranked else "//",
-                edgecolor="#2a4365")  # fmt: skip
+        color, hatch = ("#2b6cb0", None) if ranked else ("#cbd5e0", "//")
+        ax.barh(yi, v.engineering_score, color=color, hatch=hatch, edgecolor="#2a4365")
         label = f"{v.engineering_score:.1f}" + ("" if ranked else f" (not ranked, {v.weight_coverage:.0%} of weight)")
         ax.text(v.engineering_score + 1, yi, label, va="center", fontsize=8)
     ax.set_yticks(y, [f"{v.rank}. {v.name}" if v.rank else v.name for v in vs], fontsize=8)
@@ -150,8 +162,8 @@ def plot_price(result, ax=None):
     for xi, yi, v in zip(x, y, vs, strict=True):
         ax.annotate(v.name, (xi, yi), fontsize=7, xytext=(3, 3), textcoords="offset points")
     xx = np.linspace(x.min(), x.max(), 2)
-    ax.plot(xx, fit["intercept_points"] + fit["slope_points_per_keur"] * xx, color="#dd6b20",
-            label=f"linear trend, R² = {fit['r2']:.2f}")  # fmt: skip
+    trend = fit["intercept_points"] + fit["slope_points_per_keur"] * xx
+    ax.plot(xx, trend, color="#dd6b20", label=f"linear trend, R² = {fit['r2']:.2f}")
     ax.set_xlabel("price [k EUR]")
     ax.set_ylabel("Engineering score [points]")
     ax.set_ylim(0, 105)
@@ -162,11 +174,9 @@ def plot_price(result, ax=None):
 
 def plot_energy_breakdown(result, cycle: str, ax=None):
     """Stacked bars of the simulated energy breakdown per vehicle on one cycle, kWh/100 km; (fig, ax)."""
-    from ..evaluate.explain import ENERGY_COMPONENTS, ENERGY_LABELS
-
-    rows = [(v, result.explanations.get(v.id, {}).get("energy_breakdown_kwh_100km", {}).get(cycle))
-            for v in result.vehicles]  # fmt: skip
-    rows = [(v, r) for v, r in rows if r]
+    rows = [(v, result.explanations[v.id].energy.get(cycle)) for v in result.vehicles if v.id in result.explanations]
+    rows = [(v, r) for v, r in rows if r is not None]
+    components = list(rows[0][1].components_kwh_100km) if rows else []
     if ax is None:
         fig, axes = _figure(figsize=(9, 0.4 * max(len(rows), 2) + 1.6))
         ax = axes[0, 0]
@@ -176,13 +186,13 @@ def plot_energy_breakdown(result, cycle: str, ax=None):
     left_pos = np.zeros(len(rows))
     left_neg = np.zeros(len(rows))
     cmap = __import__("matplotlib").colormaps["tab10"]
-    for j, k in enumerate(ENERGY_COMPONENTS):
-        vals = np.array([r[k] for _, r in rows])
+    for j, k in enumerate(components):
+        vals = np.array([r.components_kwh_100km[k] for _, r in rows])
         start = np.where(vals >= 0, left_pos, left_neg + vals)
-        ax.barh(y, np.abs(vals), left=start, color=cmap(j), label=ENERGY_LABELS[k], edgecolor="white", lw=0.5)
+        ax.barh(y, np.abs(vals), left=start, color=cmap(j), label=ENERGY_LABELS.get(k, k), edgecolor="white", lw=0.5)
         left_pos = left_pos + np.where(vals >= 0, vals, 0)
         left_neg = left_neg + np.where(vals < 0, vals, 0)
-    net = np.array([r["battery_net"] for _, r in rows])
+    net = np.array([r.battery_net_kwh_100km for _, r in rows])
     ax.plot(net, y, "k|", ms=14, mew=2, label="net battery energy")
     ax.set_yticks(y, [v.name for v, _ in rows], fontsize=8)
     ax.set_xlabel("energy [kWh/100 km]")
@@ -215,44 +225,50 @@ def _ranking_table(result) -> str:
     )
 
 
-def _explanations(result) -> str:
+def _criteria_table(result, v, ex) -> str:
     crit = {c.name: c for c in result.definition.criteria}
+    rows = []
+    for name, ce in ex.criteria.items():
+        top = ", ".join(f"{_esc(r.parameter)} {r.contribution_pct:+.1f}" for r in ce.contributions[:4]) or "–"
+        cls = "good" if v.adapted_pct.get(name, 0) > 0 else "bad"
+        rows.append(
+            f"<tr><td class='l'>{_esc(crit[name].label)}</td><td>{_num(ce.simulated, 2)}</td>"
+            f"<td>{_num(ce.real, 2)}</td><td class='l'>{_esc(ce.unit)}</td>"
+            f"<td class='{cls}'>{ce.deviation_pct:+.1f}</td><td class='l'>{top}</td><td>{ce.residual_pct:+.1f}</td></tr>"
+        )
+    if not rows:
+        return ""
+    return (
+        "<table><tr><th class='l'>criterion</th><th>simulated</th><th>real</th><th class='l'>unit</th>"
+        "<th>Δx [%]</th><th class='l'>largest contributions [%-points]</th><th>residual [%-points]</th></tr>"
+        + "".join(rows)
+        + "</table>"
+    )
+
+
+def _swaps_table(ex) -> str:
+    if not ex.swaps:
+        return ""
+    rows = "".join(
+        f"<tr><td class='l'>{_esc(s.parameter)}</td><td class='l'>{_esc(_kv(s.to_json()['reference']))}</td>"
+        f"<td class='l'>{_esc(_kv(s.to_json()['real']))}</td><td class='l'>{_esc(s.status)}</td></tr>"
+        for s in ex.swaps
+    )
+    return (
+        "<table><tr><th class='l'>parameter group</th><th class='l'>reference model</th>"
+        f"<th class='l'>real car</th><th class='l'>swap</th></tr>{rows}</table>"
+    )
+
+
+def _explanations(result) -> str:
     parts = []
     for v in result.vehicles:
         ex = result.explanations.get(v.id)
         if not ex:
             continue
-        body = [f"<p>status: {_esc(ex.get('status', ''))}</p>"]
-        rows = []
-        for name, ce in ex.get("criteria", {}).items():
-            top = (
-                ", ".join(f"{_esc(r['parameter'])} {r['contribution_pct']:+.1f}" for r in ce["contributions"][:4])
-                or "–"
-            )
-            cls = "good" if v.adapted_pct.get(name, 0) > 0 else "bad"
-            rows.append(
-                f"<tr><td class='l'>{_esc(crit[name].label)}</td><td>{_num(ce['simulated'], 2)}</td><td>{_num(ce['real'], 2)}</td>"
-                f"<td class='l'>{_esc(ce['unit'])}</td><td class='{cls}'>{ce['deviation_pct']:+.1f}</td>"
-                f"<td class='l'>{top}</td><td>{ce['residual_pct']:+.1f}</td></tr>"
-            )
-        if rows:
-            body.append(
-                "<table><tr><th class='l'>criterion</th><th>simulated</th><th>real</th><th class='l'>unit</th>"
-                "<th>Δx [%]</th><th class='l'>largest contributions [%-points]</th><th>residual [%-points]</th></tr>"
-                + "".join(rows) + "</table>"
-            )  # fmt: skip
-        if ex.get("swaps"):
-            srows = "".join(
-                f"<tr><td class='l'>{_esc(s['parameter'])}</td><td class='l'>{_esc(_kv(s['reference']))}</td>"
-                f"<td class='l'>{_esc(_kv(s['real']))}</td><td class='l'>{_esc(s['status'])}</td></tr>"
-                for s in ex["swaps"]
-            )
-            body.append(
-                "<table><tr><th class='l'>parameter group</th><th class='l'>reference model</th>"
-                f"<th class='l'>real car</th><th class='l'>swap</th></tr>{srows}</table>"
-            )
-        for n in v.notes + ex.get("notes", []):
-            body.append(f"<div class='note'>{_esc(n)}</div>")
+        status = str(ex.status) + (f" ({ex.message})" if ex.message else "")
+        body = [f"<p>status: {_esc(status)}</p>", _criteria_table(result, v, ex), _swaps_table(ex)]
+        body += [f"<div class='note'>{_esc(n)}</div>" for n in v.notes + ex.notes]
         opened = " open" if not parts else ""  # the first (best ranked) vehicle is shown unfolded
         parts.append(f"<details{opened}><summary>{_esc(v.name)} ({_esc(v.id)})</summary>{''.join(body)}</details>")
     return "".join(parts) or "<p>No explanations computed.</p>"
@@ -272,8 +288,10 @@ def _skipped(result) -> str:
         out += [f"<li><b>{_esc(crit[s['criterion']].label)}</b>: {_esc(s['reason'])}</li>" for s in fleet]
         out.append("</ul>")
     if per:
-        out.append("<h3>Missing for single vehicles</h3><table><tr><th class='l'>vehicle</th>"
-                   "<th class='l'>criterion</th><th class='l'>reason and handling</th></tr>")  # fmt: skip
+        out.append(
+            "<h3>Missing for single vehicles</h3><table><tr><th class='l'>vehicle</th>"
+            "<th class='l'>criterion</th><th class='l'>reason and handling</th></tr>"
+        )
         out += [
             f"<tr><td class='l'>{_esc(s['vehicle'])}</td><td class='l'>{_esc(crit[s['criterion']].label)}</td>"
             f"<td class='l'>{_esc(s['reason'])}</td></tr>"
@@ -306,8 +324,10 @@ def render_html(result) -> str:
     ranked = [v for v in result.vehicles if v.rank]
     best = f"best: {ranked[0].name} ({ranked[0].engineering_score:.1f})" if ranked else "no vehicle ranked"
     modes = ", ".join(sorted({v.mode for v in result.vehicles}))
-    subtitle = (f"{len(result.vehicles)} vehicles, {len(ranked)} ranked; {best}. x_sim simulated on the {modes} "
-                f"model of each car; missing values: {result.missing_policy}.")  # fmt: skip
+    subtitle = (
+        f"{len(result.vehicles)} vehicles, {len(ranked)} ranked; {best}. x_sim simulated on the {modes} "
+        f"model of each car; missing values: {result.missing_policy}."
+    )
     notes = "".join(f"<div class='note'>{_esc(n)}</div>" for n in result.notes)
     scored = [c.name for c in result.definition.criteria if any(c.name in v.deviations_pct for v in result.vehicles)]
     dev_imgs = (
@@ -322,8 +342,10 @@ def render_html(result) -> str:
         )
     else:
         n = sum(1 for v in result.vehicles if v.price_eur and v.rank is not None)
-        price = (f"<p>Not drawn: {n} ranked vehicle(s) with a price (<code>price_eur</code> in the spec sheet); "
-                 "the scatter needs at least 3.</p>")  # fmt: skip
+        price = (
+            f"<p>Not drawn: {n} ranked vehicle(s) with a price (<code>price_eur</code> in the spec sheet); "
+            "the scatter needs at least 3.</p>"
+        )
     cmp_ = result.seed_comparison
     if cmp_:
         rows = "".join(
@@ -332,18 +354,14 @@ def render_html(result) -> str:
             for r in sorted(cmp_["vehicles"], key=lambda r: -r["seed_score"])
         )
         seed_html = (
-            f"<p>Spearman rank correlation with seed 004 Table 3 over {cmp_['n']} common vehicles: "
-            f"<b>ρ = {cmp_['spearman_rho']:+.2f}</b>. The seed scored 18 cars on magazine test data with its own "
+            f"<p>Spearman rank correlation with Rosenberger et al., Table 3 over {cmp_['n']} common vehicles: "
+            f"<b>ρ = {cmp_['spearman_rho']:+.2f}</b>. The paper scored 18 cars on magazine test data with its own "
             "reference model; the order is comparable, the points are not.</p><table><tr><th class='l'>vehicle</th>"
-            f"<th>seed Table 3</th><th>evbench</th><th>evbench rank</th></tr>{rows}</table>"
+            f"<th>Rosenberger et al., Table 3</th><th>evbench</th><th>evbench rank</th></tr>{rows}</table>"
         )
     else:
-        seed_html = "<p>Fewer than 3 vehicles of this fleet are in seed 004 Table 3.</p>"
-    cycles = []
-    for ex in result.explanations.values():
-        for cyc in ex.get("energy_breakdown_kwh_100km", {}):
-            if cyc not in cycles:
-                cycles.append(cyc)
+        seed_html = "<p>Fewer than 3 vehicles of this fleet are in Rosenberger et al., Table 3.</p>"
+    cycles = list(dict.fromkeys(cyc for ex in result.explanations.values() for cyc in ex.energy))
     energy = "".join(_img(plot_energy_breakdown(result, c)[0], f"energy {c}") for c in cycles)
     return tmpl.substitute(
         subtitle=_esc(subtitle),

@@ -189,7 +189,7 @@ def evaluate_metrics(vehicle: Vehicle, options: Mapping[str, Any]) -> dict[str, 
     metrics: dict[str, Any] = dict(ev.metrics) if ev else {}
     if use_own_cost:
         from ..design.cost import DEFAULT_COST_MODEL
-        from ..design.cost_metrics import cost_metrics
+        from ..evaluate.providers.cost import cost_metrics
 
         metrics.update(cost_metrics(vehicle, None, DEFAULT_COST_MODEL.with_overrides(cost)))
     if options.get("steady_state"):
@@ -222,7 +222,7 @@ def evaluate_metrics_batch(vehicles: Sequence[Vehicle], options: Mapping[str, An
     """Vectorised :func:`evaluate_metrics`: the longitudinal provider's keys from one ``drive_batch`` per
     cycle and one ``accel_batch`` over the variant axis; the other providers one vehicle at a time.
 
-    Gives the same keys and values as the one-by-one path (``maneuvers.longitudinal_metrics``).
+    Gives the same keys and values as the one-by-one path (``evaluate.providers.longitudinal``).
     """
     import numpy as np
 
@@ -233,7 +233,7 @@ def evaluate_metrics_batch(vehicles: Sequence[Vehicle], options: Mapping[str, An
     names = list(providers) if providers else list(PROVIDERS)
     if "longitudinal" not in names:
         return [_try(evaluate_metrics, v, options) for v in vehicles]
-    from ..maneuvers import longitudinal_metrics as lmet
+    from ..evaluate.providers import longitudinal as lmet
     from ..maneuvers.drive import accel_batch, drive_batch
     from ..models.longitudinal import LongitudinalSettings
 

@@ -93,7 +93,7 @@ def analytic_batch(vehicles: Sequence[Vehicle], options: Mapping[str, Any]) -> l
     t2 = m_eff * (v100**2 - v_b**2) / (2 * a["p"])
     # top speed: electronic limit, motor speed limit, power-limited speed
     v_top = np.minimum(np.minimum(a["v_limit"], a["v_motor"]), _power_limited_speed(a))
-    from ..design.cost_metrics import cost_metrics
+    from ..evaluate.providers.cost import cost_metrics
 
     delay = float(options.get("delay_s", 0.0))
     nan_above = options.get("nan_above_power_kw")

@@ -1,9 +1,9 @@
-# Default benchmark definition (Rosenberger et al., seed 004 §5.1, §5.3, Table 2).
+# Default benchmark definition (Rosenberger et al., §5.1, §5.3, Table 2).
 #
 # criteria: one entry per evaluation criterion
 #   metric     key of `evbench evaluate --json` simulated on the reference model (x_sim in eq. 3)
 #   real       field of Vehicle.real holding the measured value (x_real in eq. 3),
-#              or "derived:<name>" for a value derived from real data (see evaluate/benchmark.py)
+#              or "derived:<name>" for a value derived from real data (see evaluate/benchmark/run.py)
 #   direction  lower_is_better | higher_is_better (higher-is-better flips the sign of eq. 3, §5.2)
 #   weight_key key of `weights` the criterion's score counts towards (H61-1 and H61-2 share
 #              head_space = the Z score, L50-2 alone is leg_space = the X score, §5.3.2)
@@ -104,7 +104,7 @@ weight_labels:
   leg_space: "leg space (X score)"
   trunk: "trunk volume"
 
-# Table 2 of seed 004 (weight factor in %), from a survey of 79 participants via eq. 5
+# Table 2 of Rosenberger et al. (weight factor in %), from a survey of 79 participants via eq. 5
 weights:
   acceleration: 9.5
   consumption: 15.5

@@ -1,4 +1,4 @@
-# Example survey ranking file for eq. 5 of seed 004 (§5.3.1): every participant sorts the weight keys
+# Example survey ranking file for eq. 5 of Rosenberger et al. (§5.3.1): every participant sorts the weight keys
 # by descending importance (first = most important). Made-up answers of 5 participants, for illustration
 # only; `evbench benchmark --weights example_survey.yaml` turns them into weights.
 rankings:

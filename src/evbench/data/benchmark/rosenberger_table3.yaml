@@ -1,4 +1,4 @@
-# Engineering scores of seed 004 (Rosenberger et al.), Table 3, for the built-in vehicles that are in its
+# Engineering scores of Rosenberger et al., Table 3, for the built-in vehicles that are in their
 # 18-car benchmark (their fleet, their real data from AMS/ADAC tests, their reference model). Used only to
 # compare rankings (validation), never as an input. Tesla Model S 85D is not in Table 3.
 source: "Rosenberger et al., Scientific benchmarking: engineering quality evaluation of electric vehicle concepts, Table 3"

@@ -1,0 +1,67 @@
+"""Provider ``handling``: steady state, frequency response, 18 m slalom and fishhook.
+
+Keys: ``understeer_gradient_deg_per_g``, ``roll_gradient_deg_per_g``, ``max_lateral_accel_mps2`` (ISO 4138
+ramp steer at 100 km/h), ``yaw_rate_gain_per_s``, ``yaw_resonance_hz`` (ISO 7401 sine sweep at 100 km/h,
+steering-wheel basis), ``slalom_18m_kmh`` (bisection, 1 km/h resolution), ``fishhook_peak_roll_deg``
+(NHTSA fishhook at 80 km/h), ``fishhook_completed`` (1 = ran to the end, 0 = ended early, e.g. spun).
+A manoeuvre that fails leaves its keys as None (reported as failures).
+"""
+
+from __future__ import annotations
+
+from ...maneuvers.handling import Fishhook, RampSteer, SineSweep, Slalom, setup_for
+from ...params.vehicle import Vehicle
+from ..context import EvaluationContext
+from .base import ProviderSpec, metric_keys
+
+KEYS = (
+    "understeer_gradient_deg_per_g",
+    "roll_gradient_deg_per_g",
+    "max_lateral_accel_mps2",
+    "yaw_rate_gain_per_s",
+    "yaw_resonance_hz",
+    "slalom_18m_kmh",
+    "fishhook_peak_roll_deg",
+)  # the measured keys; ``fishhook_completed`` is the flag beside them
+
+
+def handling_metrics(
+    vehicle: Vehicle, settings: object = None, *, context: EvaluationContext | None = None
+) -> dict[str, float | None]:
+    """Handling metrics of ``vehicle`` (default tyres scaled from its ISO sizes, estimated chassis)."""
+    setup = setup_for(vehicle)
+    out: dict[str, float | None] = dict.fromkeys(KEYS)
+    ramp = RampSteer().run(setup)
+    for k in KEYS[:3]:
+        out[k] = ramp.metrics.get(k)
+    sweep = SineSweep(sweep_s=16.0).run(setup)
+    out["yaw_rate_gain_per_s"] = sweep.metrics.get("yaw_rate_gain_per_s")
+    out["yaw_resonance_hz"] = sweep.metrics.get("yaw_resonance_hz")
+    speed, _best, _n = Slalom().max_speed(setup, lo_kmh=30.0, hi_kmh=100.0, tol_kmh=1.0)
+    out["slalom_18m_kmh"] = speed
+    fish = Fishhook().run(setup)
+    out["fishhook_peak_roll_deg"] = fish.metrics.get("fishhook_peak_roll_deg")
+    # 1 = the fishhook ran to its end; 0 = it ended early (spin, divergence): then the peak roll is the
+    # peak up to that moment (the manoeuvre's status says why and when)
+    out["fishhook_completed"] = 1.0 if fish.status == "ok" else 0.0
+    return out
+
+
+SPEC = ProviderSpec(
+    "handling",
+    metric_keys(
+        (
+            "understeer_gradient_deg_per_g",
+            "deg/g",
+            "ISO 4138 ramp steer at 100 km/h: road-wheel steer beyond Ackermann per g",
+        ),
+        ("roll_gradient_deg_per_g", "deg/g", "ISO 4138 ramp steer at 100 km/h: body roll per g"),
+        ("max_lateral_accel_mps2", "m/s²", "ISO 4138 ramp steer at 100 km/h: highest lateral acceleration"),
+        ("yaw_rate_gain_per_s", "1/s", "ISO 7401 sine sweep at 100 km/h: steady yaw-rate gain, steering wheel"),
+        ("yaw_resonance_hz", "Hz", "ISO 7401 sine sweep at 100 km/h: yaw-rate resonance"),
+        ("slalom_18m_kmh", "km/h", "highest 18 m slalom speed passed (1 km/h bisection)"),
+        ("fishhook_peak_roll_deg", "deg", "NHTSA fishhook at 80 km/h: peak body roll"),
+        ("fishhook_completed", "1", "1 = the fishhook ran to its end, 0 = it ended early"),
+    ),
+    handling_metrics,
+)

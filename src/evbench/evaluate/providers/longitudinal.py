@@ -1,0 +1,56 @@
+"""Provider ``longitudinal`` (Rosenberger et al., §4.1): 0-100 km/h, top speed, WLTP and Ecotest.
+
+The WLTC and Ecotest runs come from the :class:`~evbench.evaluate.context.EvaluationContext`, so the
+other providers of the same evaluation reuse them.
+"""
+
+from __future__ import annotations
+
+import math
+
+from ...core.errors import SimulationError
+from ...maneuvers.drive import accel_batch
+from ...params.vehicle import Vehicle
+from ..context import ECOTEST_CYCLE, WLTP_CYCLE, EvaluationContext
+from .base import ProviderSpec, metric_keys
+
+__all__ = ["ECOTEST_CYCLE", "SPEC", "WLTP_CYCLE", "longitudinal_metrics"]
+
+
+def longitudinal_metrics(
+    vehicle: Vehicle, settings: object = None, *, context: EvaluationContext | None = None
+) -> dict[str, float]:
+    """The keys of :data:`SPEC` (0-100 km/h time, top speed, WLTC and Ecotest consumption and range)."""
+    ctx = EvaluationContext.resolve(vehicle, settings, context)
+    acc = accel_batch([vehicle], ctx.longitudinal_settings)
+    t100 = float(acc["accel_0_100_s"][0])
+    if not math.isfinite(t100):
+        raise SimulationError(f"{vehicle.id}: 100 km/h not reached within 60 s")
+    wltp = ctx.drive(WLTP_CYCLE)
+    eco = ctx.drive(ECOTEST_CYCLE)
+    return {
+        "accel_0_100_s": t100,
+        "top_speed_kmh": float(acc["top_speed_kmh"][0]),
+        "consumption_wltp_battery_kwh_100km": wltp.consumption_battery_kwh_100km,
+        "consumption_wltp_grid_kwh_100km": wltp.consumption_grid_kwh_100km,
+        "range_wltp_km": wltp.range_km,
+        "range_ecotest_km": eco.range_km,
+        "consumption_ecotest_grid_kwh_100km": eco.consumption_grid_kwh_100km,
+        "wltp_max_speed_shortfall_kmh": wltp.max_speed_shortfall_kmh,
+    }
+
+
+SPEC = ProviderSpec(
+    "longitudinal",
+    metric_keys(
+        ("accel_0_100_s", "s", "0-100 km/h time, full power from standstill"),
+        ("top_speed_kmh", "km/h", "top speed (machine speed, power or the vehicle's speed limit)"),
+        ("consumption_wltp_battery_kwh_100km", "kWh/100km", "WLTC class 3b net battery energy per distance"),
+        ("consumption_wltp_grid_kwh_100km", "kWh/100km", "WLTC class 3b energy from the grid (AC charging losses)"),
+        ("range_wltp_km", "km", "net battery energy / WLTC battery consumption"),
+        ("range_ecotest_km", "km", "net battery energy / Ecotest battery consumption"),
+        ("consumption_ecotest_grid_kwh_100km", "kWh/100km", "Ecotest energy from the grid (AC charging losses)"),
+        ("wltp_max_speed_shortfall_kmh", "km/h", "largest speed shortfall behind the WLTC trace"),
+    ),
+    longitudinal_metrics,
+)

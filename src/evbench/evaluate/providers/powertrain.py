@@ -1,0 +1,51 @@
+"""Provider ``powertrain``: DC charging 10-80 %, machine peak efficiency, WLTC drivetrain efficiency.
+
+The WLTC run is the one of the :class:`~evbench.evaluate.context.EvaluationContext` (shared with the
+longitudinal provider).
+"""
+
+from __future__ import annotations
+
+import math
+
+from ...components.inverter import check_battery_voltage
+from ...components.machine import machine_map_for
+from ...core.errors import SimulationError
+from ...maneuvers.charging import charge_ecm, charge_seed
+from ...params.vehicle import Vehicle
+from ..context import WLTP_CYCLE, EvaluationContext
+from .base import ProviderSpec, metric_keys
+
+
+def powertrain_metrics(
+    vehicle: Vehicle, settings: object = None, *, context: EvaluationContext | None = None
+) -> dict[str, float]:
+    """``charge_10_80_min`` (Rosenberger et al., eq. 2), ``charge_10_80_min_ecm`` (pack-ECM CC-CV),
+    ``motor_peak_efficiency`` (highest machine efficiency of the drive units, motoring, 0..1) and
+    ``wltp_mean_drivetrain_efficiency`` (WLTC wheel traction energy / DC energy drawn for driving, 0..1).
+    """
+    ctx = EvaluationContext.resolve(vehicle, settings, context)
+    check_battery_voltage(vehicle.battery, vehicle.id)
+    out: dict[str, float] = {"charge_10_80_min": charge_seed(vehicle).minutes}
+    ecm = charge_ecm(vehicle)
+    if ecm.status != "ok":
+        raise SimulationError(f"{vehicle.id}: ECM charge failed: {ecm.message}")
+    out["charge_10_80_min_ecm"] = ecm.minutes
+    out["motor_peak_efficiency"] = max(machine_map_for(du).peak_efficiency() for du in vehicle.drive_units)
+    eta = ctx.drive(WLTP_CYCLE).mean_drivetrain_efficiency
+    if not math.isfinite(eta):
+        raise SimulationError(f"{vehicle.id}: no traction energy on {WLTP_CYCLE}")
+    out["wltp_mean_drivetrain_efficiency"] = eta
+    return out
+
+
+SPEC = ProviderSpec(
+    "powertrain",
+    metric_keys(
+        ("charge_10_80_min", "min", "DC charge 10-80 % with the generic charging curve (Rosenberger et al., eq. 2)"),
+        ("charge_10_80_min_ecm", "min", "DC charge 10-80 %, pack equivalent-circuit model, CC-CV"),
+        ("motor_peak_efficiency", "1", "highest motoring efficiency of the drive units' machines"),
+        ("wltp_mean_drivetrain_efficiency", "1", "WLTC wheel traction energy / DC energy drawn for driving"),
+    ),
+    powertrain_metrics,
+)
