@@ -1,4 +1,4 @@
-"""Benchmark of issue 8 (Engineering score): `evbench benchmark` on the 9 built-in vehicles should finish
+"""Engineering score (Rosenberger et al., §5): `evbench benchmark` on the 9 built-in vehicles should finish
 in about a minute including the parameter-swap explanations and the HTML report."""
 
 from __future__ import annotations
@@ -30,5 +30,5 @@ def cases() -> list[Case]:
         ),
         Case("benchmark 9 vehicles with explanations", lambda: run_benchmark(fleet, definition), None, 5),
         Case("render HTML report (9 vehicles)", lambda: render_html(result), None, 3),
-        Case("benchmark + explanations + HTML report", full, 60.0, 3, "issue: about a minute"),
+        Case("benchmark + explanations + HTML report", full, 60.0, 3, "target: about a minute"),
     ]

@@ -1,17 +1,21 @@
-"""Benchmark scoring (seed 004 §5): eq. 3 deviations, eq. 4 scores, eq. 5 weights, Engineering score."""
+"""Benchmark (Rosenberger et al., §5): eq. 3 deviations, eq. 4 scores, eq. 5 weights, Engineering score,
+explanations; scores computed by hand from the definition."""
 
 from __future__ import annotations
 
 import json
-import math
 
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from evbench.core.errors import InputError
+from evbench.core.result import Status
+from evbench.design.reference import reference_vehicle
 from evbench.evaluate.benchmark import (
+    BenchmarkResult,
     Direction,
+    Explanation,
     VehicleScore,
     adapted_deviation_pct,
     deviation_pct,
@@ -23,6 +27,9 @@ from evbench.evaluate.benchmark import (
     survey_weights,
     votes_weights,
 )
+from evbench.evaluate.evaluation import EvaluationSettings, evaluate
+from evbench.maneuvers.drive import drive
+from evbench.models.longitudinal import LongitudinalSettings
 
 DEFN = load_definition()
 
@@ -39,14 +46,72 @@ def _entries(values: dict[str, dict[str, tuple[float, float]]]) -> list[VehicleS
     return out
 
 
-FULL = {
-    "a": {"acceleration": (5.0, 5.5), "consumption": (16.0, 15.0), "range": (400, 380), "h61_1": (1000, 990),
-          "h61_2": (960, 975), "l50_2": (900, 880), "trunk": (450, 420), "charging": (30, 28), "slalom": (65, 66)},
-    "b": {"acceleration": (6.0, 5.8), "consumption": (18.0, 19.0), "range": (350, 390), "h61_1": (1010, 1000),
-          "h61_2": (950, 940), "l50_2": (880, 900), "trunk": (500, 520), "charging": (25, 30), "slalom": (63, 62)},
-    "c": {"acceleration": (7.0, 7.7), "consumption": (15.0, 15.5), "range": (420, 400), "h61_1": (990, 1000),
-          "h61_2": (955, 950), "l50_2": (890, 870), "trunk": (380, 400), "charging": (40, 35), "slalom": (60, 61)},
-}  # fmt: skip
+# Deviations Δx (eq. 3) in % of every criterion of the default definition for three cars; with x_real = 100
+# and x_sim = 100 + Δx the deviations are exactly these numbers, so every score below is computed by hand.
+DELTAS = {
+    #          acc  cons range charge slalom h61_1 h61_2 l50_2 trunk
+    "a": (10.0, -5.0, 20.0, 0.0, -2.0, 0.0, 10.0, -10.0, 0.0),
+    "b": (0.0, 15.0, -20.0, 4.0, 2.0, 10.0, 0.0, 10.0, -8.0),
+    "c": (-10.0, 5.0, 0.0, -4.0, -1.0, -10.0, -30.0, 0.0, 8.0),
+}
+NAMES = ("acceleration", "consumption", "range", "charging", "slalom", "h61_1", "h61_2", "l50_2", "trunk")
+FULL = {vid: {c: (100.0 + d, 100.0) for c, d in zip(NAMES, ds, strict=True)} for vid, ds in DELTAS.items()}
+# eq. 4 by hand: adapted deviation = Δx (lower is better) or -Δx (higher is better), min -> 0, max -> 100.
+#   acceleration   adapted  10,   0, -10 -> a 100, b  50, c   0
+#   consumption    adapted  -5,  15,   5 -> a   0, b 100, c  50
+#   range          adapted -20,  20,   0 -> a   0, b 100, c  50
+#   charging       adapted   0,   4,  -4 -> a  50, b 100, c   0
+#   slalom         adapted   2,  -2,   1 -> a 100, b   0, c  75
+#   h61_1          adapted   0, -10,  10 -> a  50, b   0, c 100
+#   h61_2          adapted -10,   0,  30 -> a   0, b  25, c 100   head_space (Z) = mean: 25, 12.5, 100
+#   l50_2          adapted  10, -10,   0 -> a 100, b   0, c  50   leg_space (X) = L50-2
+#   trunk          adapted   0,   8,  -8 -> a  50, b 100, c   0
+SCORES = {
+    "a": {
+        "acceleration": 100,
+        "consumption": 0,
+        "range": 0,
+        "charging": 50,
+        "slalom": 100,
+        "head_space": 25,
+        "leg_space": 100,
+        "trunk": 50,
+    },
+    "b": {
+        "acceleration": 50,
+        "consumption": 100,
+        "range": 100,
+        "charging": 100,
+        "slalom": 0,
+        "head_space": 12.5,
+        "leg_space": 0,
+        "trunk": 100,
+    },
+    "c": {
+        "acceleration": 0,
+        "consumption": 50,
+        "range": 50,
+        "charging": 0,
+        "slalom": 75,
+        "head_space": 100,
+        "leg_space": 50,
+        "trunk": 0,
+    },
+}
+# Table 2 weights in % (sum 99.9): Engineering score = Σ w·S / 99.9
+TABLE2 = {
+    "acceleration": 9.5,
+    "consumption": 15.5,
+    "range": 19.7,
+    "charging": 17.7,
+    "slalom": 9.7,
+    "head_space": 10.2,
+    "leg_space": 6.6,
+    "trunk": 11.0,
+}
+ENGINEERING = {"a": 4270.0 / 99.9, "b": 6992.5 / 99.9, "c": 3837.5 / 99.9}
+PERFORMANCE_A = (950.0 + 885.0 + 970.0) / 72.1  # acceleration, consumption, range, charging, slalom
+COMFORT_A = (255.0 + 660.0 + 550.0) / 27.8  # head space, leg space, trunk
 
 
 def test_deviation_eq3_and_sign_convention():
@@ -62,37 +127,34 @@ def test_scores_eq4_linear_between_min_and_max():
     assert scores_from_adapted({"a": 2.0, "b": 2.0}) == {"a": 50.0, "b": 50.0}
 
 
-def test_full_fleet_scores_and_engineering_score():
+def test_full_fleet_scores_by_hand():
     res = score_fleet(_entries(FULL), DEFN)
     assert not res.skipped
-    for c in DEFN.criteria:
-        pts = [v.scores[c.name] for v in res.vehicles]
-        assert all(0.0 <= p <= 100.0 for p in pts)
-        assert min(pts) == pytest.approx(0.0) and max(pts) == pytest.approx(100.0)
-    for v in res.vehicles:
-        # Engineering score = weighted sum of the reported scores with the reported weights (Table 2)
-        assert sum(v.weights_used.values()) == pytest.approx(1.0)
-        assert v.weights_used == pytest.approx(res.weights)
-        assert v.engineering_score == pytest.approx(sum(w * v.scores[k] for k, w in res.weights.items()))
-        # Z score = mean of H61-1 and H61-2, X score = L50-2 (§5.3.2)
-        assert v.scores["head_space"] == pytest.approx((v.scores["h61_1"] + v.scores["h61_2"]) / 2)
-        assert v.scores["leg_space"] == pytest.approx(v.scores["l50_2"])
-    # ranking sorted by Engineering score
-    es = [v.engineering_score for v in res.vehicles]
-    assert es == sorted(es, reverse=True) and [v.rank for v in res.vehicles] == [1, 2, 3]
-    # sign: vehicle a realises 5.5 s vs 5.0 s simulated -> Δ = -9.1 %, worse than b (+3.4 %) and c (-9.1 %)
+    assert [v.id for v in res.vehicles] == ["b", "a", "c"] and [v.rank for v in res.vehicles] == [1, 2, 3]
+    for vid, expected in SCORES.items():
+        v = res.vehicle(vid)
+        assert {k: v.scores[k] for k in expected} == pytest.approx(expected, abs=1e-9), vid
+        assert v.engineering_score == pytest.approx(ENGINEERING[vid], rel=1e-12)
+        assert v.weights_used == pytest.approx({k: w / 99.9 for k, w in TABLE2.items()}, rel=1e-12)
+        assert v.weight_coverage == pytest.approx(1.0)
     a = res.vehicle("a")
-    assert a.deviations_pct["acceleration"] == pytest.approx((5.0 - 5.5) / 5.5 * 100)
-    assert a.deviations_pct["range"] == pytest.approx((400 - 380) / 380 * 100)
-    assert a.adapted_pct["range"] == pytest.approx(-a.deviations_pct["range"])
-    # sub-scores: performance over the performance keys only
-    perf = {k: w for k, w in res.weights.items() if DEFN.group_of(k) == "performance"}
-    assert a.performance_score == pytest.approx(sum(w * a.scores[k] for k, w in perf.items()) / sum(perf.values()))
+    assert a.deviations_pct == pytest.approx(dict(zip(NAMES, DELTAS["a"], strict=True)), abs=1e-12)
+    assert a.adapted_pct["range"] == pytest.approx(-20.0) and a.adapted_pct["acceleration"] == pytest.approx(10.0)
+    assert a.performance_score == pytest.approx(PERFORMANCE_A, rel=1e-12)
+    assert a.comfort_score == pytest.approx(COMFORT_A, rel=1e-12)
 
 
 def test_table2_default_weights():
-    table2 = {"acceleration": 9.5, "consumption": 15.5, "range": 19.7, "charging": 17.7, "slalom": 9.7,
-              "head_space": 10.2, "leg_space": 6.6, "trunk": 11.0}  # fmt: skip
+    table2 = {
+        "acceleration": 9.5,
+        "consumption": 15.5,
+        "range": 19.7,
+        "charging": 17.7,
+        "slalom": 9.7,
+        "head_space": 10.2,
+        "leg_space": 6.6,
+        "trunk": 11.0,
+    }
     total = sum(table2.values())
     assert DEFN.weights == pytest.approx({k: v / total for k, v in table2.items()})
 
@@ -117,8 +179,8 @@ def test_weights_files(tmp_path):
     assert sum(w.values()) == pytest.approx(1.0) and set(w) == set(DEFN.weights)
     assert max(w, key=w.get) == "range"  # 3 of 5 participants put range first
     user = tmp_path / "w.yaml"
-    user.write_text("weights: {acceleration: 1, consumption: 1, range: 1, charging: 1, slalom: 1, head_space: 1, "
-                    "leg_space: 1, trunk: 2}\n")  # fmt: skip
+    keys = "acceleration: 1, consumption: 1, range: 1, charging: 1, slalom: 1, head_space: 1, leg_space: 1"
+    user.write_text(f"weights: {{{keys}, trunk: 2}}\n")
     w = load_weights(user, DEFN)
     assert w["trunk"] == pytest.approx(2 / 9)
     csvf = tmp_path / "s.csv"
@@ -142,36 +204,42 @@ def test_missing_values_exclude_and_median():
     res = score_fleet(_entries(data), DEFN, missing="exclude")
     c = res.vehicle("c")
     assert "range" not in c.scores and "range" in c.missing
-    assert sum(c.weights_used.values()) == pytest.approx(1.0)
-    assert c.engineering_score == pytest.approx(sum(w * c.scores[k] for k, w in c.weights_used.items()))
-    assert c.weights_used["trunk"] == pytest.approx(res.weights["trunk"] / (1 - res.weights["range"]))
+    # range scored between a (-20 -> 0 points) and b (+20 -> 100); c's weights renormalised without range
+    assert res.vehicle("a").scores["range"] == pytest.approx(0.0) and res.vehicle("b").scores["range"] == 100.0
+    assert c.weights_used["trunk"] == pytest.approx(11.0 / (99.9 - 19.7), rel=1e-12)
+    assert c.engineering_score == pytest.approx((3837.5 - 19.7 * 50) / (99.9 - 19.7), rel=1e-12)
+    assert c.weight_coverage == pytest.approx(1.0 - 19.7 / 99.9)
     assert {"criterion": "range", "vehicle": "c"}.items() <= next(s for s in res.skipped if s["vehicle"] == "c").items()
     res_m = score_fleet(_entries(data), DEFN, missing="median")
     cm = res_m.vehicle("c")
     assert cm.imputed == ["range"]
-    # median of two adapted deviations = midpoint -> 50 points
+    # median of the adapted deviations -20 and +20 = 0 -> 50 points, the same as c's full-data score
     assert cm.scores["range"] == pytest.approx(50.0)
-    assert cm.weights_used == pytest.approx(res_m.weights)
+    assert cm.engineering_score == pytest.approx(ENGINEERING["c"], rel=1e-12)
 
 
 def test_criterion_with_fewer_than_two_values_is_skipped():
     data = {k: {c: v for c, v in d.items() if c != "slalom"} for k, d in FULL.items()}
-    data["a"]["slalom"] = (65, 66)
+    data["a"]["slalom"] = FULL["a"]["slalom"]
     res = score_fleet(_entries(data), DEFN)
     skip = [s for s in res.skipped if s["criterion"] == "slalom" and s["vehicle"] is None]
     assert skip and "eq. 4 needs 2" in skip[0]["reason"]
     assert all("slalom" not in v.scores for v in res.vehicles)
-    for v in res.vehicles:
-        assert v.engineering_score == pytest.approx(sum(w * v.scores[k] for k, w in v.weights_used.items()))
+    # slalom's weight leaves the fleet: a = (4270 - 9.7 · 100) / (99.9 - 9.7)
+    assert res.vehicle("a").engineering_score == pytest.approx((4270.0 - 970.0) / 90.2, rel=1e-12)
+    assert res.vehicle("a").weight_coverage == pytest.approx(1.0)
 
 
 def test_low_coverage_vehicle_not_ranked():
     data = {k: dict(v) for k, v in FULL.items()}
-    data["d"] = {"acceleration": (6.0, 5.0)}  # best acceleration but nothing else known
+    data["d"] = {"acceleration": (6.0, 5.0)}  # Δx = +20 %: best acceleration but nothing else known
     res = score_fleet(_entries(data), DEFN)
     d = res.vehicle("d")
     assert d.engineering_score == pytest.approx(100.0) and d.rank is None
+    assert d.weight_coverage == pytest.approx(9.5 / 99.9)
     assert res.vehicles[-1].id == "d" and "not ranked" in d.notes[0]
+    # the others' acceleration scores now span -10 (0 points) .. +20 (100 points)
+    assert res.vehicle("a").scores["acceleration"] == pytest.approx(100 * 20 / 30)
 
 
 @settings(max_examples=40, deadline=None)
@@ -196,33 +264,41 @@ def test_adding_a_vehicle_changes_scores_only_through_min_max(adapted_cents, ext
 
 
 def test_builtin_fleet_end_to_end(fleet):
+    """x_sim is the provider metric of the reference model, x_real the spec-sheet value, and every score is
+    eq. 4 over the fleet's adapted deviations (recomputed here from the reported values)."""
     res = run_benchmark(fleet.values(), explain=False)
     out = res.to_json()
     json.dumps(out, allow_nan=False)
-    assert set(out) >= {"vehicles", "weights", "explanations", "skipped"}
-    for v in out["vehicles"]:
-        assert {"id", "engineering_score", "scores", "deviations_pct"} <= set(v)
-        for k, s in v["scores"].items():
-            assert 0.0 <= s <= 100.0, (v["id"], k)
-        if v["engineering_score"] is not None:
-            assert v["engineering_score"] == pytest.approx(
-                sum(w * v["scores"][k] for k, w in v["weights_used"].items())
-            )
-    scored = {c for v in res.vehicles for c in v.deviations_pct}
-    assert {"acceleration", "consumption", "range"} <= scored
-    for c in scored:
-        pts = [v.scores[c] for v in res.vehicles if c in v.scores]
-        assert min(pts) == pytest.approx(0.0) and max(pts) == pytest.approx(100.0)
-    # Ecotest range criterion: real range = net energy / real Ecotest consumption
+    assert set(out) >= {"vehicles", "weights", "explanations", "skipped"} and out["explanations"] == {}
     m3 = res.vehicle("tesla_m3_srp_2021")
     v = fleet["tesla_m3_srp_2021"]
+    ref = reference_vehicle(v)[0]
+    ev = evaluate(ref, EvaluationSettings(providers=("longitudinal",)))
+    assert m3.mode == "reference"
+    assert m3.sim["acceleration"] == ev.metrics["accel_0_100_s"]
+    assert m3.sim["consumption"] == ev.metrics["consumption_wltp_grid_kwh_100km"]
+    assert m3.real["acceleration"] == v.real.accel_0_100_s
+    # Ecotest range criterion: real range = net energy / real Ecotest consumption
     assert m3.real["range"] == pytest.approx(
         v.battery.net_energy_j / 3.6e6 / v.real.ecotest_consumption_kwh_100km * 100
     )
+    scored = {c for e in res.vehicles for c in e.deviations_pct}
+    assert {"acceleration", "consumption", "range"} <= scored
+    for c in DEFN.criteria:
+        if c.name not in scored:
+            continue
+        sign = 1.0 if c.direction == Direction.LOWER_IS_BETTER else -1.0
+        adapted = {
+            e.id: sign * (e.sim[c.name] - e.real[c.name]) / e.real[c.name] * 100
+            for e in res.vehicles
+            if c.name in e.deviations_pct
+        }
+        lo, hi = min(adapted.values()), max(adapted.values())
+        for vid, a in adapted.items():
+            assert res.vehicle(vid).scores[c.name] == pytest.approx(100 * (a - lo) / (hi - lo), abs=1e-9)
     # every criterion of the definition is either scored somewhere or listed as skipped
     skipped = {s["criterion"] for s in res.skipped if s["vehicle"] is None}
-    assert scored | skipped == {c.name for c in DEFN.criteria}
-    assert res.metrics and all(math.isfinite(x) for x in res.metrics.values())
+    assert scored | skipped == {c.name for c in DEFN.criteria} and not scored & skipped
 
 
 def test_explanations_with_a_reference_model(fleet):
@@ -231,26 +307,46 @@ def test_explanations_with_a_reference_model(fleet):
     vehicles = [fleet[i] for i in ids]
 
     def reference(v):
-        return v.with_changes({"mass.test_mass_kg": v.mass.test_mass_kg * 1.15,
-                               "aero.drag_coefficient": v.aero.drag_coefficient * 1.10})  # fmt: skip
+        changes = {
+            "mass.test_mass_kg": v.mass.test_mass_kg * 1.15,
+            "aero.drag_coefficient": v.aero.drag_coefficient * 1.1,
+        }
+        return v.with_changes(changes)
 
     res = run_benchmark(vehicles, mode="reference", reference_fn=reference)
     assert not res.notes  # reference mode: no "specified" note
     ex = res.explanations["tesla_m3_srp_2021"]
-    assert ex["status"] == "ok" and ex["mode"] == "reference"
-    cons = ex["criteria"]["consumption"]
-    params = [r["parameter"] for r in cons["contributions"]]
-    assert set(params) == {"mass", "drag area CdA"}
-    # the heavier, draggier reference consumes more: swapping in the real values lowers x_sim -> positive
-    assert all(r["contribution_pct"] > 0 for r in cons["contributions"])
-    total = sum(r["contribution_pct"] for r in cons["contributions"]) + cons["residual_pct"]
-    assert total == pytest.approx(cons["deviation_pct"])
-    # the reference simulation is deviated from the specified one by the parameter change
-    spec = run_benchmark(vehicles, mode="specified", explain=False)
-    assert res.vehicle("tesla_m3_srp_2021").sim["consumption"] > spec.vehicle("tesla_m3_srp_2021").sim["consumption"]
-    eb = ex["energy_breakdown_kwh_100km"]
-    assert set(eb) == {"wltc_class3b", "ecotest"}
-    assert eb["ecotest"]["aero"] > eb["wltc_class3b"]["aero"] > 0
+    assert isinstance(ex, Explanation)
+    assert ex.status == Status.OK and ex.mode == "reference" and not ex.message
+    assert [s.parameter for s in ex.swaps] == ["mass", "drag area CdA"] and all(s.status == "ok" for s in ex.swaps)
+    cons = ex.criteria["consumption"]
+    assert {r.parameter for r in cons.contributions} == {"mass", "drag area CdA"}
+    # each contribution is (x_ref - x_swapped) / x_real · 100 with x_swapped the reference model with the real
+    # car's value of that group (independently evaluated here)
+    ref = reference(fleet["tesla_m3_srp_2021"])
+    for r in cons.contributions:
+        swap = next(s for s in ex.swaps if s.parameter == r.parameter)
+        x_swapped = evaluate(ref.with_changes(swap.changes), EvaluationSettings(providers=("longitudinal",)))
+        assert r.value_swapped == x_swapped.metrics["consumption_wltp_grid_kwh_100km"]
+        assert r.contribution_pct == pytest.approx((cons.simulated - r.value_swapped) / cons.real * 100, rel=1e-12)
+        assert r.contribution_pct > 0  # the heavier, draggier reference consumes more
+    assert cons.residual_pct == pytest.approx(cons.deviation_pct - sum(r.contribution_pct for r in cons.contributions))
+    # the energy breakdown is the reference model's own WLTC run, per 100 km
+    wltc = drive(ref, "wltc_class3b", LongitudinalSettings(record=False))
+    per100 = 100.0 / wltc.distance_km
+    eb = ex.energy["wltc_class3b"]
+    assert set(ex.energy) == {"wltc_class3b", "ecotest"}
+    assert eb.components_kwh_100km["aero"] == pytest.approx(wltc.energy_breakdown_kwh["aero"] * per100, rel=1e-12)
+    assert eb.battery_net_kwh_100km == pytest.approx(wltc.energy_breakdown_kwh["battery_net"] * per100, rel=1e-12)
+    assert ex.to_json()["energy_breakdown_kwh_100km"]["wltc_class3b"]["battery_net"] == eb.battery_net_kwh_100km
+
+
+def test_no_reference_model_gives_a_skipped_explanation(fleet):
+    ids = ["tesla_m3_srp_2021", "peugeot_e208_2020"]
+    res = run_benchmark([fleet[i] for i in ids], mode="specified")
+    ex = res.explanations["peugeot_e208_2020"]
+    assert ex.status == Status.SKIPPED and "nothing to swap" in ex.message and not ex.swaps
+    assert ex.to_json()["status"] == "skipped"
 
 
 def test_bad_input():
@@ -287,14 +383,16 @@ def test_user_definition_with_an_extra_criterion(fleet, tmp_path):
         load_definition(bad)
 
 
-def _crashing_provider(vehicle, settings):
+def _crashing_provider(vehicle, settings, *, context=None):
     raise TypeError("a bug in someone's provider")
 
 
 def test_crashing_provider_is_reported_not_fatal(fleet, tmp_path, monkeypatch):
     from evbench.evaluate import evaluation
+    from evbench.evaluate.providers.base import MetricKey, ProviderSpec
 
-    monkeypatch.setitem(evaluation.PROVIDERS, "crashy", f"{__name__}:_crashing_provider")
+    spec = ProviderSpec("crashy", (MetricKey("top_speed_kmh", "km/h", "top speed"),), _crashing_provider)
+    monkeypatch.setitem(evaluation.PROVIDERS, "crashy", spec)
     defn = tmp_path / "bench.yaml"
     defn.write_text(
         "criteria:\n"
@@ -309,15 +407,46 @@ def test_crashing_provider_is_reported_not_fatal(fleet, tmp_path, monkeypatch):
     assert "acceleration" in v.scores  # the other provider's criteria are still scored
 
 
-def test_seed_table3_comparison():
-    from evbench.evaluate.benchmark import BenchmarkResult
+def test_wltc_runs_once_per_vehicle(fleet, monkeypatch):
+    """The benchmark's providers (longitudinal, powertrain) and the energy breakdown share one WLTC run
+    per vehicle: the cycle kernel is called once per vehicle on the WLTC."""
+    from evbench.maneuvers.cycles import load_cycle
+    from evbench.models import longitudinal as lm
 
-    seed = {"tesla_m3_srp_2021": 80.2, "peugeot_e208_2020": 59.4, "jaguar_ipace_ev400_2018": 43.9,
-            "audi_etron55_2019": 33.9, "tesla_ms_85d_2015": None}  # fmt: skip
+    n_wltc = len(load_cycle("wltc_class3b").time_s)
+    calls = []
+    kernel = lm.cycle_kernel
+
+    def counting(*args, **kwargs):
+        calls.append(len(args[0]))
+        return kernel(*args, **kwargs)
+
+    monkeypatch.setattr(lm, "cycle_kernel", counting)
+    ids = ["mb_eqs580_2021", "audi_etron55_2019", "tesla_m3_srp_2021"]  # real DC charging times: the first two
+    res = run_benchmark([fleet[i] for i in ids], mode="specified")
+    for i in ids[:2]:  # longitudinal and powertrain providers both need the WLTC
+        assert {"consumption", "charging"} <= set(res.vehicle(i).deviations_pct)
+        assert res.vehicle(i).sim["charging"] > 0
+    assert all(set(res.explanations[i].energy) == {"wltc_class3b", "ecotest"} for i in ids)
+    assert calls.count(n_wltc) == len(ids)
+    assert len(calls) == 2 * len(ids)  # WLTC + Ecotest, nothing else
+
+
+def test_seed_table3_comparison():
+    """Spearman ρ against Rosenberger et al., Table 3 (data/benchmark/rosenberger_table3.yaml)."""
+    table3 = {
+        "tesla_m3_srp_2021": 80.2,
+        "peugeot_e208_2020": 59.4,
+        "jaguar_ipace_ev400_2018": 43.9,
+        "audi_etron55_2019": 33.9,
+        "tesla_ms_85d_2015": None,
+    }
 
     def result(sign: float) -> BenchmarkResult:
-        vs = [VehicleScore(id=i, name=i, mode="reference", engineering_score=50 + sign * (s or 0) / 10, rank=1)
-              for i, s in seed.items()]  # fmt: skip
+        vs = [
+            VehicleScore(id=i, name=i, mode="reference", engineering_score=50 + sign * (s or 0) / 10, rank=1)
+            for i, s in table3.items()
+        ]
         return BenchmarkResult(vs, DEFN.weights, DEFN, "exclude")
 
     same = result(+1).seed_comparison

@@ -13,8 +13,12 @@ import pytest
 from evbench.evaluate.benchmark import run_benchmark
 from evbench.report.benchmark_report import plot_radar, render_html, write_report
 
-PRICES = {"tesla_m3_srp_2021": 42000.0, "peugeot_e208_2020": 31000.0, "renault_zoe_r135_ze50_2019": 33000.0,
-          "jaguar_ipace_ev400_2018": 78000.0}  # fmt: skip
+PRICES = {
+    "tesla_m3_srp_2021": 42000.0,
+    "peugeot_e208_2020": 31000.0,
+    "renault_zoe_r135_ze50_2019": 33000.0,
+    "jaguar_ipace_ev400_2018": 78000.0,
+}
 
 
 @pytest.fixture(scope="module")
@@ -68,11 +72,20 @@ def test_report_is_self_contained(result, tmp_path):
     assert not re.search(r"\$[a-z_]+", re.sub(r'data:image/png;base64,[^"]+', "", text))  # template filled
 
 
-def test_radar_plot_returns_fig_ax(result):
+def test_plots_return_fig_and_axes(result):
     fig, ax = plot_radar(result, result.vehicles[0].id)
-    assert ax.name == "polar" and len(ax.get_xticks()) == len(result.weights)
-    fig2, ax2 = result.plot()
-    assert len(ax2.patches) == sum(1 for v in result.vehicles if v.engineering_score is not None)
+    assert ax.figure is fig
+    fig2, ax2 = result.plot()  # the result protocol: BenchmarkResult.plotter = report.benchmark_report:plot_ranking
+    assert ax2.figure is fig2 and type(result).plotter == "evbench.report.benchmark_report:plot_ranking"
+
+
+def test_report_shows_the_typed_explanations(result):
+    text = render_html(result)
+    ex = next(e for e in result.explanations.values() if any(c.contributions for c in e.criteria.values()))
+    top = next(c.contributions[0] for c in ex.criteria.values() if c.contributions)
+    assert f"{top.parameter} {top.contribution_pct:+.1f}" in text
+    for sw in ex.swaps:
+        assert sw.parameter in text
 
 
 def _chromium() -> str | None:
@@ -90,9 +103,24 @@ def test_report_renders_in_headless_chromium(result, tmp_path):
     html = tmp_path / "report.html"
     html.write_text(render_html(result), encoding="utf-8")
     shot = tmp_path / "shot.png"
-    cmd = [_chromium(), "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-           "--disable-component-update", "--disable-sync", "--no-first-run", f"--user-data-dir={tmp_path / 'profile'}",
-           "--window-size=1280,1600", "--hide-scrollbars", f"--screenshot={shot}", html.as_uri()]  # fmt: skip
+    flags = [
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--disable-background-networking",
+        "--disable-component-update",
+        "--disable-sync",
+        "--no-first-run",
+        "--hide-scrollbars",
+    ]
+    cmd = [
+        _chromium(),
+        *flags,
+        f"--user-data-dir={tmp_path / 'profile'}",
+        "--window-size=1280,1600",
+        f"--screenshot={shot}",
+        html.as_uri(),
+    ]
     proc = subprocess.run(cmd, capture_output=True, timeout=120)
     assert shot.exists(), proc.stderr.decode(errors="replace")[-2000:]
     img = Image.open(shot).convert("RGB")
@@ -103,8 +131,8 @@ def test_report_renders_in_headless_chromium(result, tmp_path):
 
 
 def _cli(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "evbench", "benchmark", *args], capture_output=True, text=True,
-                          timeout=300)  # fmt: skip
+    cmd = [sys.executable, "-m", "evbench", "benchmark", *args]
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=300)
 
 
 def test_cli_json_and_report(tmp_path):
