@@ -143,8 +143,7 @@ def validate_cmd(
     from ..params import builtin_vehicles, read_spec_sheet
 
     fleet = read_spec_sheet(specs) if specs else builtin_vehicles()
-    providers = tuple(p.strip() for p in only.split(",")) if only else None
-    evals = _evaluate_all(list(fleet.values()), EvaluationSettings(providers=providers), not json_)
+    evals = _evaluate_all(list(fleet.values()), EvaluationSettings(providers=_providers(only)), not json_)
     rows = validate(evals, fleet)
     if json_:
         print_json({"validation": [r.__dict__ for r in rows]})

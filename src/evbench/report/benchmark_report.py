@@ -63,14 +63,18 @@ def _img(fig, alt: str, dpi: int = 90) -> str:
 # ------------------------------------------------------------------------------------------- plots
 
 
+def _fig_ax(ax, figsize: tuple[float, float]):
+    """``ax`` and its figure, or a new figure of ``figsize`` (inches) with one axes."""
+    if ax is not None:
+        return ax.figure, ax
+    fig, axes = _figure(figsize=figsize)
+    return fig, axes[0, 0]
+
+
 def plot_ranking(result, ax=None):
     """Horizontal bars of the Engineering score per vehicle (ranked first, unranked hatched); (fig, ax)."""
     vs = [v for v in result.vehicles if v.engineering_score is not None]
-    if ax is None:
-        fig, axes = _figure(figsize=(8, 0.45 * max(len(vs), 2) + 1.2))
-        ax = axes[0, 0]
-    else:
-        fig = ax.figure
+    fig, ax = _fig_ax(ax, (8, 0.45 * max(len(vs), 2) + 1.2))
     y = np.arange(len(vs))[::-1]
     for yi, v in zip(y, vs, strict=True):
         ranked = v.rank is not None
@@ -126,11 +130,7 @@ def plot_deviations(result, criterion: str, ax=None):
     c = next(c for c in result.definition.criteria if c.name == criterion)
     vs = [v for v in result.vehicles if criterion in v.deviations_pct]
     vs.sort(key=lambda v: v.deviations_pct[criterion])
-    if ax is None:
-        fig, axes = _figure(figsize=(4.6, 0.32 * max(len(vs), 3) + 1.3))
-        ax = axes[0, 0]
-    else:
-        fig = ax.figure
+    fig, ax = _fig_ax(ax, (4.6, 0.32 * max(len(vs), 3) + 1.3))
     d = np.array([v.deviations_pct[criterion] for v in vs])
     adapted = np.array([v.adapted_pct.get(criterion, np.nan) for v in vs])
     colors = [GOOD if a > 0 else BAD if a < 0 else NEUTRAL for a in adapted]
@@ -150,11 +150,7 @@ def plot_price(result, ax=None):
     fit = result.price_fit
     if fit is None:
         raise ValueError("score vs price needs at least 3 vehicles with price_eur")
-    if ax is None:
-        fig, axes = _figure(figsize=(6.5, 4.2))
-        ax = axes[0, 0]
-    else:
-        fig = ax.figure
+    fig, ax = _fig_ax(ax, (6.5, 4.2))
     vs = [v for v in result.vehicles if v.price_eur and v.rank is not None]
     x = np.array([v.price_eur / 1e3 for v in vs])
     y = np.array([v.engineering_score for v in vs])
@@ -177,11 +173,7 @@ def plot_energy_breakdown(result, cycle: str, ax=None):
     rows = [(v, result.explanations[v.id].energy.get(cycle)) for v in result.vehicles if v.id in result.explanations]
     rows = [(v, r) for v, r in rows if r is not None]
     components = list(rows[0][1].components_kwh_100km) if rows else []
-    if ax is None:
-        fig, axes = _figure(figsize=(9, 0.4 * max(len(rows), 2) + 1.6))
-        ax = axes[0, 0]
-    else:
-        fig = ax.figure
+    fig, ax = _fig_ax(ax, (9, 0.4 * max(len(rows), 2) + 1.6))
     y = np.arange(len(rows))[::-1]
     left_pos = np.zeros(len(rows))
     left_neg = np.zeros(len(rows))
