@@ -1,10 +1,11 @@
 """Active and semi-active suspension control laws, written as state-feedback gain matrices (SI).
 
 Every controller here is a desired corner force u_d = -G x (G of shape (4, 14), x = (q, dq/dt) of
-:mod:`evbench.models.ride`); the ride kernel realises u_d with an ideal force source, the hydraulic actuator
-of seed 002 §3.1 (inner force-tracking loop with gain P), or a semi-active damper (clipped to dissipation).
+:mod:`evbench.models.full_car`); the ride kernel realises u_d with an ideal force source, the hydraulic actuator
+of Abu Bakar et al. (2014) §3.1 (inner force-tracking loop with gain P), or a semi-active damper (clipped to
+dissipation). :class:`Suspension` names the control law, :class:`Actuator` its realisation.
 
-* SAS (seed 002 §3.2, eq. 32 reconstructed): outer loop on the body motions, heave force
+* SAS (Abu Bakar et al. (2014) §3.2, eq. 32 reconstructed): outer loop on the body motions, heave force
   F_z = -(K_z z_b + B_z dz_b), roll moment M_phi = -(K_phi phi + B_phi dphi), pitch moment
   M_theta = -(K_theta theta + B_theta dtheta), distributed to the corners so that each generalised force is
   reproduced exactly and the others are untouched (heave: b/2L front, a/2L rear; roll: +-1/(2 t) per axle;
@@ -18,11 +19,31 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from enum import StrEnum
 
 import numpy as np
 
 from ..core.errors import InputError
-from ..models.ride import N_Q, FullCarParams, full_car_state_space
+from ..models.full_car import N_Q, FullCarParams
+from ..models.full_car_linear import corner_geometry, full_car_state_space
+
+
+class Suspension(StrEnum):
+    """Suspension control law of a ride run (JSON value = the string)."""
+
+    PASSIVE = "passive"  # springs and dampers only
+    SAS = "sas"  # slow-active SAS of Abu Bakar et al. (2014) §3.2
+    SKYHOOK = "skyhook"
+    GROUNDHOOK = "groundhook"
+
+
+class Actuator(StrEnum):
+    """Realisation of the desired corner force (JSON value = the string)."""
+
+    NONE = "none"  # passive car
+    HYDRAULIC = "hydraulic"  # electro-hydraulic actuator of Abu Bakar et al. (2014) §3.1
+    IDEAL = "ideal"  # force source
+    SEMI_ACTIVE = "semi-active"  # variable damper, force clipped to dissipation
 
 
 def _finite(name: str, value: float, nonneg: bool = True) -> None:
@@ -32,7 +53,7 @@ def _finite(name: str, value: float, nonneg: bool = True) -> None:
 
 @dataclass(frozen=True)
 class SasGains:
-    """SAS gains; defaults are the values seed 002 found by its tuning (K = 1e6, B = 1e5, C_d = 0, P = 18)."""
+    """SAS gains; defaults are the values Abu Bakar et al. (2014) found by their tuning (K = 1e6, B = 1e5, C_d = 0, P = 18)."""
 
     k_heave_n_per_m: float = 1e6
     k_roll_nm_per_rad: float = 1e6
@@ -49,7 +70,7 @@ class SasGains:
 
     @classmethod
     def uniform(cls, k: float, b: float, c_d: float = 0.0, p_force: float = 18.0) -> SasGains:
-        """Same K and B for heave, roll and pitch (the form of seed 002's Table 1)."""
+        """Same K and B for heave, roll and pitch (the form of Abu Bakar et al. (2014), Table 1)."""
         return cls(k, k, k, b, b, b, c_d, p_force)
 
 
@@ -74,29 +95,24 @@ def default_semi_active_gains(p: FullCarParams) -> SemiActiveGains:
     return SemiActiveGains(2.0 * c, 0.2 * c, 3.0 * c)
 
 
-def _corner_geometry(p: FullCarParams) -> tuple[np.ndarray, np.ndarray]:
-    x, y = p.corner_x_m, p.corner_y_m
-    T = np.column_stack([np.ones(4), y, -x])
-    E = np.hstack([-T, np.eye(4)])
-    return T, E
-
-
 def sas_distribution(p: FullCarParams) -> np.ndarray:
     """Corner forces per unit heave force, roll moment and pitch moment, shape (4, 3)."""
     a, b, L = p.cg_to_front_axle_m, p.cg_to_rear_axle_m, p.wheelbase_m
     tf, tr = p.track_front_m, p.track_rear_m
-    return np.array([
-        [b / (2 * L), 1 / (2 * tf), -1 / (2 * L)],
-        [b / (2 * L), -1 / (2 * tf), -1 / (2 * L)],
-        [a / (2 * L), 1 / (2 * tr), 1 / (2 * L)],
-        [a / (2 * L), -1 / (2 * tr), 1 / (2 * L)],
-    ])  # fmt: skip
+    return np.array(
+        [
+            [b / (2 * L), 1 / (2 * tf), -1 / (2 * L)],
+            [b / (2 * L), -1 / (2 * tf), -1 / (2 * L)],
+            [a / (2 * L), 1 / (2 * tr), 1 / (2 * L)],
+            [a / (2 * L), -1 / (2 * tr), 1 / (2 * L)],
+        ]
+    )
 
 
 def sas_gain_matrix(p: FullCarParams, g: SasGains) -> np.ndarray:
     """G of the SAS outer loop + 1st inner loop (u_d = -G x), shape (4, 14)."""
     D = sas_distribution(p)
-    _, E = _corner_geometry(p)
+    _, E = corner_geometry(p)
     G = np.zeros((4, 2 * N_Q))
     G[:, 0:3] = D @ np.diag([g.k_heave_n_per_m, g.k_roll_nm_per_rad, g.k_pitch_nm_per_rad])
     G[:, N_Q : N_Q + 3] = D @ np.diag([g.b_heave_ns_per_m, g.b_roll_nms_per_rad, g.b_pitch_nms_per_rad])
@@ -106,7 +122,7 @@ def sas_gain_matrix(p: FullCarParams, g: SasGains) -> np.ndarray:
 
 def skyhook_gain_matrix(p: FullCarParams, c_sky_ns_per_m: float) -> np.ndarray:
     """G of skyhook damping u_d = -c_sky dz_s at each body corner, shape (4, 14)."""
-    T, _ = _corner_geometry(p)
+    T, _ = corner_geometry(p)
     G = np.zeros((4, 2 * N_Q))
     G[:, N_Q : N_Q + 3] = c_sky_ns_per_m * T
     return G

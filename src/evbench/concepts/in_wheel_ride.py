@@ -1,0 +1,138 @@
+"""On-board vs in-wheel motors on a sine-wave road: the ride part of the in-wheel study
+("In-wheel and on-board motors in BEV", authors not given in the text).
+
+The same car twice: with its on-board drive units, and with four direct-drive machines in the wheels (their
+mass moves from the body into the wheels). Body acceleration and dynamic tyre load r.m.s. versus speed come
+from the steady-state frequency response of the linear 7-DOF model on the study's sine road.
+
+The added mass per wheel is the one in-wheel conversion of :mod:`evbench.design.variants`
+(:func:`~evbench.design.variants.in_wheel_unsprung_mass_per_wheel_kg`: same total power and wheel torque,
+half per axle, machines that reach the car's top speed), the rule the handling study and the design studies
+use too. The study's own machine, the EMRAX 228 (catalogue mass :data:`EMRAX_228_MASS_KG`), is used only on
+request (``paper_machine=True``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import ClassVar
+
+import numpy as np
+
+from ..core.errors import InputError
+from ..core.result import Result, Status, clean_json
+from ..core.units import KMH_PER_MPS
+from ..design.variants import in_wheel_unsprung_mass_per_wheel_kg
+from ..maneuvers.ride import SINE_AMPLITUDE_M, SINE_WAVELENGTH_M, sine_road_response
+from ..models.full_car import FullCarParams, with_wheel_masses
+
+# The study names the EMRAX 228 as its in-wheel machine; its mass is blank in the text. 12.3 kg is the
+# manufacturer's catalogue mass of the EMRAX 228 (assumption).
+EMRAX_228_MASS_KG = 12.3
+SOURCE_VARIANT = "in-wheel conversion (design/variants.py): 4 scaled direct-drive machines"
+SOURCE_PAPER = "EMRAX 228 catalogue mass (the in-wheel study's machine)"
+RESPONSES = ("body_accel_rms_mps2", "seat_accel_rms_mps2", "tire_load_ratio_front", "tire_load_ratio_rear")
+
+
+@dataclass
+class InWheelComparison(Result):
+    """On-board vs in-wheel machines on the sine road: r.m.s. body acceleration and tyre load vs speed."""
+
+    plotter: ClassVar[str] = "evbench.report.ride:plot_in_wheel"
+
+    speeds_mps: np.ndarray
+    on_board: dict[str, np.ndarray]
+    in_wheel: dict[str, np.ndarray]
+    added_unsprung_mass_kg: float
+    amplitude_m: float
+    wavelength_m: float
+    added_mass_source: str = "given"
+    status: Status = Status.OK
+    message: str = ""
+
+    @property
+    def increase_pct(self) -> np.ndarray:
+        """Body acceleration r.m.s. of in-wheel over on-board per speed, % above 100."""
+        return 100 * (self.in_wheel["body_accel_rms_mps2"] / self.on_board["body_accel_rms_mps2"] - 1)
+
+    def to_dataframe(self):
+        """One row per speed."""
+        import pandas as pd
+
+        d = {"speed_kmh": self.speeds_mps * KMH_PER_MPS, "frequency_hz": self.on_board["frequency_hz"]}
+        for k in RESPONSES:
+            d[f"{k}_on_board"] = self.on_board[k]
+            d[f"{k}_in_wheel"] = self.in_wheel[k]
+        d["body_accel_increase_pct"] = self.increase_pct
+        return pd.DataFrame(d)
+
+    @staticmethod
+    def _tire_peak(d: dict[str, np.ndarray]) -> float:
+        return float(max(d["tire_load_ratio_front"].max(), d["tire_load_ratio_rear"].max()))
+
+    @property
+    def metrics(self) -> dict[str, float]:
+        """Peak body acceleration of both and the peak-to-peak increase (the study: up to +56 %)."""
+        ob, iw = self.on_board["body_accel_rms_mps2"], self.in_wheel["body_accel_rms_mps2"]
+        inc = self.increase_pct
+        return {
+            "body_accel_rms_peak_on_board_mps2": float(ob.max()),
+            "body_accel_rms_peak_in_wheel_mps2": float(iw.max()),
+            "body_accel_peak_increase_pct": float(100 * (iw.max() / ob.max() - 1)),
+            "body_accel_max_increase_pct": float(inc.max()),
+            "speed_of_max_increase_kmh": float(self.speeds_mps[int(np.argmax(inc))] * KMH_PER_MPS),
+            "tire_load_ratio_peak_on_board": self._tire_peak(self.on_board),
+            "tire_load_ratio_peak_in_wheel": self._tire_peak(self.in_wheel),
+            "added_unsprung_mass_kg": float(self.added_unsprung_mass_kg),
+        }
+
+    def to_json(self) -> dict:
+        """Metrics, the source of the added mass and one row per speed (keys of ``evbench ride compare-in-wheel``)."""
+        rows = self.to_dataframe().to_dict(orient="records")
+        return clean_json({"metrics": self.metrics, "added_mass_source": self.added_mass_source, "rows": rows})
+
+
+def _added_mass(vehicle_or_params, added_unsprung_mass_kg: float | None, paper_machine: bool) -> tuple[float, str]:
+    if added_unsprung_mass_kg is not None:
+        if paper_machine:
+            raise InputError("give either an added mass or the paper's machine, not both", field="--added-mass")
+        return float(added_unsprung_mass_kg), "given"
+    if paper_machine:
+        return EMRAX_228_MASS_KG, SOURCE_PAPER
+    if isinstance(vehicle_or_params, FullCarParams):
+        raise InputError(
+            "full-car parameters carry no drive units: give the added mass per wheel or paper_machine=True",
+            field="added_unsprung_mass_kg",
+        )
+    return in_wheel_unsprung_mass_per_wheel_kg(vehicle_or_params), SOURCE_VARIANT
+
+
+def compare_in_wheel(
+    vehicle_or_params,
+    speeds_mps: np.ndarray | None = None,
+    added_unsprung_mass_kg: float | None = None,
+    amplitude_m: float = SINE_AMPLITUDE_M,
+    wavelength_m: float = SINE_WAVELENGTH_M,
+    paper_machine: bool = False,
+) -> InWheelComparison:
+    """The vehicle (or full car) as on-board layout vs the same car with a machine in each wheel.
+
+    ``added_unsprung_mass_kg`` (kg per wheel) None: the in-wheel conversion of ``design.variants`` for a
+    vehicle; ``paper_machine=True``: the EMRAX 228 of the in-wheel study. Speeds default to 1-80 km/h.
+    """
+    is_params = isinstance(vehicle_or_params, FullCarParams)
+    params = vehicle_or_params if is_params else FullCarParams.from_vehicle(vehicle_or_params)
+    added, source = _added_mass(vehicle_or_params, added_unsprung_mass_kg, paper_machine)
+    if not (amplitude_m > 0 and wavelength_m > 0):
+        raise InputError("sine amplitude and wavelength must be > 0", field="--amplitude/--wavelength")
+    v = np.linspace(1.0, 80.0, 159) / KMH_PER_MPS if speeds_mps is None else np.asarray(speeds_mps, dtype=float)
+    iw = with_wheel_masses(params, added)
+    return InWheelComparison(
+        v,
+        sine_road_response(params, v, amplitude_m, wavelength_m),
+        sine_road_response(iw, v, amplitude_m, wavelength_m),
+        added,
+        amplitude_m,
+        wavelength_m,
+        source,
+    )

@@ -1,0 +1,173 @@
+"""Ride runners: one vehicle (or :class:`FullCarParams`) over a road at constant speed -> :class:`RideResult`.
+
+The suspension is passive, the SAS of Abu Bakar et al. (2014) with a hydraulic or ideal actuator, or
+skyhook/groundhook semi-active; :func:`ride_batch` runs many SAS gain sets on one road.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from ...components.hydraulic_actuator import HydraulicActuatorParams
+from ...components.road import RoadProfile, road_from_spec, wheel_inputs
+from ...control.active_suspension import (
+    Actuator,
+    SasGains,
+    SemiActiveGains,
+    Suspension,
+    closed_loop_is_stable,
+    default_semi_active_gains,
+    groundhook_gain_matrix,
+    sas_gain_matrix,
+    skyhook_gain_matrix,
+)
+from ...core.result import Status
+from ...models import full_car_kernel as kern
+from ...models.full_car import N_OUT, N_Q, FullCarParams
+from ...models.full_car_linear import simulate_linear_full_car
+from .result import RIDE_METRIC_KEYS, RideResult
+from .scenario import ROAD_FADE_IN_M, SETTLE_S, RideScenario, Solver
+
+ACT_MODES = {
+    Actuator.NONE: kern.ACT_NONE,
+    Actuator.IDEAL: kern.ACT_IDEAL,
+    Actuator.HYDRAULIC: kern.ACT_HYDRAULIC,
+    Actuator.SEMI_ACTIVE: kern.ACT_SEMI_ACTIVE,
+}
+
+
+@dataclass(frozen=True)
+class RoadInput:
+    """A road sampled for one run: profile, time (s) and wheel elevation / rate (4, n)."""
+
+    road: RoadProfile
+    time_s: np.ndarray
+    z_m: np.ndarray
+    dz_mps: np.ndarray
+
+
+def road_input(params: FullCarParams, s: RideScenario) -> RoadInput:
+    """Road of scenario ``s`` sampled at the wheels of ``params`` (rear delayed by wheelbase / speed)."""
+    n = int(round(s.duration_s / s.dt_s)) + 1
+    t = np.arange(n) * s.dt_s
+    length = params.wheelbase_m + s.speed_mps * s.duration_s + 5.0
+    road = road_from_spec(s.road, length, seed=s.seed, correlation=s.correlation)
+    if s.left_right_delay_s > 0:  # Abu Bakar et al. (2014), eqs. 33-34: the right wheels meet the profile later
+        shifted = np.interp(road.x_m - s.speed_mps * s.left_right_delay_s, road.x_m, road.z_left_m)
+        road = RoadProfile(road.name, road.x_m, road.z_left_m, shifted)
+    if s.road.lower().startswith(("iso8608", "sine")):  # synthetic endless roads: fade in (no start step)
+        ramp = np.clip(road.x_m / ROAD_FADE_IN_M, 0.0, 1.0)
+        ramp = 0.5 - 0.5 * np.cos(math.pi * ramp)
+        road = RoadProfile(road.name, road.x_m, road.z_left_m * ramp, road.z_right_m * ramp)
+    else:  # bump, pothole, CSV: the front wheels reach the profile's start after the settling second
+        offset = params.wheelbase_m + s.speed_mps * SETTLE_S
+        road = RoadProfile(road.name, road.x_m + offset, road.z_left_m, road.z_right_m)
+    zr, zrd = wheel_inputs(road, s.speed_mps, params.wheelbase_m, t)
+    return RoadInput(road, t, zr, zrd)
+
+
+def controller(
+    params: FullCarParams,
+    s: RideScenario,
+    sas: SasGains | None = None,
+    semi: SemiActiveGains | None = None,
+    actuator: HydraulicActuatorParams | None = None,
+) -> tuple[kern.ControlPack, int]:
+    """Kernel control pack and actuator mode (ACT_*) of the scenario's suspension."""
+    G = np.zeros((4, 2 * N_Q))
+    semi_c = np.zeros((2, 4))
+    p_force = 0.0
+    if s.suspension == Suspension.SAS:
+        g = sas or SasGains()
+        G, p_force = sas_gain_matrix(params, g), g.p_force
+    elif s.suspension in (Suspension.SKYHOOK, Suspension.GROUNDHOOK):
+        sg = semi or default_semi_active_gains(params)
+        law = skyhook_gain_matrix if s.suspension == Suspension.SKYHOOK else groundhook_gain_matrix
+        G = law(params, sg.c_ns_per_m)
+        semi_c[0], semi_c[1] = sg.c_min_ns_per_m, sg.c_max_ns_per_m
+    mode = ACT_MODES[s.actuator_mode]
+    act = (actuator or HydraulicActuatorParams()).as_array()
+    return kern.control_pack(G, p_force, semi_c, act, remove_damper=mode != kern.ACT_NONE), mode
+
+
+def simulate(
+    params: FullCarParams, s: RideScenario, road: RoadInput, ctl: kern.ControlPack, mode: int, car=None
+) -> tuple[np.ndarray, int]:
+    """Kernel output (n, N_OUT) and the number of valid steps (n unless the state diverged)."""
+    if s.solver == Solver.EXACT:  # exact first-order-hold discretisation of the linear 7-DOF model
+        out = simulate_linear_full_car(params, road.z_m, road.dz_mps, s.dt_s)
+        finite = np.isfinite(out).all(axis=1)
+        return out, int(road.z_m.shape[1] if finite.all() else np.argmin(finite))
+    car = car or kern.car_pack(params, s.asymmetric_dampers, s.tire_liftoff)
+    return kern.simulate_full_car_kernel(s.dt_s, kern.road_pack(road.z_m, road.dz_mps), car, ctl, mode)
+
+
+def _as_params(vehicle_or_params) -> FullCarParams:
+    if isinstance(vehicle_or_params, FullCarParams):
+        return vehicle_or_params
+    return FullCarParams.from_vehicle(vehicle_or_params)
+
+
+UNSTABLE = "unstable: the controller makes the closed loop unstable (eigenvalue in the right half plane)"
+
+
+def ride(
+    vehicle_or_params,
+    scenario: RideScenario | None = None,
+    sas_gains: SasGains | None = None,
+    semi_active_gains: SemiActiveGains | None = None,
+    actuator: HydraulicActuatorParams | None = None,
+) -> RideResult:
+    """Run one ride scenario on a Vehicle or FullCarParams -> :class:`RideResult`.
+
+    An ideal-actuator controller whose closed loop is unstable is not run (status failed, message 'unstable:
+    ...'); a run whose state diverges (e.g. an unstable force loop) ends with status failed, message
+    'diverged ...'.
+    """
+    s = scenario or RideScenario()
+    params = _as_params(vehicle_or_params)
+    act = actuator or HydraulicActuatorParams()
+    road = road_input(params, s)
+    ctl, mode = controller(params, s, sas_gains, semi_active_gains, act)
+    t = road.time_s
+    if mode == kern.ACT_IDEAL and not closed_loop_is_stable(params, ctl.gain):
+        return RideResult(params, s, t, np.zeros((t.size, N_OUT)), road.z_m, Status.FAILED, UNSTABLE)
+    out, n_ok = simulate(params, s, road, ctl, mode)
+    hyd = act if mode == kern.ACT_HYDRAULIC else None
+    if n_ok < t.size:
+        msg = f"diverged: state diverged at t = {t[n_ok]:.3f} s (unstable controller or actuator loop?)"
+        return RideResult(params, s, t, out, road.z_m, Status.FAILED, msg, hyd)
+    return RideResult(params, s, t, out, road.z_m, actuator=hyd)
+
+
+def ride_batch(
+    params: FullCarParams,
+    scenario: RideScenario,
+    sas_gain_sets: list[SasGains],
+    actuator: HydraulicActuatorParams | None = None,
+) -> tuple[np.ndarray, list[str]]:
+    """SAS variants on one road: metrics array (n_variants, len(RIDE_METRIC_KEYS)) and outcome per variant.
+
+    Outcomes are 'ok', 'unstable' or 'diverged'; failed variants have a row of +inf (never NaN).
+    """
+    s = replace(scenario, suspension=Suspension.SAS)
+    act = actuator or HydraulicActuatorParams()
+    road = road_input(params, s)
+    car = kern.car_pack(params, s.asymmetric_dampers, s.tire_liftoff)
+    rows, outcome = np.full((len(sas_gain_sets), len(RIDE_METRIC_KEYS)), np.inf), []
+    for k, g in enumerate(sas_gain_sets):
+        ctl, mode = controller(params, s, g, actuator=act)
+        if mode == kern.ACT_IDEAL and not closed_loop_is_stable(params, ctl.gain):
+            outcome.append("unstable")
+            continue
+        out, n_ok = simulate(params, s, road, ctl, mode, car)
+        if n_ok < road.time_s.size:
+            outcome.append("diverged")
+            continue
+        res = RideResult(params, s, road.time_s, out, road.z_m)
+        rows[k] = [res.metrics[key] for key in RIDE_METRIC_KEYS]
+        outcome.append("ok")
+    return rows, outcome
