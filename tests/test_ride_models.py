@@ -1,4 +1,5 @@
-"""Quarter car and 7-DOF full car (models/ride.py): closed forms, state space, time vs frequency domain."""
+"""Quarter car and 7-DOF full car (models/quarter_car.py, full_car*.py): closed forms, state space, time vs
+frequency domain, golden derivatives f(x, u, p)."""
 
 from __future__ import annotations
 
@@ -27,8 +28,9 @@ def test_quarter_car_natural_frequencies_closed_form():
     # classic approximations: body on the series rate, wheel on spring + tyre
     kr = QC.spring_n_per_m * QC.tire_stiffness_n_per_m / (QC.spring_n_per_m + QC.tire_stiffness_n_per_m)
     assert f1 == pytest.approx(math.sqrt(kr / QC.sprung_mass_kg) / (2 * math.pi), rel=0.02)
-    assert f2 == pytest.approx(math.sqrt((QC.spring_n_per_m + QC.tire_stiffness_n_per_m) / QC.unsprung_mass_kg)
-                               / (2 * math.pi), rel=0.05)  # fmt: skip
+    assert f2 == pytest.approx(
+        math.sqrt((QC.spring_n_per_m + QC.tire_stiffness_n_per_m) / QC.unsprung_mass_kg) / (2 * math.pi), rel=0.05
+    )
     eig = np.sort(np.abs(rm.quarter_car_state_space(_undamped(QC)).eigenvalues().imag))[::2] / (2 * math.pi)
     assert np.allclose(eig, [f1, f2], rtol=1e-9)
 
@@ -76,10 +78,8 @@ def test_full_car_matrices_and_modes():
 
 
 def _run_linear(p, zr, zrd, dt, liftoff=False, asymmetric=False):
-    out = np.zeros((zr.shape[1], rm.N_OUT))
-    n = rm.simulate_full_car_kernel(dt, np.ascontiguousarray(zr.T), np.ascontiguousarray(zrd.T), p.corner_array(),
-                                    p.body_array(), rm.ACT_NONE, np.zeros((4, 14)), 0.0, np.zeros((2, 4)),
-                                    R_ACT.as_array(), False, asymmetric, liftoff, out)  # fmt: skip
+    car = rm.car_pack(p, asymmetric=asymmetric, liftoff=liftoff)
+    out, n = rm.simulate_full_car_kernel(dt, rm.road_pack(zr, zrd), car, rm.control_pack(), rm.ACT_NONE)
     assert n == zr.shape[1]
     return out
 
@@ -100,8 +100,12 @@ def test_time_domain_variance_matches_state_space_psd():
     sel = (fft_f > 0.05) & (fft_f < 60)
     w = 2 * math.pi * fft_f[sel]
     tau = p.wheelbase_m / v
-    for name, col in (("heave_accel_mps2", rm.O_HEAVE_ACC), ("roll_rate_radps", rm.O_ROLL_RATE),
-                      ("pitch_rad", rm.O_PITCH), ("tire_load_rl_n", rm.O_TIRE + 2)):  # fmt: skip
+    for name, col in (
+        ("heave_accel_mps2", rm.O_HEAVE_ACC),
+        ("roll_rate_radps", rm.O_ROLL_RATE),
+        ("pitch_rad", rm.O_PITCH),
+        ("tire_load_rl_n", rm.O_TIRE + 2),
+    ):
         var = 0.0
         for front, rear in ((0, 2), (1, 3)):
             ph = np.zeros((w.size, 4), complex)
@@ -150,3 +154,116 @@ def test_exact_discretisation_matches_rk4_kernel():
     exact = rm.simulate_linear_full_car(p, zr, zrd, 1e-3)
     for col in (rm.O_HEAVE_ACC, rm.O_SEAT_ACC, rm.O_ROLL, rm.O_PITCH_RATE, rm.O_TRAVEL + 1, rm.O_TIRE + 3):
         assert np.max(np.abs(rk4[:, col] - exact[:, col])) < 1e-4 * np.max(np.abs(exact[:, col])), col
+
+
+# ---------------------------------------------------------------------------------------------------------
+# golden values of the derivatives f(x, u, p) (pinned to many digits, as CommonRoad does for its models)
+# ---------------------------------------------------------------------------------------------------------
+
+GOLDEN_CAR = rm.FullCarParams(
+    sprung_mass_kg=1200.0,
+    roll_inertia_kgm2=500.0,
+    pitch_inertia_kgm2=2000.0,
+    cg_to_front_axle_m=1.2,
+    cg_to_rear_axle_m=1.5,
+    track_front_m=1.55,
+    track_rear_m=1.6,
+    spring_n_per_m=(30e3, 30e3, 35e3, 35e3),
+    damper_bump_ns_per_m=(1500.0, 1500.0, 1700.0, 1700.0),
+    damper_rebound_ns_per_m=(3000.0, 3000.0, 3400.0, 3400.0),
+    tire_stiffness_n_per_m=(250e3, 250e3, 260e3, 260e3),
+    unsprung_mass_kg=(45.0, 45.0, 50.0, 50.0),
+    tire_damping_ns_per_m=(100.0, 100.0, 120.0, 120.0),
+    anti_roll_bar_front_nm_per_rad=20e3,
+    anti_roll_bar_rear_nm_per_rad=10e3,
+    seat_x_from_cg_m=0.3,
+    seat_y_m=0.35,
+)
+GOLDEN_X = np.array(
+    [0.01, 0.004, -0.003, 0.02, -0.01, 0.015, 0.005, 0.1, -0.05, 0.08, -0.2, 0.3, 0.1, -0.15]
+    + [500.0, -300.0, 200.0, -100.0]  # hydraulic actuator forces, N
+    + [1e-4, -2e-4, 5e-5, 0.0]  # spool positions, m
+)
+GOLDEN_ZR = np.array([0.03, -0.02, 0.01, 0.0])
+GOLDEN_ZRD = np.array([0.5, -0.3, 0.2, 0.1])
+
+
+def _golden_control(remove_damper: bool):
+    from evbench.control.active_suspension import SasGains, sas_gain_matrix
+
+    gain = sas_gain_matrix(GOLDEN_CAR, SasGains.uniform(1e4, 2e3, 500.0, 18.0))
+    semi = np.array([[300.0] * 4, [5000.0] * 4])
+    return rm.control_pack(gain, 18.0, semi, R_ACT.as_array(), remove_damper)
+
+
+def test_full_car_derivatives_golden_passive_nonlinear():
+    """Passive car, asymmetric dampers and lift-off active: accelerations of the 7 coordinates."""
+    car = rm.car_pack(GOLDEN_CAR, asymmetric=True, liftoff=True)
+    dx = rm.full_car_derivatives(GOLDEN_X, GOLDEN_ZR, GOLDEN_ZRD, car, _golden_control(False), rm.ACT_NONE)
+    assert np.array_equal(dx[:7], GOLDEN_X[7:14])  # d(position)/dt = velocity
+    expected = [
+        -1.6473958333333334,
+        2.396174798387097,
+        -0.6377249999999999,
+        61.5249566423864,
+        -47.394401086830854,
+        -25.011249999999997,
+        0.87125,
+    ]
+    assert dx[7:14] == pytest.approx(expected, rel=1e-12, abs=1e-12)
+    assert np.all(dx[14:] == 0.0)  # no actuator states without the hydraulic actuator
+
+
+def test_full_car_derivatives_golden_hydraulic_sas():
+    """SAS with the hydraulic actuator of Abu Bakar et al. (2014): body/wheel accelerations, force and spool rates."""
+    car = rm.car_pack(GOLDEN_CAR, asymmetric=True, liftoff=True)
+    dx = rm.full_car_derivatives(GOLDEN_X, GOLDEN_ZR, GOLDEN_ZRD, car, _golden_control(True), rm.ACT_HYDRAULIC)
+    expected = [
+        0.0825000000000001,
+        3.687493548387097,
+        0.5008499999999999,
+        39.39717886460862,
+        -32.15273442016419,
+        -34.451249999999995,
+        -25.00875,
+        -6859.55456337144,
+        10470.907616999188,
+        -3312.2031760352006,
+        -18038.755300000004,
+        -22.511059139784944,
+        12.80039247311828,
+        -11.281666666666668,
+        -7.721666666666668,
+    ]
+    assert dx[7:] == pytest.approx(expected, rel=1e-12, abs=1e-12)
+
+
+def test_full_car_kernel_derivatives_equal_linear_state_space_when_linear():
+    """Symmetric dampers, no lift-off, passive: the kernel's f(x, u, p) is A x + B u of the linear model."""
+    car = rm.car_pack(GOLDEN_CAR, asymmetric=False, liftoff=False)
+    dx = rm.full_car_derivatives(GOLDEN_X, GOLDEN_ZR, GOLDEN_ZRD, car, _golden_control(False), rm.ACT_NONE)
+    ss = rm.full_car_state_space(GOLDEN_CAR)
+    lin = ss.derivatives(GOLDEN_X[:14], np.r_[GOLDEN_ZR, GOLDEN_ZRD, np.zeros(4)])
+    assert np.allclose(dx[:14], lin, rtol=1e-12, atol=1e-12)
+
+
+def test_quarter_car_derivatives_golden():
+    """Hand-computed: z_s'' = (k (z_u - z_s) + c (dz_u - dz_s)) / m_s = (-200 + 600) / 400 = 1.0;
+    z_u'' = (k_t (z_r - z_u) + c_t (dz_r - dz_u) - 400) / m_u = (600 - 15 - 400) / 40 = 4.625."""
+    q = rm.QuarterCarParams(400.0, 40.0, 25e3, 1500.0, 200e3, 150.0)
+    dx = rm.quarter_car_derivatives(q, [0.01, 0.002, -0.1, 0.3], [0.005, 0.2])
+    assert dx == pytest.approx([-0.1, 0.3, 1.0, 4.625], rel=1e-14)
+
+
+def test_full_car_from_vehicle_uses_the_sprung_mass_geometry():
+    """Sprung mass and sprung CG of models/body.py MassGeometry; quarter car from the same sprung axle load."""
+    import evbench
+    from evbench.models.body import MassGeometry
+
+    v = evbench.load_vehicle("tesla_m3_srp_2021")
+    p, g = rm.FullCarParams.from_vehicle(v), MassGeometry.from_vehicle(v)
+    assert p.sprung_mass_kg == g.sprung_mass_kg
+    assert (p.cg_to_front_axle_m, p.cg_to_rear_axle_m) == (g.sprung_a_m, g.sprung_b_m)
+    assert p.total_mass_kg == pytest.approx(v.mass.test_mass_kg, rel=1e-12)
+    qc = rm.QuarterCarParams.from_vehicle(v, "rear")
+    assert qc.sprung_mass_kg == pytest.approx(p.quarter_car(rm.RL).sprung_mass_kg, rel=1e-12)

@@ -26,7 +26,7 @@ def test_bad_road_class_is_an_input_error(bad):
 
 @pytest.mark.parametrize("road_class", ["A", "C", "E"])
 def test_generated_psd_matches_class_within_15_percent(road_class):
-    """Welch PSD averaged over seeds vs Gd(n) in octave bands 0.05-5 cycles/m (issue: +-15 %)."""
+    """Welch PSD averaged over seeds vs Gd(n) in octave bands 0.05-5 cycles/m (target +-15 %)."""
     dx, length = 0.05, 2000.0
     psds = []
     for seed in range(8):
