@@ -1,4 +1,4 @@
-"""Issue 5 targets: 60 s of 7-DOF on an ISO 8608 class C road at 1 kHz <= 50 ms; SAS tuning grid of 42 runs <= 5 s.
+"""Ride targets: 60 s of 7-DOF on an ISO 8608 class C road at 1 kHz <= 50 ms; SAS tuning grid of 42 runs <= 5 s.
 
 Run with ``python benchmarks/run.py ride``.
 """
@@ -14,19 +14,19 @@ from harness import Case
 
 def cases() -> list[Case]:
     import evbench
+    from evbench.concepts.in_wheel_ride import compare_in_wheel
     from evbench.maneuvers import ride as R
     from evbench.maneuvers.ride_metrics import ride_metrics
 
     v = evbench.load_vehicle("tesla_m3_srp_2021")
-    p = R.full_car_from_vehicle(v)
+    p = R.FullCarParams.from_vehicle(v)
     s60 = R.RideScenario(road="iso8608:C", duration_s=60.0, dt_s=1e-3)
     s60_lin = replace(s60, asymmetric_dampers=False, tire_liftoff=False, solver="exact")
-    _, _, zr, zrd = R._road_for(p, s60)
-    G, pf, sc, mode = R._controller(p, s60, None)
-    act = R.HydraulicActuatorParams()
+    road = R.road_input(p, s60)
+    ctl, mode = R.controller(p, s60)
 
     def kernel_only():
-        R._run(p, s60, zr, zrd, G, pf, sc, mode, act)
+        R.simulate(p, s60, road, ctl, mode)
 
     conv = "abubakar2014_ev_conversion"
     p40 = R.parameter_set(conv, (40, 60))
@@ -45,7 +45,7 @@ def cases() -> list[Case]:
             lambda: R.sas_outer_grid(p40, s_tune, passive, actuator=act_seed),
             5.0,
             3,
-        ),  # fmt: skip
-        Case("evaluate provider 'ride' (one vehicle)", lambda: ride_metrics(v), 1.0, 5, "issue: <= 1 s per vehicle"),
-        Case("in-wheel vs on-board, 40 speeds (frequency response)", lambda: R.compare_in_wheel(v, speeds), None, 5),
+        ),
+        Case("evaluate provider 'ride' (one vehicle)", lambda: ride_metrics(v), 1.0, 5, "target: <= 1 s per vehicle"),
+        Case("in-wheel vs on-board, 40 speeds (frequency response)", lambda: compare_in_wheel(v, speeds), None, 5),
     ]

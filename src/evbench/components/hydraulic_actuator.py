@@ -1,6 +1,6 @@
-"""Electro-hydraulic suspension actuator (seed 002 §3.1, eqs. 30-31), pure functions in SI.
+"""Electro-hydraulic suspension actuator (Abu Bakar et al. (2014), §3.1, eqs. 30-31), pure functions in SI.
 
-Load-pressure dynamics of a double-acting cylinder fed by a critically centred spool valve (seed 002 eq. 30,
+Load-pressure dynamics of a double-acting cylinder fed by a critically centred spool valve (Abu Bakar et al. (2014), eq. 30,
 reconstructed; the text mixes up the symbol list):
 
     dF_A/dt = A_p * alpha * [ C_d * w * u * sqrt((P_s - sgn(u) * P_L) / rho) - C_tm * P_L - A_p * (v_s - v_u) ]
@@ -10,7 +10,7 @@ wheel), alpha = beta_e / V_t/4 the hydraulic compliance coefficient. Spool dynam
 tau * du/dt + u = k_v * v, with v the valve command. The square root argument is clipped at zero
 (cavitation-free limit: |P_L| cannot exceed P_s) and the load pressure is limited to +-P_s.
 
-Assumption: the valve gain k_v of eq. 31 is not given in the seed; :data:`VALVE_GAIN_M_PER_N` makes the
+Assumption: the valve gain k_v of eq. 31 is not given in the paper; :data:`VALVE_GAIN_M_PER_N` makes the
 paper's inner-loop gain P = 18 a force-tracking loop of roughly 25 Hz bandwidth. Sign convention: F_A acts
 on the body upward (+) and on the wheel downward, like a suspension force.
 """
@@ -32,18 +32,18 @@ VALVE_GAIN_M_PER_N = 2.0e-6  # spool metres per newton of force error (assumed, 
 
 @dataclass(frozen=True)
 class HydraulicActuatorParams:
-    """Actuator parameters; defaults are seed 002 §3.1 (from its ref. [9])."""
+    """Actuator parameters; defaults are Abu Bakar et al. (2014), §3.1 (from its ref. [9])."""
 
     piston_area_m2: float = 0.0044
     alpha_n_per_m5: float = 2.273e9
     discharge_coefficient: float = 0.7
     spool_area_gradient_m: float = 0.008
     supply_pressure_pa: float = 20684e3
-    fluid_density_kg_per_m3: float = 3500.0  # as printed in seed 002 (mineral oil is ~870; kept as given)
+    fluid_density_kg_per_m3: float = 3500.0  # as printed in the paper (mineral oil is ~870; kept as given)
     leakage_coefficient_m5_per_ns: float = 15e-12
     valve_time_constant_s: float = 0.001
     valve_gain_m_per_n: float = VALVE_GAIN_M_PER_N
-    spool_limit_m: float = 1.0  # spool stroke limit; not in seed 002, inactive by default (8 mm makes the
+    spool_limit_m: float = 1.0  # spool stroke limit; not in the paper, inactive by default (8 mm makes the
     # tuned SAS gains a growing limit cycle: detected and reported as diverged)
 
     def __post_init__(self) -> None:
@@ -58,11 +58,23 @@ class HydraulicActuatorParams:
 
     def as_array(self) -> np.ndarray:
         """Packed for the numba kernels, order of the ``HA_*`` constants."""
-        return np.array([self.piston_area_m2, self.alpha_n_per_m5, self.discharge_coefficient,
-                         self.spool_area_gradient_m, self.supply_pressure_pa, self.fluid_density_kg_per_m3,
-                         self.leakage_coefficient_m5_per_ns, self.valve_time_constant_s, self.valve_gain_m_per_n,
-                         self.spool_limit_m, 1.0 / self.piston_area_m2, 1.0 / self.fluid_density_kg_per_m3,
-                         1.0 / self.valve_time_constant_s])  # fmt: skip
+        return np.array(
+            [
+                self.piston_area_m2,
+                self.alpha_n_per_m5,
+                self.discharge_coefficient,
+                self.spool_area_gradient_m,
+                self.supply_pressure_pa,
+                self.fluid_density_kg_per_m3,
+                self.leakage_coefficient_m5_per_ns,
+                self.valve_time_constant_s,
+                self.valve_gain_m_per_n,
+                self.spool_limit_m,
+                1.0 / self.piston_area_m2,
+                1.0 / self.fluid_density_kg_per_m3,
+                1.0 / self.valve_time_constant_s,
+            ]
+        )
 
     @classmethod
     def from_yaml(cls, path: str | Path) -> HydraulicActuatorParams:
@@ -82,7 +94,7 @@ HA_INV_AREA, HA_INV_RHO, HA_INV_TAU = 10, 11, 12  # precomputed reciprocals (no 
 
 @njit(cache=True, inline="always")
 def actuator_force_rate(force_n: float, spool_m: float, rod_velocity_mps: float, p: np.ndarray) -> float:
-    """dF_A/dt of seed 002 eq. 30 (N/s); ``rod_velocity_mps`` = body minus wheel velocity at the corner."""
+    """dF_A/dt of Abu Bakar et al. (2014), eq. 30 (N/s); ``rod_velocity_mps`` = body minus wheel velocity at the corner."""
     area = p[HA_AREA]
     ps = p[HA_PS]
     pl = force_n * p[HA_INV_AREA]
@@ -100,7 +112,7 @@ def actuator_force_rate(force_n: float, spool_m: float, rod_velocity_mps: float,
 
 @njit(cache=True, inline="always")
 def spool_rate(spool_m: float, command: float, p: np.ndarray) -> float:
-    """du/dt of seed 002 eq. 31, tau du/dt + u = k_v v (m/s); the target spool position is stroke-limited."""
+    """du/dt of Abu Bakar et al. (2014), eq. 31, tau du/dt + u = k_v v (m/s); the target spool position is stroke-limited."""
     target = p[HA_KV] * command
     umax = p[HA_UMAX]
     if target > umax:

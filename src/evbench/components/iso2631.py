@@ -106,8 +106,10 @@ def weighting_formula(name: str, frequency_hz: np.ndarray | float) -> np.ndarray
     w = weighting(name)
     f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
     s = 1j * 2 * math.pi * f
-    o = {k: 2 * math.pi * v for k, v in (("1", w.f1_hz), ("2", w.f2_hz), ("3", w.f3_hz), ("4", w.f4_hz),
-                                          ("5", w.f5_hz), ("6", w.f6_hz))}  # fmt: skip
+    o = {
+        k: 2 * math.pi * v
+        for k, v in (("1", w.f1_hz), ("2", w.f2_hz), ("3", w.f3_hz), ("4", w.f4_hz), ("5", w.f5_hz), ("6", w.f6_hz))
+    }
     with np.errstate(divide="ignore", invalid="ignore"):
         hh = 1.0 / (1.0 + math.sqrt(2) * o["1"] / s + (o["1"] / s) ** 2)
     hl = 1.0 / (1.0 + math.sqrt(2) * s / o["2"] + (s / o["2"]) ** 2)
@@ -136,8 +138,9 @@ def weighting_sos(name: str, sample_rate_hz: float) -> np.ndarray:
         fc = min(f, 0.9 * nyq)
         return sample_rate_hz / math.pi * math.tan(math.pi * fc / sample_rate_hz)
 
-    ww = Weighting(warp(w.f1_hz), warp(w.f2_hz), warp(w.f3_hz), warp(w.f4_hz), w.q4, warp(w.f5_hz), w.q5,
-                   warp(w.f6_hz), w.q6)  # fmt: skip
+    ww = Weighting(
+        warp(w.f1_hz), warp(w.f2_hz), warp(w.f3_hz), warp(w.f4_hz), w.q4, warp(w.f5_hz), w.q5, warp(w.f6_hz), w.q6
+    )
     sos = []
     for num, den in _stages(ww):
         bz, az = signal.bilinear(np.asarray(num, float), np.asarray(den, float), fs=sample_rate_hz)

@@ -7,10 +7,10 @@
 * Left/right tracks: identical, independent, or correlated with a constant coherence ``correlation``
   (right = c * left + sqrt(1 - c^2) * independent, both with the class PSD). A frequency-dependent
   coherence model is not implemented (assumption, documented in docs/ride.md).
-* Deterministic profiles: sine wave (seed 001: cruising on a sine-wave road), single (1 - cos) bump,
+* Deterministic profiles: sine wave (the in-wheel study, "In-wheel and on-board motors in BEV": cruising on a sine-wave road), single (1 - cos) bump,
   (1 - cos) pothole, and a profile read from CSV.
 
-Rear wheels see the front profile delayed by wheelbase / speed (seed 002 eqs. 33-36); that delay is applied
+Rear wheels see the front profile delayed by wheelbase / speed (Abu Bakar et al. (2014), eqs. 33-36); that delay is applied
 by :func:`wheel_inputs` when the profile is sampled in time.
 """
 
@@ -117,9 +117,10 @@ def random_road(
     return RoadProfile(f"iso8608:{road_class.upper()}", x, left, right)
 
 
-def sine_road(amplitude_m: float, wavelength_m: float, length_m: float, dx_m: float = 0.01,
-              right_phase_rad: float = 0.0) -> RoadProfile:  # fmt: skip
-    """Sine-wave road z = A sin(2 pi x / lambda) on both tracks (seed 001 uses A, lambda as inputs)."""
+def sine_road(
+    amplitude_m: float, wavelength_m: float, length_m: float, dx_m: float = 0.01, right_phase_rad: float = 0.0
+) -> RoadProfile:
+    """Sine-wave road z = A sin(2 pi x / lambda) on both tracks (the in-wheel study uses A, lambda as inputs)."""
     if not (amplitude_m > 0 and math.isfinite(amplitude_m)):
         raise InputError(f"sine amplitude {amplitude_m} m must be > 0", field="amplitude_m")
     if not (wavelength_m > 0 and math.isfinite(wavelength_m)):
@@ -135,8 +136,14 @@ def sine_road(amplitude_m: float, wavelength_m: float, length_m: float, dx_m: fl
     )
 
 
-def bump_road(height_m: float, bump_length_m: float, length_m: float, dx_m: float = 0.01,
-              start_m: float = 5.0, both_tracks: bool = True) -> RoadProfile:  # fmt: skip
+def bump_road(
+    height_m: float,
+    bump_length_m: float,
+    length_m: float,
+    dx_m: float = 0.01,
+    start_m: float = 5.0,
+    both_tracks: bool = True,
+) -> RoadProfile:
     """Single (1 - cos) bump of ``height_m`` (negative: pothole) and base length, starting at ``start_m``."""
     if not (math.isfinite(height_m) and height_m != 0.0):
         raise InputError("bump height must be non-zero (negative for a pothole)", field="height_m")
@@ -202,7 +209,7 @@ def wheel_inputs(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Road elevation and its time derivative under the four wheels (FL, FR, RL, RR), shape (4, n_t).
 
-    The front axle starts at x = wheelbase so the rear axle (delayed by wheelbase / speed, seed 002 eq. 35)
+    The front axle starts at x = wheelbase so the rear axle (delayed by wheelbase / speed, Abu Bakar et al. (2014), eq. 35)
     is on the profile from t = 0. Beyond the end of the profile the road is flat at its last value.
     """
     if not (math.isfinite(speed_mps) and speed_mps > 0):

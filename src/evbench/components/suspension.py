@@ -1,6 +1,6 @@
 """Closed-form suspension design relations (pure functions, SI).
 
-Reconstructed from the physics (seed 000 §3.4-3.6 gives them partly garbled): a corner is a sprung mass
+Reconstructed from the physics (Angerer et al. (2019), §3.4-3.6 give them partly garbled): a corner is a sprung mass
 on a wheel rate in series with the tyre; damping from the damping ratio of that ride mode; roll
 stiffness from a target roll gradient.
 """
