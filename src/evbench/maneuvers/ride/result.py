@@ -9,7 +9,8 @@ not two metrics.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from functools import cached_property
 from typing import ClassVar
 
 import numpy as np
@@ -86,8 +87,6 @@ class RideResult(Result):
     status: Status = Status.OK
     message: str = ""
     actuator: HydraulicActuatorParams | None = None  # set when the hydraulic actuator was used
-    _metrics: dict[str, float] | None = field(default=None, repr=False)
-    _details: dict[str, float] | None = field(default=None, repr=False)
 
     def channel(self, name: str) -> np.ndarray:
         """One named channel (SI units, see :data:`CHANNELS`)."""
@@ -98,23 +97,23 @@ class RideResult(Result):
     def _window(self) -> slice:
         return slice(int(round(SETTLE_S / self.scenario.dt_s)), self.time_s.size)
 
+    @cached_property
+    def _metric_values(self) -> dict[str, float]:
+        return self._compute_metrics() if self.ok else {}
+
+    @cached_property
+    def _detail_values(self) -> dict[str, float]:
+        return self._compute_details() if self.ok else {}
+
     @property
     def metrics(self) -> dict[str, float]:
         """The ride metric keys of ``evbench ride --json`` (r.m.s. after the settling second); {} if failed."""
-        if not self.ok:
-            return {}
-        if self._metrics is None:
-            self._metrics = self._compute_metrics()
-        return dict(self._metrics)
+        return dict(self._metric_values)
 
     @property
     def details(self) -> dict[str, float]:
         """Further ISO 2631 and actuator figures (MTVV, VDV, crest factor, We roll/pitch, actuator limits)."""
-        if not self.ok:
-            return {}
-        if self._details is None:
-            self._details = self._compute_details()
-        return dict(self._details)
+        return dict(self._detail_values)
 
     @property
     def comfort_category(self) -> str:
