@@ -1,4 +1,4 @@
-"""Handling benchmarks (issue 4): double-track with MF tyres, slalom search, evaluate provider.
+"""Handling benchmarks: double-track with MF tyres, slalom search, evaluate provider.
 
 Targets: 10 s double-track manoeuvre with MF tyres at 1 kHz <= 20 ms (after compilation); slalom speed
 search <= 2 s; the handling provider about <= 3 s per vehicle.
@@ -16,7 +16,9 @@ from evbench.components.tire.magic_formula import mf_forces, mf_forces_fast
 from evbench.maneuvers.handling import Slalom, setup_for
 from evbench.maneuvers.handling.common import run, speed_constant, steer_table
 from evbench.maneuvers.handling_metrics import handling_metrics
-from evbench.models.double_track import U, double_track_params, initial_state, simulate_open_loop
+from evbench.components.tire import tires_for_vehicle
+from evbench.components.tire.kernel import tyre_pack
+from evbench.models.double_track import DoubleTrackParams, U, initial_state, simulate_open_loop
 from harness import Case
 
 
@@ -36,8 +38,9 @@ def _mf_loop(c, fz, kappa, alpha, fast):
 
 def cases() -> list[Case]:
     v = evbench.load_vehicle("tesla_m3_srp_2021")
-    p, args = double_track_params(v, with_mz=True)
-    p_nomz, _ = double_track_params(v, with_mz=False)
+    tires = tires_for_vehicle(v)
+    p = DoubleTrackParams.from_vehicle(v, tires)
+    tyres, tyres_nomz = tyre_pack(*tires, with_mz=True), tyre_pack(*tires, with_mz=False)
     x0 = initial_state(p, 27.8)
     u = np.zeros((10_000, U.N))
     u[1000:, U.DELTA] = math.radians(2.0)  # step steer after 1 s
@@ -47,20 +50,44 @@ def cases() -> list[Case]:
     # 160 000 tyre evaluations = one 10 s run at 1 kHz (4 wheels x 4 RK4 stages), smooth slip histories
     s = np.linspace(0.0, 20.0 * math.pi, 160_000)
     fz_n, kappa, alpha = 4000.0 + 1500.0 * np.sin(s), 0.03 * np.sin(0.7 * s), 0.08 * np.sin(0.3 * s)
-    c = args[0]  # front tyre coefficients
+    c = tyres.front.coefficients
+    slalom = Slalom()
     return [
-        Case("double-track 10 s @ 1 kHz, MF (Fx Fy Mz), open loop",
-             lambda: simulate_open_loop(x0, u, 1e-3, p, *args), target_s=0.020),
-        Case("double-track 10 s @ 1 kHz, MF (Fx Fy), open loop",
-             lambda: simulate_open_loop(x0, u, 1e-3, p_nomz, *args), target_s=0.020),
-        Case("double-track 10 s @ 1 kHz, closed loop (table steer + PI speed)",
-             lambda: run(setup, 10.0, steer_table(t, sw), speed_constant(27.8), 27.8), target_s=None),
-        Case("18 m slalom speed search (bisection, 1 km/h)",
-             lambda: Slalom().max_speed(setup, lo_kmh=30.0, hi_kmh=100.0, tol_kmh=1.0), target_s=2.0, repeats=3),
-        Case("handling provider (ramp, sweep, slalom, fishhook), one vehicle",
-             lambda: handling_metrics(v), target_s=3.0, repeats=3),
-        Case("MF tyre, 160 000 combined-slip evaluations (Fx Fy Mz), reference kernel",
-             lambda: _mf_loop(c, fz_n, kappa, alpha, False), target_s=None),
-        Case("MF tyre, 160 000 combined-slip evaluations (Fx Fy Mz), vehicle-loop kernel",
-             lambda: _mf_loop(c, fz_n, kappa, alpha, True), target_s=None),
-    ]  # fmt: skip
+        Case(
+            "double-track 10 s @ 1 kHz, MF (Fx Fy Mz), open loop",
+            lambda: simulate_open_loop(x0, u, 1e-3, p, tyres),
+            0.020,
+        ),
+        Case(
+            "double-track 10 s @ 1 kHz, MF (Fx Fy), open loop",
+            lambda: simulate_open_loop(x0, u, 1e-3, p, tyres_nomz),
+            0.020,
+        ),
+        Case(
+            "double-track 10 s @ 1 kHz, closed loop (table steer + PI speed)",
+            lambda: run(setup, 10.0, steer_table(t, sw), speed_constant(27.8), 27.8),
+            None,
+        ),
+        Case(
+            "18 m slalom speed search (bisection, 1 km/h)",
+            lambda: slalom.max_speed(setup, lo_kmh=30.0, hi_kmh=100.0, tol_kmh=1.0),
+            2.0,
+            repeats=3,
+        ),
+        Case(
+            "handling provider (ramp, sweep, slalom, fishhook), one vehicle",
+            lambda: handling_metrics(v),
+            3.0,
+            repeats=3,
+        ),
+        Case(
+            "MF tyre, 160 000 combined-slip evaluations (Fx Fy Mz), reference kernel",
+            lambda: _mf_loop(c, fz_n, kappa, alpha, False),
+            None,
+        ),
+        Case(
+            "MF tyre, 160 000 combined-slip evaluations (Fx Fy Mz), vehicle-loop kernel",
+            lambda: _mf_loop(c, fz_n, kappa, alpha, True),
+            None,
+        ),
+    ]

@@ -1,19 +1,21 @@
 """Double-track (four-wheel) vehicle model: planar motion, heave/roll/pitch of the sprung mass, wheel spin,
 first-order tyre relaxation, steering ratio, toe/camber change with wheel travel, per-wheel torques.
 
-Pure function ``derivatives(x, u, p, tyres) -> dx`` of named state (:class:`S`), input (:class:`U`) and
-parameters (:class:`DoubleTrackParams`); ``rk4_step`` advances it with a fixed step (numba).
+Pure function ``derivatives(x, u, p, tyres) -> dx`` of named state (:class:`S`), input (:class:`U`),
+parameters (:class:`DoubleTrackParams`, from :meth:`DoubleTrackParams.from_vehicle`) and the tyre pack
+(:class:`~evbench.components.tire.kernel.TyrePack`); ``rk4_step`` advances it with a fixed step (numba).
 
 Physics (ISO 8855 axes: x forward, y left, z up; roll positive right side down, pitch positive nose down):
 - planar: m (v_x' - r v_y) = sum F_x - F_drag, m (v_y' + r v_x) = sum F_y, I_z r' = sum (x_i F_yi - y_i F_xi)
   + sum M_zi (forces at wheel i rotated by its steer angle);
 - vertical: wheel load = static + spring (wheel rate in series with the tyre) + damper (bump/rebound) +
-  anti-roll bar + geometric lateral transfer through the roll centres (seed 003 equivalent roll stiffness
-  model, sprung mass share per axle) + unsprung-mass transfer; sprung mass heave/roll/pitch about the roll
+  anti-roll bar + geometric lateral transfer through the roll centres (the equivalent roll stiffness model of
+  Torres et al., sprung mass share per axle) + unsprung-mass transfer; sprung mass heave/roll/pitch about the roll
   axis (roll-centre heights) and the ground (no anti-dive/anti-squat geometry: assumption);
 - the accelerations that drive the geometric load transfer are first-order lagged states (tau = 5 ms) so
   that the loads are explicit in the state (no algebraic loop) — an assumption with negligible effect;
-- kinematics: toe and camber change linearly with wheel travel (seed 000 eq. 28, linear coefficients),
+- kinematics: toe and camber change linearly with wheel travel (Angerer et al. (2019), eq. 28, linear
+  coefficients),
   camber to ground = kinematic camber + body roll; zero static toe/camber (assumption);
 - tyres: relaxed slip states d(tan a')/dt = (v_sy - |v_x| tan a')/sigma_a and d k'/dt = (v_sx - |v_x| k')/
   sigma_k (Pacejka §7, non-singular at low speed), relaxation lengths constant at the static load;
@@ -30,9 +32,10 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from ..components.tire.kernel import borrowed_view, tire_forces
-from ..components.tire.magic_formula import fast_atan, fast_sincos
+from ..components.tire.fast_math import fast_atan, fast_sincos
+from ..components.tire.kernel import tire_forces
 from ..core.units import G_MPS2
+from .body import MassGeometry
 
 WHEELS = ("fl", "fr", "rl", "rr")
 LOAD_TRANSFER_TAU_S = 0.005
@@ -116,9 +119,19 @@ class DoubleTrackParams(NamedTuple):
     cda_m2: float
     air_density_kgpm3: float
     rolling_resistance: float
-    tire_kind_f: int
-    tire_kind_r: int
-    with_mz: bool
+
+    @classmethod
+    def from_vehicle(
+        cls, vehicle, tires=None, *, air_density_kgpm3: float = 1.2, rolling_resistance: float | None = None
+    ) -> DoubleTrackParams:
+        """Parameters of ``vehicle``: masses and CG from :class:`~evbench.models.body.MassGeometry`
+        (whole-vehicle a/b, sprung mass and sprung CG height), chassis rates, relaxation lengths of the
+        ``tires`` = (front, rear) at the static wheel loads (default: the vehicle's ISO sizes scaled from
+        the 245/40 R18 file). The kernels take the tyres as a pack: ``tyre_pack(front, rear)``.
+        """
+        return _from_vehicle(
+            cls, vehicle, tires, air_density_kgpm3=air_density_kgpm3, rolling_resistance=rolling_resistance
+        )
 
 
 @njit(cache=True)
@@ -143,10 +156,8 @@ def static_wheel_loads(p):
 
 
 @njit(cache=True, error_model="numpy", fastmath=True)
-def derivatives_into(x, u, p, cf, sf, cr, sr, aux, dx):
+def derivatives_into(x, u, p, tyres, aux, dx):
     """State derivative dx/dt of the double-track model written into ``dx``; fills ``aux`` (:class:`A`)."""
-    cfb = borrowed_view(cf)  # no reference counting in the wheel loop (see borrowed_view)
-    crb = borrowed_view(cr)
     vx = x[S_VX]
     vy = x[S_VY]
     r = x[S_R]
@@ -183,7 +194,7 @@ def derivatives_into(x, u, p, cf, sf, cr, sr, aux, dx):
                 p.camber_gain_f_rad_per_m,
                 p.toe_gain_f_rad_per_m,
             )
-            s_a, s_k, h_rc, ms_ax, kind = p.sigma_alpha_f_m, p.sigma_kappa_f_m, p.roll_center_f_m, ms_f, p.tire_kind_f
+            s_a, s_k, h_rc, ms_ax = p.sigma_alpha_f_m, p.sigma_kappa_f_m, p.roll_center_f_m, ms_f
         else:
             k_ride, arb, t_axle = p.ride_rate_r_n_per_m, p.arb_r_nm_per_rad, p.track_r_m
             c_b, c_rb, m_us = p.damper_bump_r_ns_per_m, p.damper_rebound_r_ns_per_m, p.unsprung_r_kg
@@ -193,7 +204,7 @@ def derivatives_into(x, u, p, cf, sf, cr, sr, aux, dx):
                 p.camber_gain_r_rad_per_m,
                 p.toe_gain_r_rad_per_m,
             )
-            s_a, s_k, h_rc, ms_ax, kind = p.sigma_alpha_r_m, p.sigma_kappa_r_m, p.roll_center_r_m, ms_r, p.tire_kind_r
+            s_a, s_k, h_rc, ms_ax = p.sigma_alpha_r_m, p.sigma_kappa_r_m, p.roll_center_r_m, ms_r
         # suspension travel (bump +) and rate from body heave/roll/pitch
         travel = -(x[S_Z] + yi * sin_phi - xi * sin_th)
         travel_rate = -(x[S_ZD] + yi * phid * cos_phi - xi * thd * cos_th)
@@ -224,10 +235,8 @@ def derivatives_into(x, u, p, cf, sf, cr, sr, aux, dx):
         kap = x[S_KAPPA + i]
         alpha = fast_atan(tan_a)
         mirror = side < 0.0
-        if front:
-            fxw, fyw, mzw = tire_forces(kind, cfb, sf, fz, kap, alpha, gamma_i, vxw, mirror, p.with_mz)
-        else:
-            fxw, fyw, mzw = tire_forces(kind, crb, sr, fz, kap, alpha, gamma_i, vxw, mirror, p.with_mz)
+        tyre = tyres.front if front else tyres.rear
+        fxw, fyw, mzw = tire_forces(tyre, fz, kap, alpha, gamma_i, vxw, mirror, tyres.with_mz)
         fxb = fxw * cd - fyw * sd
         fyb = fxw * sd + fyw * cd
         sum_fx += fxb
@@ -277,44 +286,57 @@ def derivatives_into(x, u, p, cf, sf, cr, sr, aux, dx):
 
 
 @njit(cache=True)
-def derivatives(x, u, p, cf, sf, cr, sr, aux):
-    """State derivative dx/dt (new array) of the double-track model; fills ``aux`` with outputs."""
+def derivatives(x, u, p, tyres):
+    """State derivative dx/dt (new array) of the double-track model at state ``x`` and input ``u``."""
     dx = np.zeros(S_N)
-    derivatives_into(x, u, p, cf, sf, cr, sr, aux, dx)
+    derivatives_into(x, u, p, tyres, np.zeros(A_N), dx)
     return dx
 
 
 @njit(cache=True)
+def outputs(x, u, p, tyres):
+    """Auxiliary outputs (:class:`A`: wheel loads, forces, slips, accelerations) at ``x``, ``u``."""
+    aux = np.zeros(A_N)
+    derivatives_into(x, u, p, tyres, aux, np.zeros(S_N))
+    return aux
+
+
+class RK4Work(NamedTuple):
+    """Scratch arrays of :func:`rk4_step`: stage derivatives, stage state, stage outputs (allocate once)."""
+
+    k1: np.ndarray
+    k2: np.ndarray
+    k3: np.ndarray
+    k4: np.ndarray
+    xt: np.ndarray
+    aux_scratch: np.ndarray
+
+
+@njit(cache=True)
 def rk4_workspace():
-    """Scratch arrays of :func:`rk4_step` (k1..k4, x_tmp, aux scratch) — allocate once per run."""
-    return np.zeros((5, S_N)), np.zeros(A_N)
+    """Scratch arrays of :func:`rk4_step` (:class:`RK4Work`) — allocate once per run."""
+    return RK4Work(np.zeros(S_N), np.zeros(S_N), np.zeros(S_N), np.zeros(S_N), np.zeros(S_N), np.zeros(A_N))
 
 
 @njit(cache=True, error_model="numpy", fastmath=True)
-def rk4_step_into(x, u, dt_s, p, cf, sf, cr, sr, aux, k1, k2, k3, k4, xt, aux_scratch):
-    """:func:`rk4_step` on separate 1-D work arrays (no array views created per step: each view costs
-    atomic reference-count updates in the hot loop)."""
-    derivatives_into(x, u, p, cf, sf, cr, sr, aux, k1)
-    for j in range(S_N):
-        xt[j] = x[j] + 0.5 * dt_s * k1[j]
-    derivatives_into(xt, u, p, cf, sf, cr, sr, aux_scratch, k2)
-    for j in range(S_N):
-        xt[j] = x[j] + 0.5 * dt_s * k2[j]
-    derivatives_into(xt, u, p, cf, sf, cr, sr, aux_scratch, k3)
-    for j in range(S_N):
-        xt[j] = x[j] + dt_s * k3[j]
-    derivatives_into(xt, u, p, cf, sf, cr, sr, aux_scratch, k4)
-    for j in range(S_N):
-        x[j] += dt_s / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
-
-
-@njit(cache=True, error_model="numpy", fastmath=True)
-def rk4_step(x, u, dt_s, p, cf, sf, cr, sr, aux, work, aux_scratch):
+def rk4_step(x, u, dt_s, p, tyres, aux, w):
     """One classical Runge-Kutta step of the model, in place on ``x`` (input held over the step).
 
-    ``aux`` receives the outputs at the start of the step; ``work``/``aux_scratch`` from :func:`rk4_workspace`.
+    ``aux`` receives the outputs at the start of the step; ``w`` from :func:`rk4_workspace`.
     """
-    rk4_step_into(x, u, dt_s, p, cf, sf, cr, sr, aux, work[0], work[1], work[2], work[3], work[4], aux_scratch)
+    k1, k2, k3, k4, xt = w.k1, w.k2, w.k3, w.k4, w.xt
+    derivatives_into(x, u, p, tyres, aux, k1)
+    for j in range(S_N):
+        xt[j] = x[j] + 0.5 * dt_s * k1[j]
+    derivatives_into(xt, u, p, tyres, w.aux_scratch, k2)
+    for j in range(S_N):
+        xt[j] = x[j] + 0.5 * dt_s * k2[j]
+    derivatives_into(xt, u, p, tyres, w.aux_scratch, k3)
+    for j in range(S_N):
+        xt[j] = x[j] + dt_s * k3[j]
+    derivatives_into(xt, u, p, tyres, w.aux_scratch, k4)
+    for j in range(S_N):
+        x[j] += dt_s / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
 
 
 @njit(cache=True)
@@ -329,33 +351,30 @@ def initial_state(p, speed_mps):
 
 
 @njit(cache=True)
-def simulate_open_loop(x0, u_table, dt_s, p, cf, sf, cr, sr):
+def simulate_open_loop(x0, u_table, dt_s, p, tyres):
     """RK4 with one input row per step; returns (states (n+1, N), aux (n+1, A_N))."""
     n = u_table.shape[0]
     xs = np.empty((n + 1, S_N))
     auxs = np.zeros((n + 1, A_N))
     x = x0.copy()
     xs[0] = x
-    work = np.zeros((5, S_N))
-    u_row = np.zeros(u_table.shape[1])
-    aux_rows = np.zeros((2, A_N))
-    # views without reference counting for the loop (see borrowed_view; the arrays are used again after
-    # the loop, so they outlive it), input/output rows copied element-wise: no per-step array views
-    xb, ub, cfb, crb = borrowed_view(x), borrowed_view(u_row), borrowed_view(cf), borrowed_view(cr)
-    k1, k2, k3 = borrowed_view(work[0]), borrowed_view(work[1]), borrowed_view(work[2])
-    k4, xt = borrowed_view(work[3]), borrowed_view(work[4])
-    aux, scratch_aux = borrowed_view(aux_rows[0]), borrowed_view(aux_rows[1])
+    w = rk4_workspace()
+    u = np.zeros(u_table.shape[1])
+    aux = np.zeros(A_N)
     for i in range(n):
-        for j in range(ub.shape[0]):
-            ub[j] = u_table[i, j]
-        rk4_step_into(xb, ub, dt_s, p, cfb, sf, crb, sr, aux, k1, k2, k3, k4, xt, scratch_aux)
+        for j in range(u.shape[0]):  # rows copied element-wise: no per-step array views
+            u[j] = u_table[i, j]
+        rk4_step(x, u, dt_s, p, tyres, aux, w)
         for j in range(A_N):
             auxs[i, j] = aux[j]
         for j in range(S_N):
-            xs[i + 1, j] = xb[j]
-    derivatives_into(x, u_row, p, cf, sf, cr, sr, aux_rows[0], work[0])  # outputs at the end (last input)
-    auxs[n] = aux_rows[0]
+            xs[i + 1, j] = x[j]
+    derivatives_into(x, u, p, tyres, aux, w.k1)  # outputs at the end (last input)
+    auxs[n] = aux
     return xs, auxs
+
+
+_WHEEL_SIDES = (1.0, -1.0, 1.0, -1.0)  # lateral sign of FL, FR, RL, RR (left +)
 
 
 def total_energy_j(x: np.ndarray, p: DoubleTrackParams) -> float:
@@ -369,9 +388,10 @@ def total_energy_j(x: np.ndarray, p: DoubleTrackParams) -> float:
     e += 0.5 * p.sprung_mass_kg * x[S_ZD] ** 2 + 0.5 * p.roll_inertia_kgm2 * x[S_ROLLD] ** 2
     e += 0.5 * p.pitch_inertia_kgm2 * x[S_PITCHD] ** 2
     phi, th = x[S_ROLL], x[S_PITCH]
-    for i, (xi, yi) in enumerate(((p.a_m, 0.5 * p.track_f_m), (p.a_m, -0.5 * p.track_f_m),
-                                  (-p.b_m, 0.5 * p.track_r_m), (-p.b_m, -0.5 * p.track_r_m))):  # fmt: skip
+    for i, sy in enumerate(_WHEEL_SIDES):
         front = i < 2
+        xi = p.a_m if front else -p.b_m
+        yi = sy * 0.5 * (p.track_f_m if front else p.track_r_m)
         iw = p.wheel_inertia_f_kgm2 if front else p.wheel_inertia_r_kgm2
         k = p.ride_rate_f_n_per_m if front else p.ride_rate_r_n_per_m
         e += 0.5 * iw * x[S_OMEGA + i] ** 2
@@ -385,55 +405,39 @@ def total_energy_j(x: np.ndarray, p: DoubleTrackParams) -> float:
     return float(e)
 
 
-def double_track_params(
-    vehicle,
-    tires=None,
-    *,
-    with_mz: bool = True,
-    air_density_kgpm3: float = 1.2,
-    rolling_resistance: float | None = None,
-) -> tuple[DoubleTrackParams, tuple]:
-    """Parameters and the four tyre arguments ``(cf, sf, cr, sr)`` of ``vehicle`` for the kernels.
-
-    ``tires`` = (front, rear) tyre objects (default: the vehicle's ISO sizes scaled from the 245/40 R18 file).
-    Rotor inertia of each drive unit is reflected to the wheels (x gear ratio^2, split over the axle).
-    """
-    from ..components import suspension as susp
-    from ..components.tire import tires_for_vehicle
-    from ..components.tire.kernel import placeholder_params
-
-    tf, tr = tires if tires is not None else tires_for_vehicle(vehicle)
-    ch = vehicle.chassis
-    m = vehicle.mass.test_mass_kg
-    L = vehicle.dimensions.wheelbase_m
-    ff = vehicle.mass.front_axle_load_frac
-    m_us_f, m_us_r = ch.front.unsprung_mass_kg, ch.rear.unsprung_mass_kg
-    m_s = m - 2 * (m_us_f + m_us_r)
-    h = vehicle.mass.cg_height_m
-    r_f, r_r = vehicle.tires.front.dynamic_radius_m, vehicle.tires.rear.dynamic_radius_m
-    # sprung CG height from the whole-vehicle CG with the unsprung masses at the wheel centres
-    h_s = (m * h - 2 * (m_us_f * r_f + m_us_r * r_r)) / m_s
+def _wheel_inertias_kgm2(vehicle) -> dict[str, float]:
+    """Per-wheel spin inertia of each axle with the drive units' rotor inertia reflected (x gear ratio^2,
+    split over the axle's two wheels), kg m^2."""
     iw = {"front": vehicle.mass.wheel_inertia_kgm2, "rear": vehicle.mass.wheel_inertia_kgm2}
     for du in vehicle.drive_units:
         iw[du.axle.value] += du.rotor_inertia_kgm2 * du.gear_ratio**2 / 2.0
-    fz_f, fz_r = m * G_MPS2 * ff / 2, m * G_MPS2 * (1 - ff) / 2
-    s_kf, s_af = tf.relaxation_lengths_m(fz_f)
-    s_kr, s_ar = tr.relaxation_lengths_m(fz_r)
-    dummy_c, dummy_s = placeholder_params()
-    cf, sf = (tf.array, dummy_s) if tf.kind == 0 else (dummy_c, tf.params)
-    cr, sr = (tr.array, dummy_s) if tr.kind == 0 else (dummy_c, tr.params)
-    p = DoubleTrackParams(
-        mass_kg=m,
-        sprung_mass_kg=m_s,
+    return iw
+
+
+def _from_vehicle(cls, vehicle, tires=None, *, air_density_kgpm3=1.2, rolling_resistance=None):
+    """Body of :meth:`DoubleTrackParams.from_vehicle`."""
+    from ..components import suspension as susp
+    from ..components.tire import tires_for_vehicle
+
+    tf, tr = tires if tires is not None else tires_for_vehicle(vehicle)
+    g = MassGeometry.from_vehicle(vehicle)
+    ch = vehicle.chassis
+    iw = _wheel_inertias_kgm2(vehicle)
+    s_kf, s_af = tf.relaxation_lengths_m(g.static_wheel_load_n("front"))
+    s_kr, s_ar = tr.relaxation_lengths_m(g.static_wheel_load_n("rear"))
+    f_rr = vehicle.tires.rolling_resistance_coefficient if rolling_resistance is None else rolling_resistance
+    return cls(
+        mass_kg=g.mass_kg,
+        sprung_mass_kg=g.sprung_mass_kg,
         yaw_inertia_kgm2=ch.yaw_inertia_kgm2,
         roll_inertia_kgm2=ch.roll_inertia_kgm2,
         pitch_inertia_kgm2=ch.pitch_inertia_kgm2,
-        a_m=L * (1 - ff),
-        b_m=L * ff,
-        cg_height_m=h,
-        sprung_cg_height_m=h_s,
-        track_f_m=vehicle.dimensions.track_front_m,
-        track_r_m=vehicle.dimensions.track_rear_m,
+        a_m=g.a_m,
+        b_m=g.b_m,
+        cg_height_m=g.cg_height_m,
+        sprung_cg_height_m=g.sprung_cg_height_m,
+        track_f_m=g.track_front_m,
+        track_r_m=g.track_rear_m,
         roll_center_f_m=ch.front.roll_center_height_m,
         roll_center_r_m=ch.rear.roll_center_height_m,
         ride_rate_f_n_per_m=susp.ride_rate(ch.front.spring_rate_n_per_m, ch.front.tire_vertical_stiffness_n_per_m),
@@ -444,10 +448,10 @@ def double_track_params(
         damper_rebound_r_ns_per_m=ch.rear.damper_rebound_ns_per_m,
         arb_f_nm_per_rad=ch.front.anti_roll_bar_nm_per_rad,
         arb_r_nm_per_rad=ch.rear.anti_roll_bar_nm_per_rad,
-        unsprung_f_kg=m_us_f,
-        unsprung_r_kg=m_us_r,
-        wheel_radius_f_m=r_f,
-        wheel_radius_r_m=r_r,
+        unsprung_f_kg=g.unsprung_front_kg,
+        unsprung_r_kg=g.unsprung_rear_kg,
+        wheel_radius_f_m=g.wheel_radius_front_m,
+        wheel_radius_r_m=g.wheel_radius_rear_m,
         wheel_inertia_f_kgm2=iw["front"],
         wheel_inertia_r_kgm2=iw["rear"],
         camber_gain_f_rad_per_m=ch.front.camber_per_travel_rad_per_m,
@@ -460,11 +464,5 @@ def double_track_params(
         sigma_kappa_r_m=s_kr,
         cda_m2=vehicle.aero.cda_m2,
         air_density_kgpm3=air_density_kgpm3,
-        rolling_resistance=vehicle.tires.rolling_resistance_coefficient
-        if rolling_resistance is None
-        else rolling_resistance,
-        tire_kind_f=int(tf.kind),
-        tire_kind_r=int(tr.kind),
-        with_mz=with_mz,
+        rolling_resistance=f_rr,
     )
-    return p, (cf, sf, cr, sr)

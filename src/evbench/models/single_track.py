@@ -19,6 +19,7 @@ from numba import njit
 
 from ..components.tire.kernel import tire_forces
 from ..core.units import G_MPS2
+from .body import MassGeometry
 
 
 class LinearSingleTrack(NamedTuple):
@@ -100,20 +101,24 @@ class LinearSingleTrack(NamedTuple):
         beta = b * r / v - alpha_r
         return {"delta_rad": delta, "yaw_rate_radps": r, "beta_rad": beta}
 
+    @classmethod
+    def from_vehicle(cls, vehicle, tires=None) -> LinearSingleTrack:
+        """Linear model of ``vehicle``: mass and whole-vehicle a/b from
+        :class:`~evbench.models.body.MassGeometry`, axle cornering stiffness = 2 x the tyre's K_ya at the
+        static wheel load (``tires`` = (front, rear), default: the vehicle's ISO sizes)."""
+        from ..components.tire import tires_for_vehicle
+
+        tf, tr = tires if tires is not None else tires_for_vehicle(vehicle)
+        g = MassGeometry.from_vehicle(vehicle)
+        c_f = 2 * tf.cornering_stiffness_n_per_rad(g.static_wheel_load_n("front"))
+        c_r = 2 * tr.cornering_stiffness_n_per_rad(g.static_wheel_load_n("rear"))
+        ch = vehicle.chassis
+        return cls(g.mass_kg, ch.yaw_inertia_kgm2, g.a_m, g.b_m, c_f, c_r, ch.steering_ratio)
+
 
 def linear_single_track(vehicle, tires=None) -> LinearSingleTrack:
-    """Linear model of ``vehicle``: axle cornering stiffness = 2 x tyre K_ya at the static wheel load."""
-    from ..components.tire import tires_for_vehicle
-
-    tf, tr = tires if tires is not None else tires_for_vehicle(vehicle)
-    m = vehicle.mass.test_mass_kg
-    L = vehicle.dimensions.wheelbase_m
-    ff = vehicle.mass.front_axle_load_frac
-    fzf, fzr = m * G_MPS2 * ff / 2, m * G_MPS2 * (1 - ff) / 2
-    return LinearSingleTrack(
-        m, vehicle.chassis.yaw_inertia_kgm2, L * (1 - ff), L * ff, 2 * tf.cornering_stiffness_n_per_rad(fzf),
-        2 * tr.cornering_stiffness_n_per_rad(fzr), vehicle.chassis.steering_ratio,
-    )  # fmt: skip
+    """Linear model of ``vehicle`` (:meth:`LinearSingleTrack.from_vehicle`)."""
+    return LinearSingleTrack.from_vehicle(vehicle, tires)
 
 
 # ------------------------------------------------------------------ nonlinear single track (numba)
@@ -134,13 +139,12 @@ class NonlinearSingleTrack(NamedTuple):
     a_m: float
     b_m: float
     cg_height_m: float
-    kind_front: int
-    kind_rear: int
 
 
 @njit(cache=True)
-def single_track_derivatives(x, delta, drive_force_n, p, cf, sf, cr, sr):
-    """State derivative of the nonlinear single-track model; axle = 2 tyres, ISO slip angles."""
+def single_track_derivatives(x, delta, drive_force_n, p, tyres):
+    """State derivative of the nonlinear single-track model (tyres: a
+    :class:`~evbench.components.tire.kernel.TyrePack`); axle = 2 tyres, ISO slip angles."""
     vx = x[ST_VX]
     vy = x[ST_VY]
     r = x[ST_R]
@@ -155,8 +159,8 @@ def single_track_derivatives(x, delta, drive_force_n, p, cf, sf, cr, sr):
     alpha_f = math.atan2(vyf, abs(vxf))
     alpha_r = math.atan2(vy - p.b_m * r, abs(vx))
     # pure lateral slip; the drive force acts directly at the rear axle (no longitudinal slip state)
-    _fxf, fyf, _m = tire_forces(p.kind_front, cf, sf, fzf, 0.0, alpha_f, 0.0, vx, False, False)
-    _fxr, fyr, _m2 = tire_forces(p.kind_rear, cr, sr, fzr, 0.0, alpha_r, 0.0, vx, False, False)
+    _fxf, fyf, _m = tire_forces(tyres.front, fzf, 0.0, alpha_f, 0.0, vx, False, False)
+    _fxr, fyr, _m2 = tire_forces(tyres.rear, fzr, 0.0, alpha_r, 0.0, vx, False, False)
     fyf *= 2.0
     fyr *= 2.0
     fx_body = -fyf * math.sin(delta) + drive_force_n
@@ -172,7 +176,7 @@ def single_track_derivatives(x, delta, drive_force_n, p, cf, sf, cr, sr):
 
 
 @njit(cache=True)
-def simulate_single_track(x0, delta_rad, drive_force_n, dt_s, p, cf, sf, cr, sr):
+def simulate_single_track(x0, delta_rad, drive_force_n, dt_s, p, tyres):
     """RK4 over the input arrays (one value per step); returns states (n+1, 6)."""
     n = delta_rad.shape[0]
     out = np.empty((n + 1, ST_N))
@@ -180,10 +184,10 @@ def simulate_single_track(x0, delta_rad, drive_force_n, dt_s, p, cf, sf, cr, sr)
     out[0] = x
     for i in range(n):
         d, f = delta_rad[i], drive_force_n[i]
-        k1 = single_track_derivatives(x, d, f, p, cf, sf, cr, sr)
-        k2 = single_track_derivatives(x + 0.5 * dt_s * k1, d, f, p, cf, sf, cr, sr)
-        k3 = single_track_derivatives(x + 0.5 * dt_s * k2, d, f, p, cf, sf, cr, sr)
-        k4 = single_track_derivatives(x + dt_s * k3, d, f, p, cf, sf, cr, sr)
+        k1 = single_track_derivatives(x, d, f, p, tyres)
+        k2 = single_track_derivatives(x + 0.5 * dt_s * k1, d, f, p, tyres)
+        k3 = single_track_derivatives(x + 0.5 * dt_s * k2, d, f, p, tyres)
+        k4 = single_track_derivatives(x + dt_s * k3, d, f, p, tyres)
         x = x + dt_s / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
         out[i + 1] = x
     return out

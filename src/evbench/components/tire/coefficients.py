@@ -1,7 +1,7 @@
 """Magic Formula coefficient set: names, neutral defaults and the groups a ``.tir`` file must complete.
 
-The coefficients travel into numba kernels as one named tuple (:data:`MFCoefficients`), so every kernel
-reads ``c.PKY1`` by name — no positional indices. Names are those of the TNO/MF-Tyre property files
+The coefficients travel into numba kernels as one numpy record (:func:`coefficient_record`, dtype
+:data:`RECORD_DTYPE`), so every kernel reads ``c.PKY1`` by name — no positional indices. Names are those of the TNO/MF-Tyre property files
 (PAC2002 = MF 5.2, ``FITTYP`` 6; MF 6.1/6.2, ``FITTYP`` 61/62). Conventions: SI units, ISO W-axis system
 (ISO 8855 / TYDEX): positive slip angle gives negative lateral force (``PKY1 < 0`` in the files).
 """
@@ -9,6 +9,8 @@ reads ``c.PKY1`` by name — no positional indices. Names are those of the TNO/M
 from __future__ import annotations
 
 from collections import namedtuple
+
+import numpy as np
 
 # model/dimension entries carried in the tuple
 _MODEL = (
@@ -43,6 +45,13 @@ NAMES: tuple[str, ...] = _MODEL + _SCALING + _LONGITUDINAL + _LATERAL + _ALIGNIN
 
 MFCoefficients = namedtuple("MFCoefficients", NAMES)
 MFCoefficients.__doc__ = "All Magic Formula coefficients of one tyre by TNO name (floats, SI)."
+RECORD_DTYPE = np.dtype([(name, np.float64) for name in NAMES])
+
+
+def coefficient_record(coefficients) -> np.void:
+    """The coefficient set as the numpy record (:data:`RECORD_DTYPE`) that the numba kernels take."""
+    return np.array([tuple(float(v) for v in coefficients)], dtype=RECORD_DTYPE)[0]
+
 
 # Keys without which the pure-slip forces cannot be evaluated: a file lacking one is rejected.
 REQUIRED: tuple[str, ...] = (

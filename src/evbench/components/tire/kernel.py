@@ -1,45 +1,22 @@
 """One numba entry point for every tyre model, used by the vehicle models' time-step loops.
 
-``kind``: :data:`MAGIC_FORMULA` (coefficient array ``c``, see :mod:`.indices`), :data:`LINEAR` or :data:`QUADRATIC` (parameters
-tuple ``s`` = :class:`SimpleTireParams`). All return (Fx, Fy, Mz) in N, N m, ISO W-axis (see
-``magic_formula``), for forward rolling.
+A tyre enters a kernel as an :class:`AxleTyre` pack: ``kind`` (:data:`MAGIC_FORMULA`, :data:`LINEAR` or
+:data:`QUADRATIC`), the MF coefficient record (:func:`.coefficients.coefficient_record`) and the :class:`SimpleTireParams` of the
+linear/quadratic tyres (the unused one is a placeholder). :class:`TyrePack` holds the front and rear axle
+tyres of a vehicle model; :func:`tyre_pack` builds it from tyre objects, the one place where that happens.
+All forces are (Fx, Fy, Mz) in N, N m, ISO W-axis (see ``magic_formula``), for forward rolling.
 """
 
 from __future__ import annotations
 
+from functools import cache
 from typing import NamedTuple
 
-import numba
 import numpy as np
-from numba import njit, types
-from numba.extending import intrinsic
+from numba import njit
 
-from .coefficients import NEUTRAL, make_coefficients
+from .coefficients import NEUTRAL, coefficient_record, make_coefficients
 from .magic_formula import mf_forces_fast
-
-
-@intrinsic
-def _f64_pointer(typingctx, address):
-    """Integer address -> float64 pointer (for :func:`borrowed_view`)."""
-    sig = types.CPointer(types.float64)(types.uintp)
-
-    def codegen(context, builder, signature, args):
-        return builder.inttoptr(args[0], context.get_value_type(types.CPointer(types.float64)))
-
-    return sig, codegen
-
-
-@njit(cache=True, inline="always")
-def borrowed_view(c):
-    """A view of the 1-D float64 array ``c`` without a reference count (hot loops only).
-
-    Every array that is passed to a compiled function or bound to a new name costs two atomic
-    reference-count updates; for the coefficient arrays handed to :func:`tire_forces` four times per
-    model evaluation that was ~20 % of a double-track run. The view must not outlive ``c``: use it only
-    inside the call that received ``c``.
-    """
-    return numba.carray(_f64_pointer(c.ctypes.data), c.shape[0])
-
 
 MAGIC_FORMULA = 0
 LINEAR = 1
@@ -51,32 +28,63 @@ class SimpleTireParams(NamedTuple):
 
     cornering_stiffness_per_load_per_rad: float  # linear: C_alpha = k Fz
     slip_stiffness_per_load: float  # both: C_kappa = k Fz
-    quad_a1_per_rad: float  # seed 003 eq. 5 coefficient a1 (1/rad)
-    quad_a2_per_n_rad: float  # seed 003 eq. 5 coefficient a2 (1/(N rad))
+    quad_a1_per_rad: float  # Torres et al. eq. 5 coefficient a1 (1/rad)
+    quad_a2_per_n_rad: float  # Torres et al. eq. 5 coefficient a2 (1/(N rad))
     mu: float
     pneumatic_trail_m: float
     relaxation_length_m: float
 
 
-def placeholder_params() -> tuple:
-    """(MF coefficients, simple parameters) placeholders for the unused argument of :func:`tire_forces`."""
+class AxleTyre(NamedTuple):
+    """One tyre model as the kernels take it: model kind, MF coefficients, simple-tyre parameters."""
+
+    kind: int
+    coefficients: np.void  # MF coefficient record (placeholder for the simple tyres)
+    simple: SimpleTireParams  # linear/quadratic parameters (placeholder for MF)
+
+
+class TyrePack(NamedTuple):
+    """The tyres of a vehicle model: front and rear axle (right-side wheels use the mirrored left tyre)."""
+
+    front: AxleTyre
+    rear: AxleTyre
+    with_mz: bool  # False: the MF aligning moment is skipped (0)
+
+
+@cache
+def placeholder_params() -> tuple[np.void, SimpleTireParams]:
+    """(MF coefficient record, simple parameters) placeholders for the unused part of an :class:`AxleTyre`."""
     c = make_coefficients(NEUTRAL | {"FNOMIN": 4000.0, "UNLOADED_RADIUS": 0.3, "NOMPRES": 1.0, "INFLPRES": 1.0})
-    return np.array(c, dtype=np.float64), SimpleTireParams(1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.5)
+    return coefficient_record(c), SimpleTireParams(1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.5)
+
+
+def axle_tyre(tire) -> AxleTyre:
+    """Kernel pack of a tyre object (``MagicFormulaTire``: ``.record``; ``SimpleTire``: ``.params``)."""
+    c, s = placeholder_params()
+    if int(tire.kind) == MAGIC_FORMULA:
+        return AxleTyre(MAGIC_FORMULA, tire.record, s)
+    return AxleTyre(int(tire.kind), c, tire.params)
+
+
+def tyre_pack(front, rear, *, with_mz: bool = True) -> TyrePack:
+    """Kernel pack of the (front, rear) tyre objects of a vehicle model."""
+    return TyrePack(axle_tyre(front), axle_tyre(rear), bool(with_mz))
 
 
 @njit(cache=True, fastmath=True)
-def tire_forces(kind, c, s, fz, kappa, alpha, gamma, vx, mirror, with_mz):
-    """(Fx, Fy, Mz) of a tyre of model ``kind``; MF uses coefficients ``c``, the others ``s``."""
+def tire_forces(t, fz, kappa, alpha, gamma, vx, mirror, with_mz):
+    """(Fx, Fy, Mz) of the tyre pack ``t`` (:class:`AxleTyre`) at load ``fz`` (N), slips and camber (rad)."""
     if fz <= 0.0:
         return 0.0, 0.0, 0.0
-    if kind == MAGIC_FORMULA:
-        return mf_forces_fast(c, fz, kappa, alpha, gamma, mirror, with_mz)
+    if t.kind == MAGIC_FORMULA:
+        return mf_forces_fast(t.coefficients, fz, kappa, alpha, gamma, mirror, with_mz)
+    s = t.simple
     fx = s.slip_stiffness_per_load * fz * kappa
-    if kind == LINEAR:
+    if t.kind == LINEAR:
         fy = -s.cornering_stiffness_per_load_per_rad * fz * alpha
     else:
-        # seed 003 eq. 5 as printed: F_y = (-a1 Fz + a2 Fz^2) alpha in the seed's convention (F_y with the
-        # sign of alpha); ISO: F_y = -(...) alpha. Limited to mu Fz (our addition, documented).
+        # Torres et al. eq. 5 as printed: F_y = (-a1 Fz + a2 Fz^2) alpha in the paper's convention (F_y with
+        # the sign of alpha); ISO: F_y = -(...) alpha. Limited to mu Fz (our addition, documented).
         fy = -(-s.quad_a1_per_rad * fz + s.quad_a2_per_n_rad * fz * fz) * alpha
         lim = s.mu * fz
         fy = min(max(fy, -lim), lim)

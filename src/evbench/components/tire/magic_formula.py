@@ -11,6 +11,14 @@ gives a negative lateral force, and the aligning moment ``Mz`` is positive for p
 right-side wheel): ``Fy(α, γ) -> -Fy(-α, -γ)``, likewise ``Mz`` and ``Mx``.
 Assumptions: inputs are clipped to the file's validity ranges (slip, camber, load); ``cos(atan x)`` etc.
 are written algebraically for speed; MF 6.1 camber enters as ``sin(gamma)``, MF 5.2 as ``gamma``.
+
+Every kernel takes the coefficients as one numpy record ``c`` (:func:`.coefficients.coefficient_record`)
+and reads them by TNO name (``c.PKY1``); a record travels into compiled code as a plain pointer.
+
+The formula is written once (:func:`_mf_eval`); the two entry points differ only in the elementary
+functions: :func:`mf_forces` (the reference, all moments) uses ``math.atan``/``sin``/``cos``,
+:func:`mf_forces_fast` (the vehicles' time-step loops, Fx Fy Mz) the ~1 ulp :mod:`.fast_math` versions.
+The shapes are evaluated side by side (independent atan -> atan -> sin/cos chains that the CPU overlaps).
 """
 
 from __future__ import annotations
@@ -20,7 +28,7 @@ import math
 import numpy as np
 from numba import njit
 
-from . import indices as K
+from .fast_math import fast_atan, fast_sincos
 
 _EPS = 1e-9
 
@@ -35,475 +43,237 @@ def _sgn(x: float) -> float:
     return 1.0 if x >= 0.0 else -1.0
 
 
-# --- fast elementary functions for the time-step loops -------------------------------------------------
-# Accurate to about one unit in the last place (|error| <= 4.5e-16 rad for atan, <= 4.5e-16 absolute for
-# sin/cos; tests/test_tire.py checks them against ``math`` over the whole real line), i.e. not an
-# approximation of the physics, only a cheaper evaluation than the libm calls: inlined polynomials
-# instead of function calls that the compiler cannot schedule around. They are compiled with FMA
-# contraction only (an explicit fastmath set is not inherited from fastmath callers): the Cody-Waite
-# range reduction of sin/cos must not be reassociated.
-_ATAN_STEPS = 16  # atan(x) = atan(j/16) + atan(u), |u| <= 1/32
-_ATAN_TABLE = np.array([math.atan(j / _ATAN_STEPS) for j in range(_ATAN_STEPS + 1)])
-_HALF_PI = 0.5 * math.pi
-# pi/2 = _PIO2_1 + _PIO2_2 + _PIO2_3 (30 + 30 + 53 significant bits; k * _PIO2_1 and k * _PIO2_2 are
-# exact for |k| < 2^23), so the reduced argument is exact to ~1e-30 for |x| <= _SINCOS_MAX
-_PIO2_1 = float.fromhex("0x1.921fb54800000p+0")
-_PIO2_2 = -float.fromhex("0x1.de973dc800000p-31")
-_PIO2_3 = -float.fromhex("0x1.9d9cceba3f91fp-62")
-_TWO_OVER_PI = 2.0 / math.pi
-_SINCOS_MAX = 1.0e5  # beyond: the libm functions
+# --- the swappable part: elementary functions (``fast`` is a constant of each entry point) -------------
+@njit(cache=True, inline="always")
+def _atan(x: float, fast: bool) -> float:
+    return fast_atan(x) if fast else math.atan(x)
 
 
-@njit(cache=True, fastmath={"contract"})
-def fast_atan(x: float) -> float:
-    """atan(x), rad, to ~1 ulp: table point atan(j/16) plus the odd Taylor series of the remainder
-    atan(u) = u - u^3/3 + ... - u^11/11, |u| <= 1/32 (truncation < 3e-18); |x| > 1 via pi/2 - atan(1/|x|)."""
-    a = abs(x)
-    if a <= 1.0:
-        j = int(a * _ATAN_STEPS + 0.5)
-        cj = j * (1.0 / _ATAN_STEPS)
-        u = (a - cj) / (1.0 + a * cj)  # tan(atan a - atan cj)
-        flip = False
-    elif a < 1.0e17:
-        j = int(_ATAN_STEPS / a + 0.5)
-        cj = j * (1.0 / _ATAN_STEPS)
-        u = (1.0 - a * cj) / (a + cj)  # tan(atan(1/a) - atan cj)
-        flip = True
-    else:  # |x| huge, inf or nan
-        if x != x:
-            return x
-        return _HALF_PI if x > 0.0 else -_HALF_PI
-    z = u * u
-    r = _ATAN_TABLE[j] + (
-        u + u * z * (-1.0 / 3.0 + z * (1.0 / 5.0 + z * (-1.0 / 7.0 + z * (1.0 / 9.0 - z * (1.0 / 11.0)))))
-    )
-    if flip:
-        r = _HALF_PI - r
-    return r if x >= 0.0 else -r
+@njit(cache=True, inline="always")
+def _sin(x: float, fast: bool) -> float:
+    return fast_sincos(x)[0] if fast else math.sin(x)
 
 
-@njit(cache=True, fastmath={"contract"})
-def fast_sincos(x: float) -> tuple[float, float]:
-    """(sin x, cos x) to ~1 ulp: Cody-Waite reduction by pi/2 and Taylor series on |r| <= pi/4
-    (truncation < 1e-19); |x| > 1e5 and non-finite x via ``math.sin``/``math.cos``."""
-    if not abs(x) <= _SINCOS_MAX:
-        return math.sin(x), math.cos(x)
-    fk = np.floor(x * _TWO_OVER_PI + 0.5)  # x = k pi/2 + r, |r| <= pi/4
-    r = ((x - fk * _PIO2_1) - fk * _PIO2_2) - fk * _PIO2_3
-    z = r * r
-    s = r + r * z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362880.0 + z * (
-        -1.0 / 39916800.0 + z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0)))))))
-    )  # fmt: skip
-    co = 1.0 - 0.5 * z + z * z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0 + z * (-1.0 / 3628800.0 + z * (
-        1.0 / 479001600.0 + z * (-1.0 / 87178291200.0 + z * (1.0 / 20922789888000.0)))))))  # fmt: skip
-    q = int(fk) & 3  # quadrant: (sin, cos) = (s, c), (c, -s), (-s, -c), (-c, s)
-    odd = (q & 1) != 0
-    sn = co if odd else s
-    cn = s if odd else co
-    return (-sn if (q & 2) != 0 else sn), (-cn if ((q + 1) & 2) != 0 else cn)
+@njit(cache=True, inline="always")
+def _cos(x: float, fast: bool) -> float:
+    return fast_sincos(x)[1] if fast else math.cos(x)
 
 
-@njit(cache=True, inline="always", fastmath=True)
-def _mf(b: float, c: float, e: float, x: float) -> float:
-    """The Magic Formula shape sin(C atan(Bx - E(Bx - atan Bx))) without the peak factor."""
+@njit(cache=True, inline="always")
+def _shape_arg(b: float, e: float, x: float, fast: bool) -> float:
+    """atan(Bx - E(Bx - atan Bx)): the Magic Formula shape angle before the factor C."""
     bx = b * x
-    return math.sin(c * math.atan(bx - e * (bx - math.atan(bx))))
+    return _atan(bx - e * (bx - _atan(bx, fast)), fast)
 
 
-@njit(cache=True, inline="always", fastmath=True)
-def _mf_cos(b: float, c: float, e: float, x: float) -> float:
-    """cos(C atan(Bx - E(Bx - atan Bx))) (combined-slip weighting functions)."""
-    bx = b * x
-    return math.cos(c * math.atan(bx - e * (bx - math.atan(bx))))
+# --- load and camber terms ---------------------------------------------------------------------------
+@njit(cache=True, inline="always")
+def _load_terms(c, fz: float, gs_mf61: bool):
+    """(Fz0', dfz, dpi) (4.E1, 4.E2a, 4.E2b; no pressure terms in MF 5.2)."""
+    fz0 = c.FNOMIN * c.LFZO
+    dfz = (fz - fz0) / fz0
+    dpi = (c.INFLPRES - c.NOMPRES) / c.NOMPRES if gs_mf61 else 0.0
+    return fz0, dfz, dpi
+
+
+@njit(cache=True, inline="always")
+def _slip_stiffness(c, fz: float, dfz: float, dpi: float) -> float:
+    """K_xk = Fz (PKX1 + PKX2 dfz) exp(PKX3 dfz) (1 + PPX1 dpi + PPX2 dpi^2) LKX (4.E15)."""
+    return fz * (c.PKX1 + c.PKX2 * dfz) * math.exp(c.PKX3 * dfz) * (1.0 + c.PPX1 * dpi + c.PPX2 * dpi * dpi) * c.LKX
+
+
+@njit(cache=True, inline="always")
+def _lateral_terms(c, fz: float, fz0: float, dfz: float, dpi: float, gs: float, mf61: bool, fast: bool):
+    """(K_ya, S_Vy, S_Hy, mu_y) of pure lateral slip (4.E19-4.E30; MF 5.2 camber via PHY3/PVY3)."""
+    if mf61:
+        denom = (c.PKY2 + c.PKY5 * gs * gs) * (1.0 + c.PPY2 * dpi) * fz0
+        kya = (
+            c.PKY1
+            * fz0
+            * (1.0 + c.PPY1 * dpi)
+            * (1.0 - c.PKY3 * abs(gs))
+            * _sin(c.PKY4 * _atan(fz / denom, fast), fast)
+            * c.LKY
+        )
+        kyg0 = fz * (c.PKY6 + c.PKY7 * dfz) * (1.0 + c.PPY5 * dpi) * c.LKYC
+        svyg = fz * (c.PVY3 + c.PVY4 * dfz) * gs * c.LKYC * c.LMUY
+        svy = fz * (c.PVY1 + c.PVY2 * dfz) * c.LVY * c.LMUY + svyg
+        shy = (c.PHY1 + c.PHY2 * dfz) * c.LHY + (kyg0 * gs - svyg) / (kya + _sgn(kya) * _EPS)
+        muy = (c.PDY1 + c.PDY2 * dfz) * (1.0 + c.PPY3 * dpi + c.PPY4 * dpi * dpi) * (1.0 - c.PDY3 * gs * gs)
+        muy *= c.LMUY
+    else:
+        gy = gs * c.LGAY
+        zeta = fz / (c.PKY2 * fz0)
+        kya = c.PKY1 * fz0 * (2.0 * zeta / (1.0 + zeta * zeta)) * (1.0 - c.PKY3 * abs(gy)) * c.LKY
+        svy = fz * ((c.PVY1 + c.PVY2 * dfz) * c.LVY + (c.PVY3 + c.PVY4 * dfz) * gy) * c.LMUY
+        shy = (c.PHY1 + c.PHY2 * dfz) * c.LHY + c.PHY3 * gy
+        muy = (c.PDY1 + c.PDY2 * dfz) * (1.0 - c.PDY3 * gy * gy) * c.LMUY
+    return kya, svy, shy, muy
+
+
+@njit(cache=True, inline="always")
+def _aligning_loads(c, fz: float, fz0: float, dfz: float, dpi: float, gz: float, r0: float, mf61: bool):
+    """Peak factors (D_t, D_r) of the pneumatic trail and the residual moment (4.E42-4.E47)."""
+    if mf61:
+        dt = fz * (r0 / fz0) * (c.QDZ1 + c.QDZ2 * dfz) * (1.0 - c.PPZ1 * dpi) * c.LTR
+        dt *= 1.0 + c.QDZ3 * abs(gz) + c.QDZ4 * gz * gz
+        camber_r = (c.QDZ8 + c.QDZ9 * dfz) * (1.0 + c.PPZ2 * dpi) + (c.QDZ10 + c.QDZ11 * dfz) * abs(gz)
+        dr = fz * r0 * c.LMUY * ((c.QDZ6 + c.QDZ7 * dfz) * c.LRES + camber_r * gz)
+    else:
+        dt = fz * (c.QDZ1 + c.QDZ2 * dfz) * (1.0 + c.QDZ3 * gz + c.QDZ4 * gz * gz) * (r0 / fz0) * c.LTR
+        dr = fz * ((c.QDZ6 + c.QDZ7 * dfz) * c.LRES + (c.QDZ8 + c.QDZ9 * dfz) * gz) * r0 * c.LMUY
+    return dt, dr
+
+
+@njit(cache=True, inline="always")
+def _mf_eval(c, fz_n, kappa, alpha_rad, gamma_rad, vx_mps, mirror, with_moments, fast):
+    """Combined-slip (Fx, Fy, Mz, Mx, My) for Fz > 0: THE Magic Formula of both entry points."""
+    sgn_m = -1.0 if mirror else 1.0
+    fz = min(fz_n, c.FZMAX)
+    kappa = _clip(kappa, c.KPUMIN, c.KPUMAX)
+    alpha = _clip(sgn_m * alpha_rad, c.ALPMIN, c.ALPMAX)
+    gamma = _clip(sgn_m * gamma_rad, c.CAMMIN, c.CAMMAX)
+    mf61 = c.FITTYP >= 61.0
+    gs = _sin(gamma, fast) if mf61 else gamma  # gamma* (MF6.1: sin gamma)
+    fz0, dfz, dpi = _load_terms(c, fz, mf61)
+    r0 = c.UNLOADED_RADIUS
+
+    # --- pure longitudinal slip (4.E9-4.E18)
+    shx = (c.PHX1 + c.PHX2 * dfz) * c.LHX
+    kx = kappa + shx
+    cx = c.PCX1 * c.LCX
+    mux = (c.PDX1 + c.PDX2 * dfz) * (1.0 + c.PPX3 * dpi + c.PPX4 * dpi * dpi) * (1.0 - c.PDX3 * gs * gs) * c.LMUX
+    dx = mux * fz
+    ex = min((c.PEX1 + c.PEX2 * dfz + c.PEX3 * dfz * dfz) * (1.0 - c.PEX4 * _sgn(kx)) * c.LEX, 1.0)
+    kxk = _slip_stiffness(c, fz, dfz, dpi)
+    bx = kxk / (cx * dx + _EPS)
+    svx = fz * (c.PVX1 + c.PVX2 * dfz) * c.LVX * c.LMUX
+
+    # --- pure lateral slip
+    kya, svy, shy, muy = _lateral_terms(c, fz, fz0, dfz, dpi, gs, mf61, fast)
+    ay = alpha + shy
+    cy = c.PCY1 * c.LCY
+    dy = muy * fz
+    ey = (c.PEY1 + c.PEY2 * dfz) * (1.0 + c.PEY5 * gs * gs - (c.PEY3 + c.PEY4 * gs) * _sgn(ay))
+    ey = min(ey * c.LEY, 1.0)
+    by = kya / (cy * dy + _EPS)
+
+    # --- combined-slip weighting terms (4.E50-4.E67)
+    bxa = (c.RBX1 + c.RBX3 * gs * gs) * c.LXAL / math.sqrt(1.0 + (c.RBX2 * kappa) ** 2)
+    cxa = c.RCX1
+    exa = min(c.REX1 + c.REX2 * dfz, 1.0)
+    shxa = c.RHX1
+    byk = (c.RBY1 + c.RBY4 * gs * gs) * c.LYKA / math.sqrt(1.0 + (c.RBY2 * (alpha - c.RBY3)) ** 2)
+    cyk = c.RCY1
+    eyk = min(c.REY1 + c.REY2 * dfz, 1.0)
+    shyk = c.RHY1 + c.RHY2 * dfz
+
+    # --- aligning-moment terms that do not need the forces (4.E31-4.E49, combined 4.E71-4.E78)
+    gz = dt = dr = ct = br = ar_eq = ut = t_e = tt = et0 = 0.0
+    cos_a = 1.0
+    if with_moments:
+        gz = gs * c.LGAZ
+        at = alpha + (c.QHZ1 + c.QHZ2 * dfz + (c.QHZ3 + c.QHZ4 * dfz) * gz)  # alpha + S_Ht
+        ar = alpha + (shy + svy / (kya + _sgn(kya) * _EPS))  # alpha + S_Hf
+        bt = (c.QBZ1 + c.QBZ2 * dfz + c.QBZ3 * dfz * dfz) * (1.0 + c.QBZ4 * gz + c.QBZ5 * abs(gz))
+        bt = bt * c.LKY / c.LMUY
+        ct = c.QCZ1
+        dt, dr = _aligning_loads(c, fz, fz0, dfz, dpi, gz, r0, mf61)
+        ratio = kxk / (kya + _sgn(kya) * _EPS)
+        at_eq = math.sqrt(at * at + (ratio * kappa) ** 2) * _sgn(at)
+        ar_eq = math.sqrt(ar * ar + (ratio * kappa) ** 2) * _sgn(ar)
+        br = c.QBZ9 * c.LKY / c.LMUY + c.QBZ10 * by * cy
+        ut = bt * at_eq
+        et0 = c.QEZ1 + c.QEZ2 * dfz + c.QEZ3 * dfz * dfz
+        t_e = _atan(bt * ct * at, fast)  # for E_t
+        tt = _atan(ut, fast)  # inner atan of the trail shape
+        cos_a = _cos(alpha, fast)
+
+    # --- the four shapes side by side: Fx0, Fy0 (sin), G_xa, G_yk (cos), x -> Bx -> atan -> atan -> sin/cos
+    # (independent chains in this order let the CPU overlap them; see the module docstring)
+    ux = bx * kx
+    uy = by * ay
+    uxa = bxa * (alpha + shxa)
+    uyk = byk * (kappa + shyk)
+    tx = _atan(ux, fast)
+    ty = _atan(uy, fast)
+    txa = _atan(uxa, fast)
+    tyk = _atan(uyk, fast)
+    tx = _atan(ux - ex * (ux - tx), fast)
+    ty = _atan(uy - ey * (uy - ty), fast)
+    txa = _atan(uxa - exa * (uxa - txa), fast)
+    tyk = _atan(uyk - eyk * (uyk - tyk), fast)
+    fx0 = dx * _sin(cx * tx, fast) + svx
+    fy0 = dy * _sin(cy * ty, fast) + svy
+    gxa = _cos(cxa * txa, fast)
+    gyk = _cos(cyk * tyk, fast)
+    if shxa != 0.0:
+        gxa /= _cos(cxa * _shape_arg(bxa, exa, shxa, fast), fast)
+    if shyk != 0.0:
+        gyk /= _cos(cyk * _shape_arg(byk, eyk, shyk, fast), fast)
+    fx = gxa * fx0
+    dvyk = muy * fz * (c.RVY1 + c.RVY2 * dfz + c.RVY3 * gs)
+    svyk = 0.0
+    if dvyk != 0.0:
+        svyk = (
+            dvyk / math.sqrt(1.0 + (c.RVY4 * alpha) ** 2) * _sin(c.RVY5 * _atan(c.RVY6 * kappa, fast), fast) * c.LVYKA
+        )
+    fy = gyk * fy0 + svyk
+
+    mz = mx = my = 0.0
+    if with_moments:
+        et = min(et0 * (1.0 + (c.QEZ4 + c.QEZ5 * gz) * (2.0 / math.pi) * t_e), 1.0)
+        trail = dt * _cos(ct * _atan(ut - et * (ut - tt), fast), fast) * cos_a
+        mzr = dr * cos_a / math.sqrt(1.0 + (br * ar_eq) ** 2)
+        s = r0 * (c.SSZ1 + c.SSZ2 * (fy / fz0) + (c.SSZ3 + c.SSZ4 * dfz) * gz) * c.LS
+        mz = -trail * (fy - svyk) + mzr + s * fx
+        # overturning and rolling-resistance moments (PAC2002 simple forms)
+        mx = r0 * fz * (c.QSX1 * c.LVMX - c.QSX2 * gs + c.QSX3 * fy / fz0) * c.LMX
+        vr = vx_mps / c.LONGVL
+        my_shape = c.QSY1 + c.QSY2 * fx / fz0 + c.QSY3 * abs(vr) + c.QSY4 * vr**4
+        my = -r0 * fz * my_shape * c.LMY * _sgn(vx_mps)
+    return fx, sgn_m * fy, sgn_m * mz, sgn_m * mx, my
 
 
 @njit(cache=True, error_model="numpy", fastmath=True)
 def mf_forces(c, fz_n, kappa, alpha_rad, gamma_rad, vx_mps, mirror, with_moments):
-    """Combined-slip Fx, Fy, Mz, Mx, My (N, N m) of tyre ``c`` (coefficient array, :mod:`.indices`), ISO W-axis.
+    """Combined-slip Fx, Fy, Mz, Mx, My (N, N m) of tyre ``c`` (coefficient record), ISO W-axis.
 
-    ``with_moments=False`` skips Mz/Mx/My (returned as 0) for speed in vehicle loops.
+    The reference evaluation (``math`` elementary functions); ``with_moments=False`` skips Mz/Mx/My
+    (returned as 0).
     """
     if fz_n <= 0.0:
         return 0.0, 0.0, 0.0, 0.0, 0.0
-    sgn_m = -1.0 if mirror else 1.0
-    fz = min(fz_n, c[K.FZMAX])
-    kappa = _clip(kappa, c[K.KPUMIN], c[K.KPUMAX])
-    alpha = _clip(sgn_m * alpha_rad, c[K.ALPMIN], c[K.ALPMAX])
-    gamma = _clip(sgn_m * gamma_rad, c[K.CAMMIN], c[K.CAMMAX])
-    mf61 = c[K.FITTYP] >= 61.0
-    gs = math.sin(gamma) if mf61 else gamma  # gamma* (MF6.1: sin gamma)
-    fz0 = c[K.FNOMIN] * c[K.LFZO]  # Fz0' (4.E1)
-    dfz = (fz - fz0) / fz0  # (4.E2a)
-    dpi = (c[K.INFLPRES] - c[K.NOMPRES]) / c[K.NOMPRES] if mf61 else 0.0  # (4.E2b)
-    r0 = c[K.UNLOADED_RADIUS]
-
-    # --- pure longitudinal slip (4.E9-4.E18)
-    shx = (c[K.PHX1] + c[K.PHX2] * dfz) * c[K.LHX]
-    kx = kappa + shx
-    cx = c[K.PCX1] * c[K.LCX]
-    mux = (
-        (c[K.PDX1] + c[K.PDX2] * dfz)
-        * (1.0 + c[K.PPX3] * dpi + c[K.PPX4] * dpi * dpi)
-        * (1.0 - c[K.PDX3] * gs * gs)
-        * c[K.LMUX]
-    )
-    dx = mux * fz
-    ex = min((c[K.PEX1] + c[K.PEX2] * dfz + c[K.PEX3] * dfz * dfz) * (1.0 - c[K.PEX4] * _sgn(kx)) * c[K.LEX], 1.0)
-    kxk = (
-        fz
-        * (c[K.PKX1] + c[K.PKX2] * dfz)
-        * math.exp(c[K.PKX3] * dfz)
-        * (1.0 + c[K.PPX1] * dpi + c[K.PPX2] * dpi * dpi)
-        * c[K.LKX]
-    )
-    bx = kxk / (cx * dx + _EPS)
-    svx = fz * (c[K.PVX1] + c[K.PVX2] * dfz) * c[K.LVX] * c[K.LMUX]
-    fx0 = dx * _mf(bx, cx, ex, kx) + svx
-
-    # --- pure lateral slip (4.E19-4.E30; MF5.2 camber via PHY3/PVY3)
-    if mf61:
-        kya = (
-            c[K.PKY1] * fz0 * (1.0 + c[K.PPY1] * dpi) * (1.0 - c[K.PKY3] * abs(gs))
-            * math.sin(c[K.PKY4] * math.atan(fz / ((c[K.PKY2] + c[K.PKY5] * gs * gs) * (1.0 + c[K.PPY2] * dpi) * fz0)))
-            * c[K.LKY]
-        )  # fmt: skip
-        kyg0 = fz * (c[K.PKY6] + c[K.PKY7] * dfz) * (1.0 + c[K.PPY5] * dpi) * c[K.LKYC]
-        svyg = fz * (c[K.PVY3] + c[K.PVY4] * dfz) * gs * c[K.LKYC] * c[K.LMUY]
-        svy = fz * (c[K.PVY1] + c[K.PVY2] * dfz) * c[K.LVY] * c[K.LMUY] + svyg
-        shy = (c[K.PHY1] + c[K.PHY2] * dfz) * c[K.LHY] + (kyg0 * gs - svyg) / (kya + _sgn(kya) * _EPS)
-        muy = (
-            (c[K.PDY1] + c[K.PDY2] * dfz)
-            * (1.0 + c[K.PPY3] * dpi + c[K.PPY4] * dpi * dpi)
-            * (1.0 - c[K.PDY3] * gs * gs)
-        )
-        muy *= c[K.LMUY]
-    else:
-        gy = gs * c[K.LGAY]
-        zeta = fz / (c[K.PKY2] * fz0)
-        kya = (
-            c[K.PKY1] * fz0 * (2.0 * zeta / (1.0 + zeta * zeta)) * (1.0 - c[K.PKY3] * abs(gy)) * c[K.LKY]
-        )  # sin(2 atan)
-        svy = fz * ((c[K.PVY1] + c[K.PVY2] * dfz) * c[K.LVY] + (c[K.PVY3] + c[K.PVY4] * dfz) * gy) * c[K.LMUY]
-        shy = (c[K.PHY1] + c[K.PHY2] * dfz) * c[K.LHY] + c[K.PHY3] * gy
-        muy = (c[K.PDY1] + c[K.PDY2] * dfz) * (1.0 - c[K.PDY3] * gy * gy) * c[K.LMUY]
-    ay = alpha + shy
-    cy = c[K.PCY1] * c[K.LCY]
-    dy = muy * fz
-    ey = (
-        (c[K.PEY1] + c[K.PEY2] * dfz) * (1.0 + c[K.PEY5] * gs * gs - (c[K.PEY3] + c[K.PEY4] * gs) * _sgn(ay)) * c[K.LEY]
-    )
-    ey = min(ey, 1.0)
-    by = kya / (cy * dy + _EPS)
-    fy0 = dy * _mf(by, cy, ey, ay) + svy
-
-    # --- combined slip (4.E50-4.E67)
-    bxa = (c[K.RBX1] + c[K.RBX3] * gs * gs) * c[K.LXAL] / math.sqrt(1.0 + (c[K.RBX2] * kappa) ** 2)
-    cxa = c[K.RCX1]
-    exa = min(c[K.REX1] + c[K.REX2] * dfz, 1.0)
-    shxa = c[K.RHX1]
-    gxa = _mf_cos(bxa, cxa, exa, alpha + shxa)
-    if shxa != 0.0:
-        gxa /= _mf_cos(bxa, cxa, exa, shxa)
-    fx = gxa * fx0
-
-    byk = (c[K.RBY1] + c[K.RBY4] * gs * gs) * c[K.LYKA] / math.sqrt(1.0 + (c[K.RBY2] * (alpha - c[K.RBY3])) ** 2)
-    cyk = c[K.RCY1]
-    eyk = min(c[K.REY1] + c[K.REY2] * dfz, 1.0)
-    shyk = c[K.RHY1] + c[K.RHY2] * dfz
-    gyk = _mf_cos(byk, cyk, eyk, kappa + shyk)
-    if shyk != 0.0:
-        gyk /= _mf_cos(byk, cyk, eyk, shyk)
-    dvyk = muy * fz * (c[K.RVY1] + c[K.RVY2] * dfz + c[K.RVY3] * gs)
-    svyk = 0.0
-    if dvyk != 0.0:
-        svyk = (
-            dvyk
-            / math.sqrt(1.0 + (c[K.RVY4] * alpha) ** 2)
-            * math.sin(c[K.RVY5] * math.atan(c[K.RVY6] * kappa))
-            * c[K.LVYKA]
-        )
-    fy = gyk * fy0 + svyk
-
-    mz = 0.0
-    mx = 0.0
-    my = 0.0
-    if with_moments:
-        # --- aligning moment (4.E31-4.E49, combined 4.E71-4.E78)
-        gz = gs * c[K.LGAZ]
-        sht = c[K.QHZ1] + c[K.QHZ2] * dfz + (c[K.QHZ3] + c[K.QHZ4] * dfz) * gz
-        at = alpha + sht
-        shf = shy + svy / (kya + _sgn(kya) * _EPS)
-        ar = alpha + shf
-        bt = (
-            (c[K.QBZ1] + c[K.QBZ2] * dfz + c[K.QBZ3] * dfz * dfz)
-            * (1.0 + c[K.QBZ4] * gz + c[K.QBZ5] * abs(gz))
-            * c[K.LKY]
-            / c[K.LMUY]
-        )
-        ct = c[K.QCZ1]
-        if mf61:
-            dt = fz * (r0 / fz0) * (c[K.QDZ1] + c[K.QDZ2] * dfz) * (1.0 - c[K.PPZ1] * dpi) * c[K.LTR]
-            dt *= 1.0 + c[K.QDZ3] * abs(gz) + c[K.QDZ4] * gz * gz
-            dr = fz * r0 * c[K.LMUY] * (
-                (c[K.QDZ6] + c[K.QDZ7] * dfz) * c[K.LRES]
-                + ((c[K.QDZ8] + c[K.QDZ9] * dfz) * (1.0 + c[K.PPZ2] * dpi) + (c[K.QDZ10] + c[K.QDZ11] * dfz) * abs(gz)) * gz
-            )  # fmt: skip
-        else:
-            dt = (
-                fz
-                * (c[K.QDZ1] + c[K.QDZ2] * dfz)
-                * (1.0 + c[K.QDZ3] * gz + c[K.QDZ4] * gz * gz)
-                * (r0 / fz0)
-                * c[K.LTR]
-            )
-            dr = fz * ((c[K.QDZ6] + c[K.QDZ7] * dfz) * c[K.LRES] + (c[K.QDZ8] + c[K.QDZ9] * dfz) * gz) * r0 * c[K.LMUY]
-        et = (c[K.QEZ1] + c[K.QEZ2] * dfz + c[K.QEZ3] * dfz * dfz) * (
-            1.0 + (c[K.QEZ4] + c[K.QEZ5] * gz) * (2.0 / math.pi) * math.atan(bt * ct * at)
-        )
-        et = min(et, 1.0)
-        br = c[K.QBZ9] * c[K.LKY] / c[K.LMUY] + c[K.QBZ10] * by * cy
-        ratio = kxk / (kya + _sgn(kya) * _EPS)
-        at_eq = math.sqrt(at * at + (ratio * kappa) ** 2) * _sgn(at)
-        ar_eq = math.sqrt(ar * ar + (ratio * kappa) ** 2) * _sgn(ar)
-        cos_a = math.cos(alpha)
-        trail = dt * _mf_cos(bt, ct, et, at_eq) * cos_a
-        mzr = dr * cos_a / math.sqrt(1.0 + (br * ar_eq) ** 2)
-        s = r0 * (c[K.SSZ1] + c[K.SSZ2] * (fy / fz0) + (c[K.SSZ3] + c[K.SSZ4] * dfz) * gz) * c[K.LS]
-        mz = -trail * (fy - svyk) + mzr + s * fx
-        # --- overturning and rolling-resistance moments (PAC2002 simple forms)
-        mx = r0 * fz * (c[K.QSX1] * c[K.LVMX] - c[K.QSX2] * gs + c[K.QSX3] * fy / fz0) * c[K.LMX]
-        vr = vx_mps / c[K.LONGVL]
-        my = (
-            -r0
-            * fz
-            * (c[K.QSY1] + c[K.QSY2] * fx / fz0 + c[K.QSY3] * abs(vr) + c[K.QSY4] * vr**4)
-            * c[K.LMY]
-            * _sgn(vx_mps)
-        )
-    return fx, sgn_m * fy, sgn_m * mz, sgn_m * mx, my
-
-
-@njit(cache=True, inline="always")
-def _fsin(x: float) -> float:
-    return fast_sincos(x)[0]
-
-
-@njit(cache=True, inline="always")
-def _fcos(x: float) -> float:
-    return fast_sincos(x)[1]
+    return _mf_eval(c, fz_n, kappa, alpha_rad, gamma_rad, vx_mps, mirror, with_moments, False)
 
 
 @njit(cache=True, error_model="numpy", fastmath=True)
 def mf_forces_fast(c, fz_n, kappa, alpha_rad, gamma_rad, mirror, with_mz):
     """Combined-slip (Fx, Fy, Mz) (N, N m) of :func:`mf_forces` for the vehicles' time-step loops.
 
-    The same equations, evaluated faster: first every term that depends on load and camber only, then the
-    Magic Formula shapes side by side (independent atan -> atan -> sin/cos chains that the CPU overlaps),
-    with :func:`fast_atan`/:func:`fast_sincos`. Equal to :func:`mf_forces` to rounding (tests/test_tire.py:
-    <= 1e-9 of the load over a grid of loads, slips, slip angles and cambers of both shipped tyres).
-    ``with_mz=False`` skips Mz (returned as 0).
+    The same formula with :func:`fast_atan`/:func:`fast_sincos`; equal to :func:`mf_forces` to rounding
+    (tests/test_tire.py: <= 1e-9 of the load over a grid of loads, slips, slip angles and cambers of both
+    shipped tyres). ``with_mz=False`` skips Mz (returned as 0).
     """
     if fz_n <= 0.0:
         return 0.0, 0.0, 0.0
-    sgn_m = -1.0 if mirror else 1.0
-    fz = min(fz_n, c[K.FZMAX])
-    kappa = _clip(kappa, c[K.KPUMIN], c[K.KPUMAX])
-    alpha = _clip(sgn_m * alpha_rad, c[K.ALPMIN], c[K.ALPMAX])
-    gamma = _clip(sgn_m * gamma_rad, c[K.CAMMIN], c[K.CAMMAX])
-    mf61 = c[K.FITTYP] >= 61.0
-    gs = _fsin(gamma) if mf61 else gamma
-    fz0 = c[K.FNOMIN] * c[K.LFZO]
-    dfz = (fz - fz0) / fz0
-    dpi = (c[K.INFLPRES] - c[K.NOMPRES]) / c[K.NOMPRES] if mf61 else 0.0
-    r0 = c[K.UNLOADED_RADIUS]
-
-    # --- load/camber terms (equation numbers as in mf_forces)
-    shx = (c[K.PHX1] + c[K.PHX2] * dfz) * c[K.LHX]
-    kx = kappa + shx
-    cx = c[K.PCX1] * c[K.LCX]
-    mux = (
-        (c[K.PDX1] + c[K.PDX2] * dfz)
-        * (1.0 + c[K.PPX3] * dpi + c[K.PPX4] * dpi * dpi)
-        * (1.0 - c[K.PDX3] * gs * gs)
-        * c[K.LMUX]
-    )
-    dx = mux * fz
-    ex = min((c[K.PEX1] + c[K.PEX2] * dfz + c[K.PEX3] * dfz * dfz) * (1.0 - c[K.PEX4] * _sgn(kx)) * c[K.LEX], 1.0)
-    kxk = (
-        fz
-        * (c[K.PKX1] + c[K.PKX2] * dfz)
-        * math.exp(c[K.PKX3] * dfz)
-        * (1.0 + c[K.PPX1] * dpi + c[K.PPX2] * dpi * dpi)
-        * c[K.LKX]
-    )
-    bx = kxk / (cx * dx + _EPS)
-    svx = fz * (c[K.PVX1] + c[K.PVX2] * dfz) * c[K.LVX] * c[K.LMUX]
-    if mf61:
-        kya = (
-            c[K.PKY1] * fz0 * (1.0 + c[K.PPY1] * dpi) * (1.0 - c[K.PKY3] * abs(gs))
-            * _fsin(c[K.PKY4] * fast_atan(fz / ((c[K.PKY2] + c[K.PKY5] * gs * gs) * (1.0 + c[K.PPY2] * dpi) * fz0)))
-            * c[K.LKY]
-        )  # fmt: skip
-        kyg0 = fz * (c[K.PKY6] + c[K.PKY7] * dfz) * (1.0 + c[K.PPY5] * dpi) * c[K.LKYC]
-        svyg = fz * (c[K.PVY3] + c[K.PVY4] * dfz) * gs * c[K.LKYC] * c[K.LMUY]
-        svy = fz * (c[K.PVY1] + c[K.PVY2] * dfz) * c[K.LVY] * c[K.LMUY] + svyg
-        shy = (c[K.PHY1] + c[K.PHY2] * dfz) * c[K.LHY] + (kyg0 * gs - svyg) / (kya + _sgn(kya) * _EPS)
-        muy = (
-            (c[K.PDY1] + c[K.PDY2] * dfz)
-            * (1.0 + c[K.PPY3] * dpi + c[K.PPY4] * dpi * dpi)
-            * (1.0 - c[K.PDY3] * gs * gs)
-        )
-        muy *= c[K.LMUY]
-    else:
-        gy = gs * c[K.LGAY]
-        zeta = fz / (c[K.PKY2] * fz0)
-        kya = c[K.PKY1] * fz0 * (2.0 * zeta / (1.0 + zeta * zeta)) * (1.0 - c[K.PKY3] * abs(gy)) * c[K.LKY]
-        svy = fz * ((c[K.PVY1] + c[K.PVY2] * dfz) * c[K.LVY] + (c[K.PVY3] + c[K.PVY4] * dfz) * gy) * c[K.LMUY]
-        shy = (c[K.PHY1] + c[K.PHY2] * dfz) * c[K.LHY] + c[K.PHY3] * gy
-        muy = (c[K.PDY1] + c[K.PDY2] * dfz) * (1.0 - c[K.PDY3] * gy * gy) * c[K.LMUY]
-    ay = alpha + shy
-    cy = c[K.PCY1] * c[K.LCY]
-    dy = muy * fz
-    ey = (
-        (c[K.PEY1] + c[K.PEY2] * dfz) * (1.0 + c[K.PEY5] * gs * gs - (c[K.PEY3] + c[K.PEY4] * gs) * _sgn(ay)) * c[K.LEY]
-    )
-    ey = min(ey, 1.0)
-    by = kya / (cy * dy + _EPS)
-    bxa = (c[K.RBX1] + c[K.RBX3] * gs * gs) * c[K.LXAL] / math.sqrt(1.0 + (c[K.RBX2] * kappa) ** 2)
-    cxa = c[K.RCX1]
-    exa = min(c[K.REX1] + c[K.REX2] * dfz, 1.0)
-    shxa = c[K.RHX1]
-    byk = (c[K.RBY1] + c[K.RBY4] * gs * gs) * c[K.LYKA] / math.sqrt(1.0 + (c[K.RBY2] * (alpha - c[K.RBY3])) ** 2)
-    cyk = c[K.RCY1]
-    eyk = min(c[K.REY1] + c[K.REY2] * dfz, 1.0)
-    shyk = c[K.RHY1] + c[K.RHY2] * dfz
-
-    # aligning-moment terms that do not need the forces (their shapes join the force shapes below)
-    gz = 0.0
-    dt = 0.0
-    dr = 0.0
-    ct = 0.0
-    br = 0.0
-    ar_eq = 0.0
-    ut = 0.0
-    et0 = 0.0
-    t_e = 0.0
-    tt = 0.0
-    cos_a = 1.0
-    if with_mz:
-        gz = gs * c[K.LGAZ]
-        sht = c[K.QHZ1] + c[K.QHZ2] * dfz + (c[K.QHZ3] + c[K.QHZ4] * dfz) * gz
-        at = alpha + sht
-        shf = shy + svy / (kya + _sgn(kya) * _EPS)
-        ar = alpha + shf
-        bt = (
-            (c[K.QBZ1] + c[K.QBZ2] * dfz + c[K.QBZ3] * dfz * dfz)
-            * (1.0 + c[K.QBZ4] * gz + c[K.QBZ5] * abs(gz))
-            * c[K.LKY]
-            / c[K.LMUY]
-        )
-        ct = c[K.QCZ1]
-        if mf61:
-            dt = fz * (r0 / fz0) * (c[K.QDZ1] + c[K.QDZ2] * dfz) * (1.0 - c[K.PPZ1] * dpi) * c[K.LTR]
-            dt *= 1.0 + c[K.QDZ3] * abs(gz) + c[K.QDZ4] * gz * gz
-            dr = fz * r0 * c[K.LMUY] * (
-                (c[K.QDZ6] + c[K.QDZ7] * dfz) * c[K.LRES]
-                + ((c[K.QDZ8] + c[K.QDZ9] * dfz) * (1.0 + c[K.PPZ2] * dpi) + (c[K.QDZ10] + c[K.QDZ11] * dfz) * abs(gz)) * gz
-            )  # fmt: skip
-        else:
-            dt = (
-                fz
-                * (c[K.QDZ1] + c[K.QDZ2] * dfz)
-                * (1.0 + c[K.QDZ3] * gz + c[K.QDZ4] * gz * gz)
-                * (r0 / fz0)
-                * c[K.LTR]
-            )
-            dr = fz * ((c[K.QDZ6] + c[K.QDZ7] * dfz) * c[K.LRES] + (c[K.QDZ8] + c[K.QDZ9] * dfz) * gz) * r0 * c[K.LMUY]
-        ratio = kxk / (kya + _sgn(kya) * _EPS)
-        at_eq = math.sqrt(at * at + (ratio * kappa) ** 2) * _sgn(at)
-        ar_eq = math.sqrt(ar * ar + (ratio * kappa) ** 2) * _sgn(ar)
-        br = c[K.QBZ9] * c[K.LKY] / c[K.LMUY] + c[K.QBZ10] * by * cy
-        ut = bt * at_eq
-        et0 = c[K.QEZ1] + c[K.QEZ2] * dfz + c[K.QEZ3] * dfz * dfz
-        t_e = fast_atan(bt * ct * at)  # for E_t
-        tt = fast_atan(ut)  # inner atan of the trail shape
-        cos_a = _fcos(alpha)
-
-    # --- the four shapes side by side: Fx0, Fy0 (sin), G_xa, G_yk (cos), x -> Bx -> atan -> atan -> sin/cos
-    ux = bx * kx
-    uy = by * ay
-    uxa = bxa * (alpha + shxa)
-    uyk = byk * (kappa + shyk)
-    tx = fast_atan(ux)
-    ty = fast_atan(uy)
-    txa = fast_atan(uxa)
-    tyk = fast_atan(uyk)
-    tx = fast_atan(ux - ex * (ux - tx))
-    ty = fast_atan(uy - ey * (uy - ty))
-    txa = fast_atan(uxa - exa * (uxa - txa))
-    tyk = fast_atan(uyk - eyk * (uyk - tyk))
-    fx0 = dx * _fsin(cx * tx) + svx
-    fy0 = dy * _fsin(cy * ty) + svy
-    gxa = _fcos(cxa * txa)
-    gyk = _fcos(cyk * tyk)
-    if shxa != 0.0:
-        u = bxa * shxa
-        gxa /= _fcos(cxa * fast_atan(u - exa * (u - fast_atan(u))))
-    if shyk != 0.0:
-        u = byk * shyk
-        gyk /= _fcos(cyk * fast_atan(u - eyk * (u - fast_atan(u))))
-    fx = gxa * fx0
-    dvyk = muy * fz * (c[K.RVY1] + c[K.RVY2] * dfz + c[K.RVY3] * gs)
-    svyk = 0.0
-    if dvyk != 0.0:
-        svyk = (
-            dvyk
-            / math.sqrt(1.0 + (c[K.RVY4] * alpha) ** 2)
-            * _fsin(c[K.RVY5] * fast_atan(c[K.RVY6] * kappa))
-            * c[K.LVYKA]
-        )
-    fy = gyk * fy0 + svyk
-
-    mz = 0.0
-    if with_mz:
-        et = min(et0 * (1.0 + (c[K.QEZ4] + c[K.QEZ5] * gz) * (2.0 / math.pi) * t_e), 1.0)
-        trail = dt * _fcos(ct * fast_atan(ut - et * (ut - tt))) * cos_a
-        mzr = dr * cos_a / math.sqrt(1.0 + (br * ar_eq) ** 2)
-        s = r0 * (c[K.SSZ1] + c[K.SSZ2] * (fy / fz0) + (c[K.SSZ3] + c[K.SSZ4] * dfz) * gz) * c[K.LS]
-        mz = -trail * (fy - svyk) + mzr + s * fx
-    return fx, sgn_m * fy, sgn_m * mz
+    fx, fy, mz, _mx, _my = _mf_eval(c, fz_n, kappa, alpha_rad, gamma_rad, 0.0, mirror, with_mz, True)
+    return fx, fy, mz
 
 
 @njit(cache=True)
 def cornering_stiffness(c, fz_n):
     """Cornering stiffness K_ya = -dFy/dalpha at zero slip and camber (N/rad, positive), MF 5.2/6.1."""
-    fz0 = c[K.FNOMIN] * c[K.LFZO]
-    if c[K.FITTYP] >= 61.0:
-        dpi = (c[K.INFLPRES] - c[K.NOMPRES]) / c[K.NOMPRES]
-        k = (
-            c[K.PKY1]
-            * fz0
-            * (1.0 + c[K.PPY1] * dpi)
-            * math.sin(c[K.PKY4] * math.atan(fz_n / (c[K.PKY2] * (1.0 + c[K.PPY2] * dpi) * fz0)))
-        )
-    else:
-        k = c[K.PKY1] * fz0 * math.sin(2.0 * math.atan(fz_n / (c[K.PKY2] * fz0)))
-    return -k * c[K.LKY]
+    mf61 = c.FITTYP >= 61.0
+    fz0, dfz, dpi = _load_terms(c, fz_n, mf61)
+    return -_lateral_terms(c, fz_n, fz0, dfz, dpi, 0.0, mf61, False)[0]
 
 
 @njit(cache=True)
 def slip_stiffness(c, fz_n):
     """Longitudinal slip stiffness K_xk = dFx/dkappa at zero slip (N per unit slip)."""
-    fz0 = c[K.FNOMIN] * c[K.LFZO]
-    dfz = (fz_n - fz0) / fz0
-    dpi = (c[K.INFLPRES] - c[K.NOMPRES]) / c[K.NOMPRES] if c[K.FITTYP] >= 61.0 else 0.0
-    return (
-        fz_n
-        * (c[K.PKX1] + c[K.PKX2] * dfz)
-        * math.exp(c[K.PKX3] * dfz)
-        * (1.0 + c[K.PPX1] * dpi + c[K.PPX2] * dpi**2)
-        * c[K.LKX]
-    )
+    fz0, dfz, dpi = _load_terms(c, fz_n, c.FITTYP >= 61.0)
+    return _slip_stiffness(c, fz_n, dfz, dpi)
 
 
 @njit(cache=True)
@@ -514,12 +284,12 @@ def relaxation_lengths(c, fz_n, gamma_rad):
     (1 - PKY3|gamma|) R0. A floor of 0.05 m keeps the slip states well posed at tiny loads.
     """
     fz = max(fz_n, 1.0)
-    fz0 = c[K.FNOMIN] * c[K.LFZO]
+    fz0 = c.FNOMIN * c.LFZO
     dfz = (fz - fz0) / fz0
-    r0 = c[K.UNLOADED_RADIUS]
-    s_k = fz * (c[K.PTX1] + c[K.PTX2] * dfz) * math.exp(-c[K.PTX3] * dfz) * (r0 / fz0) * c[K.LSGKP]
-    z = fz / (c[K.PTY2] * fz0)
-    s_a = c[K.PTY1] * (2.0 * z / (1.0 + z * z)) * (1.0 - c[K.PKY3] * abs(gamma_rad)) * r0 * c[K.LFZO] * c[K.LSGAL]
+    r0 = c.UNLOADED_RADIUS
+    s_k = fz * (c.PTX1 + c.PTX2 * dfz) * math.exp(-c.PTX3 * dfz) * (r0 / fz0) * c.LSGKP
+    z = fz / (c.PTY2 * fz0)
+    s_a = c.PTY1 * (2.0 * z / (1.0 + z * z)) * (1.0 - c.PKY3 * abs(gamma_rad)) * r0 * c.LFZO * c.LSGAL
     return max(s_k, 0.05), max(s_a, 0.05)
 
 

@@ -1,4 +1,4 @@
-"""Tyre objects: Magic Formula from ``.tir`` files, linear and quadratic (seed 003) tyres, size scaling.
+"""Tyre objects: Magic Formula from ``.tir`` files, linear and quadratic (Torres et al.) tyres, size scaling.
 
 ``load_tire(path_or_name)`` reads a ``.tir`` file or a shipped tyre (``pac2002_185_80R14``,
 ``pac2002_245_40R18_pure_slip``). ``tire.forces(fz_n, slip_ratio, slip_angle_rad, camber_rad=0.0)``
@@ -18,8 +18,8 @@ import numpy as np
 
 from ...core.errors import InputError
 from . import magic_formula as mf
-from .coefficients import MFCoefficients
-from .kernel import LINEAR, MAGIC_FORMULA, QUADRATIC, SimpleTireParams, placeholder_params, tire_forces
+from .coefficients import MFCoefficients, coefficient_record
+from .kernel import LINEAR, MAGIC_FORMULA, QUADRATIC, SimpleTireParams, axle_tyre, tire_forces
 from .tir import TirData, read_tir
 
 SHIPPED = ("pac2002_185_80R14", "pac2002_245_40R18_pure_slip")
@@ -29,6 +29,11 @@ DEFAULT_BASE = "pac2002_245_40R18_pure_slip"
 # Rated-load scaling with size: F_z0 ~ width * outer diameter (ETRTO load capacity grows roughly with the
 # air volume cross-section times diameter; exponent 1 each is our simplification, documented).
 LOAD_WIDTH_EXP, LOAD_DIAMETER_EXP = 1.0, 1.0
+# coefficients that make a tyre asymmetric (shifts, conicity, ply-steer, sign-dependent curvature)
+_ASYMMETRIC_TERMS = (
+    *("PHX1", "PHX2", "PVX1", "PVX2", "PHY1", "PHY2", "PVY1", "PVY2", "PEY3", "QHZ1", "QHZ2", "QDZ6"),
+    *("QDZ7", "RHX1", "RHY1", "RHY2", "RVY1", "RVY2", "RVY3", "RBY3", "PEX4", "QEZ4", "QSX1"),
+)
 
 
 class TireForces(NamedTuple):
@@ -86,7 +91,7 @@ class MagicFormulaTire:
         """Fx, Fy, Mz, Mx, My for pure/combined slip (arrays broadcast; ``speed_mps`` default LONGVL)."""
         vx = self.coefficients.LONGVL if speed_mps is None else speed_mps
         (fz, k, a, g, v), shape, scalar = _broadcast(fz_n, slip_ratio, slip_angle_rad, camber_rad, vx)
-        out = mf.mf_forces_array(self.array, fz, k, a, g, v, bool(mirror))
+        out = mf.mf_forces_array(self.record, fz, k, a, g, v, bool(mirror))
         return TireForcesMoments(*(_shape_out(out[:, j], shape, scalar) for j in range(5)))
 
     def forces(self, fz_n, slip_ratio, slip_angle_rad, camber_rad=0.0, *, mirror: bool = False) -> TireForces:
@@ -96,15 +101,15 @@ class MagicFormulaTire:
 
     def cornering_stiffness_n_per_rad(self, fz_n: float) -> float:
         """Cornering stiffness -dFy/dalpha at zero slip and camber (closed form B C D), N/rad."""
-        return float(mf.cornering_stiffness(self.array, float(fz_n)))
+        return float(mf.cornering_stiffness(self.record, float(fz_n)))
 
     def slip_stiffness_n(self, fz_n: float) -> float:
         """Longitudinal slip stiffness dFx/dkappa at zero slip, N."""
-        return float(mf.slip_stiffness(self.array, float(fz_n)))
+        return float(mf.slip_stiffness(self.record, float(fz_n)))
 
     def relaxation_lengths_m(self, fz_n: float, camber_rad: float = 0.0) -> tuple[float, float]:
         """(sigma_kappa, sigma_alpha) first-order relaxation lengths, m."""
-        s_k, s_a = mf.relaxation_lengths(self.array, float(fz_n), float(camber_rad))
+        s_k, s_a = mf.relaxation_lengths(self.record, float(fz_n), float(camber_rad))
         return float(s_k), float(s_a)
 
     def peak_friction(self, fz_n: float) -> tuple[float, float]:
@@ -116,8 +121,13 @@ class MagicFormulaTire:
         return float(np.max(np.abs(fx)) / fz_n), float(np.max(np.abs(fy)) / fz_n)
 
     @cached_property
+    def record(self) -> np.void:
+        """Coefficients as the numpy record the numba kernels take (fields :data:`coefficients.NAMES`)."""
+        return coefficient_record(self.coefficients)
+
+    @property
     def array(self) -> np.ndarray:
-        """Coefficients as the float64 array the numba kernels take (order :data:`coefficients.NAMES`)."""
+        """Coefficients as a float64 array (order :data:`coefficients.NAMES`)."""
         return np.array(self.coefficients, dtype=np.float64)
 
     @property
@@ -142,8 +152,7 @@ class MagicFormulaTire:
 
     def symmetric(self) -> MagicFormulaTire:
         """Copy without the asymmetric terms (shifts, conicity, ply-steer, sign-dependent curvature)."""
-        zero = ("PHX1", "PHX2", "PVX1", "PVX2", "PHY1", "PHY2", "PVY1", "PVY2", "PEY3", "QHZ1", "QHZ2",
-                "QDZ6", "QDZ7", "RHX1", "RHY1", "RHY2", "RVY1", "RVY2", "RVY3", "RBY3", "PEX4", "QEZ4", "QSX1")  # fmt: skip
+        zero = _ASYMMETRIC_TERMS
         return self.with_coefficients("symmetric (asymmetric terms zeroed)", **dict.fromkeys(zero, 0.0))
 
     def scaled_to_size(self, size: str) -> MagicFormulaTire:
@@ -178,7 +187,7 @@ class MagicFormulaTire:
 
 @dataclass(frozen=True)
 class SimpleTire:
-    """Linear (Fy = -k Fz alpha) or quadratic (seed 003 eq. 5) tyre; Fx = k_x Fz kappa for both."""
+    """Linear (Fy = -k Fz alpha) or quadratic (Torres et al., eq. 5) tyre; Fx = k_x Fz kappa for both."""
 
     params: SimpleTireParams
     kind: int
@@ -190,9 +199,9 @@ class SimpleTire:
         (fz, k, a, g), shape, scalar = _broadcast(fz_n, slip_ratio, slip_angle_rad, camber_rad)
         out = np.empty((fz.size, 3))
         sgn = -1.0 if mirror else 1.0
-        c0 = placeholder_params()[0]
+        pack = axle_tyre(self)
         for i in range(fz.size):
-            fx, fy, mz = tire_forces(self.kind, c0, self.params, fz[i], k[i], sgn * a[i], 0.0, 0.0, False, True)
+            fx, fy, mz = tire_forces(pack, fz[i], k[i], sgn * a[i], 0.0, 0.0, False, True)
             out[i] = fx, sgn * fy, sgn * mz
         return TireForces(*(_shape_out(out[:, j], shape, scalar) for j in range(3)))
 
@@ -218,10 +227,8 @@ def linear_tire(
     """Linear tyre: C_alpha = k Fz (N/rad), C_kappa = k_x Fz; no saturation."""
     if cornering_stiffness_per_load_per_rad <= 0 or slip_stiffness_per_load <= 0:
         raise InputError("linear tyre stiffnesses must be > 0", field="cornering_stiffness_per_load_per_rad")
-    p = SimpleTireParams(
-        cornering_stiffness_per_load_per_rad, slip_stiffness_per_load, 0.0, 0.0, 1e9, pneumatic_trail_m,
-        relaxation_length_m,
-    )  # fmt: skip
+    k_alpha, k_kappa = cornering_stiffness_per_load_per_rad, slip_stiffness_per_load
+    p = SimpleTireParams(k_alpha, k_kappa, 0.0, 0.0, 1e9, pneumatic_trail_m, relaxation_length_m)
     return SimpleTire(p, LINEAR, name)
 
 
@@ -232,9 +239,10 @@ def quadratic_tire(
     slip_stiffness_per_load: float = 15.0,
     relaxation_length_m: float = 0.5,
 ) -> SimpleTire:
-    """Seed 003 eq. 5 tyre F_y = (-a1 Fz + a2 Fz^2) alpha (Table 1 values as defaults), limited to mu Fz."""
+    """Torres et al. eq. 5 tyre F_y = (-a1 Fz + a2 Fz^2) alpha (their Table 1 values as defaults), limited to
+    mu Fz."""
     p = SimpleTireParams(0.0, slip_stiffness_per_load, a1_per_rad, a2_per_n_rad, mu, 0.0, relaxation_length_m)
-    return SimpleTire(p, QUADRATIC, "quadratic_seed003")
+    return SimpleTire(p, QUADRATIC, "quadratic_torres")
 
 
 def load_tire(path_or_name: str | Path) -> MagicFormulaTire:

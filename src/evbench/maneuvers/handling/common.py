@@ -14,6 +14,7 @@ from .simulate import (
     STEER_FISHHOOK,
     STEER_PATH,
     STEER_TABLE,
+    Controls,
     SpeedInput,
     SteerInput,
     simulate,
@@ -26,8 +27,7 @@ def steer_table(t_s, sw_rad) -> SteerInput:
     """Open-loop steering-wheel angle table."""
     t = np.ascontiguousarray(t_s, dtype=float)
     sw = np.ascontiguousarray(sw_rad, dtype=float)  # one numba specialisation: C-contiguous float64
-    return SteerInput(STEER_TABLE, t, sw, _D, _D, _D, _D, _D,
-                      0.0, 0.0, 0.0, 0.0, 1.0)  # fmt: skip
+    return SteerInput(STEER_TABLE, t, sw, _D, _D, _D, _D, _D, 0.0, 0.0, 0.0, 0.0, 1.0)
 
 
 def steer_path(path_x, path_y, path_s, path_psi, path_kappa) -> SteerInput:
@@ -38,8 +38,8 @@ def steer_path(path_x, path_y, path_s, path_psi, path_kappa) -> SteerInput:
 
 def steer_fishhook(amplitude_rad, rate_radps, roll_rate_radps, hold_s, direction) -> SteerInput:
     """NHTSA fishhook programme (roll-rate feedback)."""
-    return SteerInput(STEER_FISHHOOK, _D, _D, _D, _D, _D, _D, _D, float(amplitude_rad), float(rate_radps),
-                      float(roll_rate_radps), float(hold_s), float(direction))  # fmt: skip
+    fish = (float(amplitude_rad), float(rate_radps), float(roll_rate_radps), float(hold_s), float(direction))
+    return SteerInput(STEER_FISHHOOK, _D, _D, _D, _D, _D, _D, _D, *fish)
 
 
 def speed_coast() -> SpeedInput:
@@ -57,14 +57,20 @@ def speed_constant(v_mps: float) -> SpeedInput:
     return speed_track([0.0, 1e6], [v_mps, v_mps])
 
 
-def run(setup: HandlingSetup, duration_s: float, steer: SteerInput, speed: SpeedInput, v0_mps: float,
-        x0: np.ndarray | None = None):  # fmt: skip
-    """Run the closed-loop kernel; returns the raw kernel tuple."""
+def run(
+    setup: HandlingSetup,
+    duration_s: float,
+    steer: SteerInput,
+    speed: SpeedInput,
+    v0_mps: float,
+    x0: np.ndarray | None = None,
+):
+    """Run the closed-loop kernel; returns the raw kernel tuple ``(states, aux, inputs, sw, stop code,
+    last step)`` (see :func:`~evbench.maneuvers.handling.simulate.simulate`)."""
     n = max(int(round(duration_s / setup.dt_s)), 1)
     x = initial_state(setup.params, float(v0_mps)) if x0 is None else x0
-    cf, sf, cr, sr = setup.tire_args
-    return simulate(x, setup.params, cf, sf, cr, sr, float(setup.dt_s), n, steer, speed, setup.driver,
-                    setup.drivetrain, setup.limits, float(setup.wheelbase_m), float(setup.steering_ratio))  # fmt: skip
+    ctl = Controls(steer, speed, setup.driver, setup.drivetrain, setup.limits, float(setup.steering_ratio))
+    return simulate(x, setup.params, setup.tyre_pack, ctl, float(setup.dt_s), n)
 
 
 def linear_fit(x: np.ndarray, y: np.ndarray, lo: float, hi: float) -> tuple[float, int]:

@@ -6,8 +6,9 @@ import math
 from dataclasses import dataclass, field, replace
 
 from ...components.drivetrain import Drivetrain
+from ...components.tire.kernel import TyrePack, tyre_pack
 from ...control.driver import DEFAULT_DRIVER, DriverParams
-from ...models.double_track import DoubleTrackParams, double_track_params
+from ...models.double_track import DoubleTrackParams
 from .simulate import Limits
 
 BRAKE_FRONT_SHARE = 0.7  # friction brake balance (assumption: typical passenger car)
@@ -20,8 +21,8 @@ class HandlingSetup:
 
     vehicle: object
     params: DoubleTrackParams
-    tire_args: tuple
-    tires: tuple
+    tyre_pack: TyrePack  # the tyres as the kernels take them
+    tires: tuple  # (front, rear) tyre objects
     drivetrain: Drivetrain
     driver: DriverParams = DEFAULT_DRIVER
     limits: Limits = DEFAULT_LIMITS
@@ -40,9 +41,9 @@ class HandlingSetup:
 
     def linear_model(self):
         """Linear single-track model with the same tyres (axle stiffness at static load)."""
-        from ...models.single_track import linear_single_track
+        from ...models.single_track import LinearSingleTrack
 
-        return linear_single_track(self.vehicle, self.tires)
+        return LinearSingleTrack.from_vehicle(self.vehicle, self.tires)
 
 
 def drivetrain_for(vehicle) -> Drivetrain:
@@ -57,8 +58,15 @@ def drivetrain_for(vehicle) -> Drivetrain:
                       vehicle.tires.rear.dynamic_radius_m)  # fmt: skip
 
 
-def setup_for(vehicle, tires=None, *, dt_s: float = 1e-3, driver: DriverParams = DEFAULT_DRIVER,
-              with_mz: bool = True, rolling_resistance: float | None = None) -> HandlingSetup:  # fmt: skip
+def setup_for(
+    vehicle,
+    tires=None,
+    *,
+    dt_s: float = 1e-3,
+    driver: DriverParams = DEFAULT_DRIVER,
+    with_mz: bool = True,
+    rolling_resistance: float | None = None,
+) -> HandlingSetup:
     """Handling setup of ``vehicle`` (tyres default to its ISO sizes scaled from the 245/40 R18 file)."""
     from ...components.tire import tires_for_vehicle
     from ...core.errors import InputError
@@ -66,9 +74,10 @@ def setup_for(vehicle, tires=None, *, dt_s: float = 1e-3, driver: DriverParams =
     if not 1e-4 <= dt_s <= 5e-3:
         raise InputError(f"time step {dt_s} s outside 0.0001-0.005 s", field="dt_s")
     tyres = tires if tires is not None else tires_for_vehicle(vehicle)
-    p, args = double_track_params(vehicle, tyres, with_mz=with_mz, rolling_resistance=rolling_resistance)
+    p = DoubleTrackParams.from_vehicle(vehicle, tyres, rolling_resistance=rolling_resistance)
+    pack = tyre_pack(*tyres, with_mz=with_mz)
     notes = tuple(f"tyre {ax}: {t.name}" for ax, t in zip(("front", "rear"), tyres, strict=True))
-    s = HandlingSetup(vehicle, p, args, tuple(tyres), drivetrain_for(vehicle), driver, DEFAULT_LIMITS, dt_s, notes)
+    s = HandlingSetup(vehicle, p, pack, tuple(tyres), drivetrain_for(vehicle), driver, DEFAULT_LIMITS, dt_s, notes)
     if driver.understeer_gradient_rad_per_mps2 == 0.0:  # the driver knows the car: linear-model gradient
         eg = s.linear_model().understeer_gradient_rad_per_mps2()
         s = replace(s, driver=driver._replace(understeer_gradient_rad_per_mps2=eg))

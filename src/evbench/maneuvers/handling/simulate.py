@@ -3,7 +3,11 @@
 Steering modes: :data:`STEER_TABLE` (open-loop steering-wheel angle vs time), :data:`STEER_PATH` (preview
 driver on a path), :data:`STEER_FISHHOOK` (NHTSA fishhook with roll-rate feedback). Speed modes:
 :data:`SPEED_COAST` (no wheel torque: "throttle released") and :data:`SPEED_TRACK` (PI driver on a speed
-reference with feed-forward). Status codes: :data:`STATUS_NAMES`.
+reference with feed-forward). Stop codes: :data:`STATUS_NAMES` (the failure message of each).
+
+The kernel takes three packs: the model (:class:`~evbench.models.double_track.DoubleTrackParams`), its
+tyres (:class:`~evbench.components.tire.kernel.TyrePack`) and the :class:`Controls` (programme, driver,
+drivetrain, stop limits, steering ratio), built in one place (:func:`evbench.maneuvers.handling.common.run`).
 """
 
 from __future__ import annotations
@@ -14,9 +18,8 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from ...components.drivetrain import wheel_torques
-from ...components.tire.kernel import borrowed_view
-from ...control.driver import preview_steer, speed_pi, steer_actuate, table_value
+from ...components.drivetrain import Drivetrain, wheel_torques
+from ...control.driver import DriverParams, preview_steer, speed_pi, steer_actuate, table_value
 from ...core.units import G_MPS2
 from ...models.double_track import (
     A_BETA,
@@ -34,14 +37,20 @@ from ...models.double_track import (
     U_N,
     U_TORQUE,
     derivatives_into,
-    rk4_step_into,
-)  # fmt: skip
+    rk4_step,
+    rk4_workspace,
+)
 
 STEER_TABLE, STEER_PATH, STEER_FISHHOOK = 0, 1, 2
 SPEED_COAST, SPEED_TRACK = 0, 1
 STATUS_OK, STATUS_SPIN, STATUS_ROLLOVER, STATUS_DIVERGED, STATUS_STOPPED = 0, 1, 2, 3, 4
-STATUS_NAMES = {0: "ok", 1: "spun (sideslip limit exceeded)", 2: "roll limit exceeded (rollover)",
-                3: "diverged (non-finite state)", 4: "stopped (speed below limit)"}  # fmt: skip
+STATUS_NAMES = {
+    STATUS_OK: "ok",
+    STATUS_SPIN: "spun (sideslip limit exceeded)",
+    STATUS_ROLLOVER: "roll limit exceeded (rollover)",
+    STATUS_DIVERGED: "diverged (non-finite state)",
+    STATUS_STOPPED: "stopped (speed below limit)",
+}
 
 
 class SteerInput(NamedTuple):
@@ -78,26 +87,75 @@ class Limits(NamedTuple):
     v_min_mps: float
 
 
+class Controls(NamedTuple):
+    """Everything of a closed-loop run besides the vehicle model: programme, driver, drivetrain, limits."""
+
+    steer: SteerInput
+    speed: SpeedInput
+    driver: DriverParams
+    drivetrain: Drivetrain  # per-wheel torque allocation (components.drivetrain)
+    limits: Limits
+    steering_ratio: float  # steering-wheel angle / road-wheel angle
+
+
 @njit(cache=True)
-def simulate(x0, p, cf, sf, cr, sr, dt_s, n_steps, steer, speed, drv, tr, lim, wheelbase_m, steering_ratio):
+def _fishhook(dh, phase, t_phase, t, x, steer, dt_s):
+    """NHTSA fishhook with roll-rate feedback: steering-wheel angle, phase and phase start time."""
+    amp = steer.fish_amplitude_rad * steer.fish_direction
+    step = steer.fish_rate_radps * dt_s
+    if phase == 0:
+        dh = min(dh + step, amp) if amp > 0 else max(dh - step, amp)
+        if dh == amp:
+            phase = 1
+    elif phase == 1:
+        rr = x[S_ROLLD] * steer.fish_direction
+        if rr <= steer.fish_roll_rate_radps and abs(x[S_ROLL]) > 1e-3:
+            phase = 2
+    elif phase == 2:
+        dh = max(dh - step, -amp) if amp > 0 else min(dh + step, -amp)
+        if dh == -amp:
+            phase = 3
+            t_phase = t
+    elif phase == 3:
+        if t - t_phase >= steer.fish_hold_s:
+            phase = 4
+    else:
+        dh = max(dh - step, 0.0) if dh > 0 else min(dh + step, 0.0)
+    return dh, phase, t_phase
+
+
+@njit(cache=True)
+def _stop_code(x, aux, lim):
+    """Stop code of the state after a step (:data:`STATUS_OK` to continue)."""
+    for j in range(S_N):
+        if not math.isfinite(x[j]):
+            return STATUS_DIVERGED
+    if abs(aux[A_BETA]) > lim.beta_max_rad:
+        return STATUS_SPIN
+    if abs(x[S_ROLL]) > lim.roll_max_rad:
+        return STATUS_ROLLOVER
+    if x[S_VX] < lim.v_min_mps:
+        return STATUS_STOPPED
+    return STATUS_OK
+
+
+@njit(cache=True)
+def simulate(x0, p, tyres, ctl, dt_s, n_steps):
     """Run ``n_steps`` of RK4; returns (states, aux, inputs, steering-wheel angle, status, last step).
 
     Arrays have ``n_steps + 1`` rows; rows after a failure are copies of the last valid row.
     """
+    steer, speed, drv, tr, lim = ctl.steer, ctl.speed, ctl.driver, ctl.drivetrain, ctl.limits
+    steering_ratio = ctl.steering_ratio
+    wheelbase_m = p.a_m + p.b_m
     xs = np.empty((n_steps + 1, S_N))
     auxs = np.zeros((n_steps + 1, A_N))
     us = np.zeros((n_steps + 1, U_N))
     sw = np.zeros(n_steps + 1)
     x = x0.copy()
     u = np.zeros(U_N)
-    work = np.zeros((5, S_N))
-    aux_rows = np.zeros((2, A_N))
-    # RK4 work arrays as views without reference counting (see borrowed_view; x, u, work and aux_rows are
-    # used again after the loop, so they outlive it)
-    xb, ub, cfb, crb = borrowed_view(x), borrowed_view(u), borrowed_view(cf), borrowed_view(cr)
-    k1, k2, k3 = borrowed_view(work[0]), borrowed_view(work[1]), borrowed_view(work[2])
-    k4, xt = borrowed_view(work[3]), borrowed_view(work[4])
-    aux_k, aux_scratch = borrowed_view(aux_rows[0]), borrowed_view(aux_rows[1])
+    w = rk4_workspace()
+    aux = np.zeros(A_N)
     dh = 0.0
     if steer.mode == STEER_TABLE:
         dh = table_value(0.0, steer.table_t_s, steer.table_sw_rad)
@@ -105,8 +163,6 @@ def simulate(x0, p, cf, sf, cr, sr, dt_s, n_steps, steer, speed, drv, tr, lim, w
     integral = 0.0
     phase = 0
     t_phase = 0.0
-    status = STATUS_OK
-    last = n_steps
     for k in range(n_steps):
         t = k * dt_s
         # ---- steering
@@ -114,31 +170,24 @@ def simulate(x0, p, cf, sf, cr, sr, dt_s, n_steps, steer, speed, drv, tr, lim, w
             dh = table_value(t, steer.table_t_s, steer.table_sw_rad)
         elif steer.mode == STEER_PATH:
             course = x[S_PSI] + math.atan2(x[S_VY], max(abs(x[S_VX]), 0.1))
-            cmd, idx, _e = preview_steer(x[S_X], x[S_Y], x[S_PSI], course, x[S_VX], steer.path_x_m, steer.path_y_m,
-                                         steer.path_s_m, steer.path_psi_rad, steer.path_kappa_per_m, idx, drv,
-                                         wheelbase_m)  # fmt: skip
+            cmd, idx, _e = preview_steer(
+                x[S_X],
+                x[S_Y],
+                x[S_PSI],
+                course,
+                x[S_VX],
+                steer.path_x_m,
+                steer.path_y_m,
+                steer.path_s_m,
+                steer.path_psi_rad,
+                steer.path_kappa_per_m,
+                idx,
+                drv,
+                wheelbase_m,
+            )
             dh = steer_actuate(dh, cmd * steering_ratio, dt_s, drv)
-        else:  # NHTSA fishhook with roll-rate feedback
-            amp = steer.fish_amplitude_rad * steer.fish_direction
-            step = steer.fish_rate_radps * dt_s
-            if phase == 0:
-                dh = min(dh + step, amp) if amp > 0 else max(dh - step, amp)
-                if dh == amp:
-                    phase = 1
-            elif phase == 1:
-                rr = x[S_ROLLD] * steer.fish_direction
-                if rr <= steer.fish_roll_rate_radps and abs(x[S_ROLL]) > 1e-3:
-                    phase = 2
-            elif phase == 2:
-                dh = max(dh - step, -amp) if amp > 0 else min(dh + step, -amp)
-                if dh == -amp:
-                    phase = 3
-                    t_phase = t
-            elif phase == 3:
-                if t - t_phase >= steer.fish_hold_s:
-                    phase = 4
-            else:
-                dh = max(dh - step, 0.0) if dh > 0 else min(dh + step, 0.0)
+        else:
+            dh, phase, t_phase = _fishhook(dh, phase, t_phase, t, x, steer, dt_s)
         u[U_DELTA] = dh / steering_ratio
         # ---- speed
         total = 0.0
@@ -154,33 +203,20 @@ def simulate(x0, p, cf, sf, cr, sr, dt_s, n_steps, steer, speed, drv, tr, lim, w
         us[k] = u
         sw[k] = dh
         xs[k] = x
-        rk4_step_into(xb, ub, dt_s, p, cfb, sf, crb, sr, aux_k, k1, k2, k3, k4, xt, aux_scratch)
+        rk4_step(x, u, dt_s, p, tyres, aux, w)
         for j in range(A_N):
-            auxs[k, j] = aux_k[j]
-        # ---- checks
-        finite = True
-        for j in range(S_N):
-            if not math.isfinite(x[j]):
-                finite = False
-        if not finite:
-            status = STATUS_DIVERGED
-        elif abs(auxs[k, A_BETA]) > lim.beta_max_rad:
-            status = STATUS_SPIN
-        elif abs(x[S_ROLL]) > lim.roll_max_rad:
-            status = STATUS_ROLLOVER
-        elif x[S_VX] < lim.v_min_mps:
-            status = STATUS_STOPPED
+            auxs[k, j] = aux[j]
+        status = _stop_code(x, aux, lim)
         if status != STATUS_OK:
-            last = k
             for kk in range(k + 1, n_steps + 1):
                 xs[kk] = xs[k]
                 auxs[kk] = auxs[k]
                 us[kk] = us[k]
                 sw[kk] = sw[k]
-            return xs, auxs, us, sw, status, last
+            return xs, auxs, us, sw, status, k
     xs[n_steps] = x
-    derivatives_into(x, u, p, cf, sf, cr, sr, aux_rows[0], work[0])
-    auxs[n_steps] = aux_rows[0]
+    derivatives_into(x, u, p, tyres, aux, w.k1)
+    auxs[n_steps] = aux
     us[n_steps] = u
     sw[n_steps] = dh
-    return xs, auxs, us, sw, status, last
+    return xs, auxs, us, sw, STATUS_OK, n_steps
