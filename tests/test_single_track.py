@@ -9,8 +9,8 @@ import pytest
 from scipy.integrate import solve_ivp
 
 import evbench
-from evbench.components.tire import linear_tire
-from evbench.components.tire.kernel import LINEAR, MAGIC_FORMULA, placeholder_params
+from evbench.components.tire import linear_tire, load_tire, tires_for_vehicle
+from evbench.components.tire.kernel import tyre_pack
 from evbench.models.single_track import (
     LinearSingleTrack,
     NonlinearSingleTrack,
@@ -21,6 +21,17 @@ from evbench.models.single_track import (
 from evbench.models.single_track import SingleTrackState as ST
 
 P = LinearSingleTrack(1500.0, 2500.0, 1.2, 1.5, 90000.0, 110000.0, 15.0)
+
+
+def test_nonlinear_derivatives_golden_values():
+    """f(x, u, p) of the nonlinear single track for a fixed state, steer, drive force and parameter set with
+    the shipped PAC2002 185/80 R14 tyre, pinned to 1e-12."""
+    tyre = load_tire("pac2002_185_80R14")
+    p = NonlinearSingleTrack(1850.0, 3100.0, 1.35, 1.53, 0.52)
+    x = np.array([25.0, 0.4, 0.15, 12.0, -3.0, 0.2])  # v_x, v_y, r, x, y, psi
+    dx = single_track_derivatives(x, 0.035, 900.0, p, tyre_pack(tyre, tyre))
+    golden = [0.5275473011721286, -3.5582256028186423, 0.7545452700937515, 24.422196713713014, 5.358759901013027, 0.15]
+    np.testing.assert_allclose(dx, golden, rtol=1e-12, atol=1e-12)
 
 
 def test_closed_form_relations():
@@ -41,19 +52,18 @@ def _nonlinear_with_linear_tyres(k_per_load=15.0):
     m, a, b = 1500.0, 1.2, 1.5
     fzf, fzr = 0.5 * m * 9.80665 * b / (a + b), 0.5 * m * 9.80665 * a / (a + b)
     t = linear_tire(k_per_load)
-    c0, _ = placeholder_params()
-    p = NonlinearSingleTrack(m, 2500.0, a, b, 0.5, LINEAR, LINEAR)
+    p = NonlinearSingleTrack(m, 2500.0, a, b, 0.5)
     lin = LinearSingleTrack(m, 2500.0, a, b, 2 * k_per_load * fzf, 2 * k_per_load * fzr, 15.0)
-    return p, lin, (c0, t.params, c0, t.params)
+    return p, lin, tyre_pack(t, t)
 
 
 def test_nonlinear_model_steady_state_matches_closed_form_to_0p1_percent():
-    p, lin, args = _nonlinear_with_linear_tyres()
+    p, lin, tyres = _nonlinear_with_linear_tyres()
     dt, n = 1e-3, 8000
     delta = np.full(n, math.radians(0.3))
     x0 = np.zeros(ST.N)
     x0[ST.VX] = 25.0
-    out = simulate_single_track(x0, delta, np.zeros(n), dt, p, *args)
+    out = simulate_single_track(x0, delta, np.zeros(n), dt, p, tyres)
     v_end = out[-1, ST.VX]
     gain = out[-1, ST.R] / delta[-1]
     assert gain == pytest.approx(lin.yaw_rate_gain_per_s(v_end), rel=1e-3)
@@ -61,19 +71,15 @@ def test_nonlinear_model_steady_state_matches_closed_form_to_0p1_percent():
 
 def test_rk4_matches_solve_ivp_with_magic_formula():
     v = evbench.load_vehicle("vw_id3_properf_2020")
-    from evbench.components.tire import tires_for_vehicle
-
-    tf, tr = tires_for_vehicle(v)
-    _, s0 = placeholder_params()
-    p = NonlinearSingleTrack(1886.0, 3000.0, 1.4, 1.3, 0.5, MAGIC_FORMULA, MAGIC_FORMULA)
-    args = (tf.array, s0, tr.array, s0)
+    tyres = tyre_pack(*tires_for_vehicle(v))
+    p = NonlinearSingleTrack(1886.0, 3000.0, 1.4, 1.3, 0.5)
     x0 = np.zeros(ST.N)
     x0[ST.VX] = 20.0
     dt, n = 1e-3, 2000
     d = math.radians(2.0)
-    out = simulate_single_track(x0, np.full(n, d), np.full(n, 500.0), dt, p, *args)
-    sol = solve_ivp(lambda t, x: single_track_derivatives(x, d, 500.0, p, *args), (0, n * dt), x0, rtol=1e-10,
-                    atol=1e-10, method="DOP853")  # fmt: skip
+    out = simulate_single_track(x0, np.full(n, d), np.full(n, 500.0), dt, p, tyres)
+    f = lambda t, x: single_track_derivatives(x, d, 500.0, p, tyres)  # noqa: E731
+    sol = solve_ivp(f, (0, n * dt), x0, rtol=1e-10, atol=1e-10, method="DOP853")
     np.testing.assert_allclose(out[-1], sol.y[:, -1], rtol=1e-6, atol=1e-6)
 
 
