@@ -164,19 +164,19 @@ def test_linear_and_quadratic_tyres():
     assert lin.forces(4000.0, 0.0, 0.01).fy_n == pytest.approx(-15.0 * 4000.0 * 0.01)
     q = quadratic_tire()
     fz, a = 4000.0, 0.01
-    expected = -(-1.8e-5 * fz + 9.3e-4 * fz**2) * a  # seed 003 eq. 5 (ISO sign)
+    expected = -(-1.8e-5 * fz + 9.3e-4 * fz**2) * a  # Torres et al. eq. 5 (ISO sign)
     assert q.forces(fz, 0.0, a).fy_n == pytest.approx(max(expected, -fz))
     assert q.forces(fz, 0.0, 0.5).fy_n == pytest.approx(-fz)  # limited to mu Fz
     with pytest.raises(InputError):
         load_tire("/no/such/file.tir")
 
 
-def test_indices_match_names():
-    from evbench.components.tire import indices
+def test_coefficient_record_holds_every_coefficient_by_name(tyres):
     from evbench.components.tire.coefficients import NAMES
 
-    assert indices.N == len(NAMES)
-    assert all(getattr(indices, n) == i for i, n in enumerate(NAMES))
+    t = tyres["pac2002_185_80R14"]
+    assert t.record.dtype.names == NAMES
+    assert all(t.record[n] == getattr(t.coefficients, n) for n in NAMES)
 
 
 def _ulp_err(got, ref):
@@ -186,19 +186,34 @@ def _ulp_err(got, ref):
 def test_fast_atan_sincos_match_math_over_the_real_line():
     from numba import njit
 
-    from evbench.components.tire.magic_formula import fast_atan, fast_sincos
+    from evbench.components.tire.fast_math import fast_atan, fast_sincos
 
     rng = np.random.default_rng(1)
-    mags = np.concatenate([10.0 ** rng.uniform(-300, 300, 4000), rng.uniform(0, 4, 4000), np.arange(17) / 16,
-                           np.arange(17) / 16 + 1e-12, 16.0 / np.arange(1, 17), [0.0, 5e-324, 1e16, 1e17, 2e17]])  # fmt: skip
+    mags = np.concatenate(
+        [
+            10.0 ** rng.uniform(-300, 300, 4000),
+            rng.uniform(0, 4, 4000),
+            np.arange(17) / 16,
+            np.arange(17) / 16 + 1e-12,
+            16.0 / np.arange(1, 17),
+            [0.0, 5e-324, 1e16, 1e17, 2e17],
+        ]
+    )
     xs = np.concatenate([mags, -mags])
     for x in xs:
         assert abs(fast_atan(x) - math.atan(x)) <= 2.3e-16 * max(abs(math.atan(x)), 1e-300) + 1e-320, x
     assert math.isnan(fast_atan(math.nan))
     assert fast_atan(math.inf) == math.pi / 2 and fast_atan(-math.inf) == -math.pi / 2
     # sin/cos: reduction range (|x| <= 1e5), near multiples of pi/2, and the libm fallback beyond
-    ys = np.concatenate([rng.uniform(-4, 4, 4000), rng.uniform(-1e5, 1e5, 4000), np.arange(-40, 41) * (math.pi / 2),
-                         10.0 ** rng.uniform(-300, 0, 500), [2e5, -3e7, 1e300, 0.0]])  # fmt: skip
+    ys = np.concatenate(
+        [
+            rng.uniform(-4, 4, 4000),
+            rng.uniform(-1e5, 1e5, 4000),
+            np.arange(-40, 41) * (math.pi / 2),
+            10.0 ** rng.uniform(-300, 0, 500),
+            [2e5, -3e7, 1e300, 0.0],
+        ]
+    )
     for y in ys:
         s, c = fast_sincos(y)
         assert abs(s - math.sin(y)) <= 3.4e-16 and abs(c - math.cos(y)) <= 3.4e-16, y
@@ -225,8 +240,10 @@ def test_fast_atan_sincos_match_math_over_the_real_line():
 
 def _mf61_tire():
     base = _text().replace("[MODEL]", "[MODEL]\nFITTYP = 61")
-    extra = ("\n[OPERATING_CONDITIONS]\nNOMPRES = 200000\nINFLPRES = 230000\n[LATERAL_COEFFICIENTS]\nPKY4 = 2\n"
-             "PPY1 = 0.5\nPKY6 = -0.9\nPKY7 = -0.2\nPVY3 = -0.3\nPKY5 = 0.1\n")  # fmt: skip
+    extra = (
+        "\n[OPERATING_CONDITIONS]\nNOMPRES = 200000\nINFLPRES = 230000\n[LATERAL_COEFFICIENTS]\nPKY4 = 2\n"
+        "PPY1 = 0.5\nPKY6 = -0.9\nPKY7 = -0.2\nPVY3 = -0.3\nPKY5 = 0.1\n"
+    )
     from evbench.components.tire import MagicFormulaTire
 
     return MagicFormulaTire.from_tir(parse_tir_text(base + extra))
@@ -234,15 +251,15 @@ def _mf61_tire():
 
 def test_fast_mf_equals_reference(tyres):
     """The vehicle loops' MF kernel (mf_forces_fast, via tire_forces) equals the reference mf_forces."""
-    from evbench.components.tire import MAGIC_FORMULA, tire_forces
-    from evbench.components.tire.kernel import placeholder_params
+    from evbench.components.tire import tire_forces
+    from evbench.components.tire.kernel import axle_tyre
     from evbench.components.tire.magic_formula import mf_forces, mf_forces_fast
 
-    _c, s_dummy = placeholder_params()
     cases = [*tyres.values(), _mf61_tire(), tyres["pac2002_185_80R14"].scaled_to_size("235/45 R18")]
     n = 0
     for t in cases:
-        c = t.array
+        c = t.record
+        pack = axle_tyre(t)
         fz0 = t.nominal_load_n
         r0 = t.unloaded_radius_m
         for fz in (-10.0, 0.0, 50.0, 0.3 * fz0, fz0, 1.7 * fz0, 5.0 * fz0):
@@ -252,13 +269,77 @@ def test_fast_mf_equals_reference(tyres):
                         for mirror in (False, True):
                             ref = mf_forces(c, fz, kappa, alpha, gamma, 20.0, mirror, True)
                             fast = mf_forces_fast(c, fz, kappa, alpha, gamma, mirror, True)
-                            via = tire_forces(MAGIC_FORMULA, c, s_dummy, fz, kappa, alpha, gamma, 20.0, mirror, True)
+                            via = tire_forces(pack, fz, kappa, alpha, gamma, 20.0, mirror, True)
                             scale = max(fz, 1.0)
                             for j, a_tol in ((0, 1e-9 * scale), (1, 1e-9 * scale), (2, 1e-9 * scale * r0)):
-                                assert abs(fast[j] - ref[j]) <= max(1e-9 * abs(ref[j]), a_tol), (t.name, fz, kappa,
-                                                                                                  alpha, gamma, j)  # fmt: skip
+                                assert abs(fast[j] - ref[j]) <= max(1e-9 * abs(ref[j]), a_tol), (
+                                    t.name,
+                                    fz,
+                                    kappa,
+                                    alpha,
+                                    gamma,
+                                    j,
+                                )
                                 assert via[j] == fast[j]
                             nomz = mf_forces_fast(c, fz, kappa, alpha, gamma, mirror, False)
                             assert nomz[2] == 0.0 and nomz[0] == fast[0] and nomz[1] == fast[1]
                             n += 1
     assert n == 4 * 7 * 8 * 8 * 3 * 2
+
+
+# ---- external check: the published PAC2002 185/80 R14 file, pure slip computed by hand
+def _tir_values(path) -> dict[str, float]:
+    """``KEY = number`` entries of a .tir file, read independently of evbench's reader."""
+    out = {}
+    for line in path.read_text().splitlines():
+        if "=" not in line or line.lstrip().startswith(("!", "$", "[", "{")):
+            continue
+        key, value = line.split("=", 1)
+        try:
+            out[key.strip()] = float(value.split("$")[0].strip())
+        except ValueError:
+            pass  # text entries ('meter', 'LEFT', ...)
+    return out
+
+
+def _pac2002_pure_slip(q: dict[str, float], fz: float, kappa: float, alpha: float) -> tuple[float, float]:
+    """(Fx0(kappa), Fy0(alpha)) at zero camber by the PAC2002 (MF 5.2) equations (Pacejka 2012, §4.3.2),
+    written out here in plain Python: the reference for the kernel, not derived from it."""
+    fz0 = q["FNOMIN"] * q["LFZO"]
+    dfz = (fz - fz0) / fz0
+    # longitudinal
+    kx = kappa + (q["PHX1"] + q["PHX2"] * dfz) * q["LHX"]
+    cx = q["PCX1"] * q["LCX"]
+    dx = (q["PDX1"] + q["PDX2"] * dfz) * q["LMUX"] * fz
+    ex = min((q["PEX1"] + q["PEX2"] * dfz + q["PEX3"] * dfz**2) * (1 - q["PEX4"] * np.sign(kx)) * q["LEX"], 1.0)
+    kxk = fz * (q["PKX1"] + q["PKX2"] * dfz) * math.exp(q["PKX3"] * dfz) * q["LKX"]
+    bx = kxk / (cx * dx)
+    svx = fz * (q["PVX1"] + q["PVX2"] * dfz) * q["LVX"] * q["LMUX"]
+    fx0 = dx * math.sin(cx * math.atan(bx * kx - ex * (bx * kx - math.atan(bx * kx)))) + svx
+    # lateral
+    ay = alpha + (q["PHY1"] + q["PHY2"] * dfz) * q["LHY"]
+    cy = q["PCY1"] * q["LCY"]
+    dy = (q["PDY1"] + q["PDY2"] * dfz) * q["LMUY"] * fz
+    ey = min((q["PEY1"] + q["PEY2"] * dfz) * (1 - q["PEY3"] * np.sign(ay)) * q["LEY"], 1.0)
+    kya = q["PKY1"] * fz0 * math.sin(2 * math.atan(fz / (q["PKY2"] * fz0))) * q["LKY"]
+    by = kya / (cy * dy)
+    svy = fz * (q["PVY1"] + q["PVY2"] * dfz) * q["LVY"] * q["LMUY"]
+    fy0 = dy * math.sin(cy * math.atan(by * ay - ey * (by * ay - math.atan(by * ay)))) + svy
+    return fx0, fy0
+
+
+@pytest.mark.parametrize("fz", [2500.0, 4600.0])
+def test_pac2002_file_pure_slip_equals_hand_computation(fz):
+    """The kernel on the shipped PAC2002 file equals the hand-written equations to 1e-9 (pure longitudinal
+    slip at zero slip angle, pure lateral slip at zero slip ratio: the combined-slip weights are exactly 1)."""
+    q = _tir_values(data_path("tires/pac2002_185_80R14.tir"))
+    t = load_tire("pac2002_185_80R14")
+    for kappa in (-0.2, -0.03, 0.01, 0.05, 0.12, 0.4):
+        hand_fx, _ = _pac2002_pure_slip(q, fz, kappa, 0.0)
+        assert t.forces(fz, kappa, 0.0).fx_n == pytest.approx(hand_fx, rel=1e-9, abs=1e-9)
+    for alpha in (-0.3, -0.05, -0.01, 0.004, 0.03, 0.1, 0.25):
+        _, hand_fy = _pac2002_pure_slip(q, fz, 0.0, alpha)
+        assert t.forces(fz, 0.0, alpha).fy_n == pytest.approx(hand_fy, rel=1e-9, abs=1e-9)
+    if fz == 4600.0:  # pinned values: a change of the shipped file is noticed as well
+        assert t.forces(fz, 0.05, 0.0).fx_n == pytest.approx(3560.775255242654, rel=1e-12)
+        assert t.forces(fz, 0.0, 0.03).fy_n == pytest.approx(-1364.884033196744, rel=1e-12)
