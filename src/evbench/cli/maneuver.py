@@ -47,12 +47,12 @@ def _run_and_report(name: str, man, fleet, search: bool, json_: bool, plot: str 
         if plot:
             p = Path(plot)
             out = p if len(fleet) == 1 else p.with_name(f"{p.stem}_{v.id}{p.suffix or '.png'}")
-            fig, _ = res.plot(str(out))
+            fig, _ = res.plot(path=str(out))
             import matplotlib.pyplot as plt
 
             plt.close(fig)
     if json_:
-        print_json({"maneuver": name, "results": [r.summary() for r in results]})
+        print_json({"maneuver": name, "results": [r.to_json() for r in results]})
         return
     from rich.table import Table
 
@@ -61,7 +61,7 @@ def _run_and_report(name: str, man, fleet, search: bool, json_: bool, plot: str 
     for c in ("vehicle", "status", *keys):
         t.add_column(c)
     for r in results:
-        status = r.status if r.ok else f"{r.status} at {r.failed_at_s:.2f} s"
+        status = str(r.status) if r.ok else f"{r.message} at {r.failed_at_s:.2f} s"
         t.add_row(r.vehicle_id, status, *(fmt(r.metrics.get(k), 3) for k in keys))
     console().print(t)
 
@@ -101,8 +101,9 @@ def register(app: typer.Typer) -> None:
     """Add ``evbench maneuver`` (one subcommand per manoeuvre, plus ``list``)."""
     from ..maneuvers.handling import DESCRIPTIONS
 
-    man_app = typer.Typer(help="Handling manoeuvres (ISO 4138, ISO 7401, ISO 3888-2, NHTSA fishhook, 18 m slalom).",
-                          no_args_is_help=True)  # fmt: skip
+    man_app = typer.Typer(
+        help="Handling manoeuvres (ISO 4138, ISO 7401, ISO 3888-2, NHTSA fishhook, 18 m slalom).", no_args_is_help=True
+    )
     app.add_typer(man_app, name="maneuver")
 
     @man_app.command("list")
@@ -112,8 +113,10 @@ def register(app: typer.Typer) -> None:
 
         from ..maneuvers.handling import MANEUVERS
 
-        rows = {n: {"description": DESCRIPTIONS[n], "parameters": {f.name: f.default for f in fields(c)}}
-                for n, c in MANEUVERS.items()}  # fmt: skip
+        rows = {
+            n: {"description": DESCRIPTIONS[n], "parameters": {f.name: f.default for f in fields(c)}}
+            for n, c in MANEUVERS.items()
+        }
         if json_:
             print_json({"maneuvers": rows})
             return

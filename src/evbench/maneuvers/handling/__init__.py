@@ -10,10 +10,10 @@ from dataclasses import fields
 
 from ...core.errors import InputError
 from .course import AcceleratingCornering, DoubleLaneChange, Fishhook, Slalom
-from .result import HandlingResult
+from .result import FrequencyResponseResult, HandlingResult, SteadyStateResult
 from .setup import HandlingSetup, as_setup, setup_for
 from .steady_state import ConstantRadius, RampSteer
-from .transient import FrequencyResponseResult, RandomSteer, SineSweep, StepSteer
+from .transient import RandomSteer, SineSweep, StepSteer
 
 MANEUVERS = {
     "ramp-steer": RampSteer,
@@ -34,7 +34,7 @@ DESCRIPTIONS = {
     "random-steer": "ISO 7401 random steer: frequency response",
     "lane-change": "ISO 3888-2 double lane change: pass/fail (--search: max passing speed)",
     "fishhook": "NHTSA fishhook with roll-rate feedback: peak roll, two-wheel lift",
-    "accel-cornering": "constant-radius cornering while accelerating (seed 001): slips, steering",
+    "accel-cornering": "constant-radius cornering while accelerating (in-wheel motor study): slips, steering",
     "slalom": "18 m slalom, 10 cones: pass/fail (--search: highest mean speed by bisection)",
 }
 
@@ -70,7 +70,23 @@ def load_maneuver(path) -> object:
 
 
 __all__ = [
-    "DESCRIPTIONS", "MANEUVERS", "AcceleratingCornering", "ConstantRadius", "DoubleLaneChange", "Fishhook",
-    "FrequencyResponseResult", "HandlingResult", "HandlingSetup", "RampSteer", "RandomSteer", "SineSweep",
-    "Slalom", "StepSteer", "as_setup", "load_maneuver", "maneuver_from_dict", "setup_for",
-]  # fmt: skip
+    "DESCRIPTIONS",
+    "MANEUVERS",
+    "AcceleratingCornering",
+    "ConstantRadius",
+    "DoubleLaneChange",
+    "Fishhook",
+    "FrequencyResponseResult",
+    "HandlingResult",
+    "HandlingSetup",
+    "RampSteer",
+    "RandomSteer",
+    "SineSweep",
+    "Slalom",
+    "SteadyStateResult",
+    "StepSteer",
+    "as_setup",
+    "load_maneuver",
+    "maneuver_from_dict",
+    "setup_for",
+]

@@ -81,7 +81,7 @@ class DoubleLaneChange:
         return [(0.0, 12.0, -0.5 * w1, 0.5 * w1), (25.5, 36.5, r3, r3 + w3), (49.0, 61.0, -0.5 * w1, -0.5 * w1 + w5)]
 
     def run(self, vehicle_or_setup) -> HandlingResult:
-        """Run once; status 'ok' when no cone (at the lane boundaries) touched the body."""
+        """Run once; status ok when no cone (at the lane boundaries) touched the body."""
         setup = as_setup(vehicle_or_setup)
         v = self.speed_kmh / KMH_PER_MPS
         lanes = self.lanes(setup.vehicle.dimensions.width_m)
@@ -221,14 +221,14 @@ class Fishhook:
         if not math.isfinite(d03):
             from ...models.double_track import A, S, U
 
-            res = HandlingResult(self.name, setup.vehicle.id, setup.dt_s, np.zeros((1, S.N)), np.zeros((1, A.N)),
-                                 np.zeros((1, U.N)), np.zeros(1), setup.steering_ratio)  # fmt: skip
+            empty = (np.zeros((1, S.N)), np.zeros((1, A.N)), np.zeros((1, U.N)), np.zeros(1))
+            res = HandlingResult(self.name, setup.vehicle.id, setup.dt_s, *empty, setup.steering_ratio)
             res.fail("0.3 g not reached in the slowly increasing steer", 0.0)
             return res
         sign = 1.0 if self.direction == "left-right" else -1.0
         amp = self.amplitude_factor * d03
-        steer = steer_fishhook(amp, math.radians(self.steer_rate_deg_s), math.radians(self.roll_rate_threshold_deg_s),
-                               self.hold_s, sign)  # fmt: skip
+        rate, roll_rate = math.radians(self.steer_rate_deg_s), math.radians(self.roll_rate_threshold_deg_s)
+        steer = steer_fishhook(amp, rate, roll_rate, self.hold_s, sign)
         raw = run(setup, 1.0 + 2.0 + self.hold_s + 2.0, steer, speed_coast(), v)
         res = HandlingResult.from_kernel(self.name, setup, raw)
         ch = res.channels
@@ -249,7 +249,8 @@ class Fishhook:
 
 @dataclass(frozen=True)
 class AcceleratingCornering:
-    """Seed 001 constant-radius cornering with acceleration: steady circle at ``start_speed_kmh``, then a
+    """Constant-radius cornering with acceleration (as in the in-wheel motor study, "In-wheel and on-board
+    motors in BEV"): steady circle at ``start_speed_kmh``, then a
     longitudinal acceleration to ``end_speed_kmh`` while the driver holds the radius."""
 
     radius_m: float = 40.0
@@ -271,8 +272,8 @@ class AcceleratingCornering:
         th = np.linspace(-math.pi / 2, -math.pi / 2 + 2 * math.pi * 3, 4000)
         px = np.concatenate([[-v0 * 2.0], R * np.cos(th)])
         py = np.concatenate([[0.0], R + R * np.sin(th)])
-        raw = run(setup, t_end, steer_path(*path_from_points(px, py)),
-                  speed_track([0.0, t_acc, t_end - 1.0], [v0, v0, v1]), v0)  # fmt: skip
+        speed = speed_track([0.0, t_acc, t_end - 1.0], [v0, v0, v1])
+        raw = run(setup, t_end, steer_path(*path_from_points(px, py)), speed, v0)
         res = HandlingResult.from_kernel(self.name, setup, raw)
         res.extra["overlays"] = {"circle": (px, py)}
         ch = res.channels
@@ -289,11 +290,10 @@ class AcceleratingCornering:
         res.set_metric("steering_wheel_end_deg", math.degrees(float(ch["steering_wheel_rad"][-1])))
         acc = t >= t_acc
         for ax, wheels in (("front", ("fl", "fr")), ("rear", ("rl", "rr"))):
-            res.set_metric(
-                f"max_slip_ratio_{ax}", float(max(np.max(np.abs(ch[f"slip_ratio_{w}"][acc])) for w in wheels))
-            )
-            res.set_metric(f"max_slip_angle_{ax}_deg",
-                           math.degrees(float(max(np.max(np.abs(ch[f"slip_angle_{w}_rad"][acc])) for w in wheels))))  # fmt: skip
+            slip = max(np.max(np.abs(ch[f"slip_ratio_{w}"][acc])) for w in wheels)
+            angle = max(np.max(np.abs(ch[f"slip_angle_{w}_rad"][acc])) for w in wheels)
+            res.set_metric(f"max_slip_ratio_{ax}", float(slip))
+            res.set_metric(f"max_slip_angle_{ax}_deg", math.degrees(float(angle)))
         res.set_metric("end_lateral_accel_mps2", float(ch["lateral_accel_mps2"][-1]))
         return res
 

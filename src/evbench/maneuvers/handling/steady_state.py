@@ -9,53 +9,17 @@ highest 0.5 s-averaged a_y reached.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 
 from ...control.driver import path_from_points
 from ...core.units import G_MPS2, KMH_PER_MPS
 from .common import linear_fit, moving_average, run, speed_constant, speed_track, steer_path, steer_table
-from .result import HandlingResult
+from .result import HandlingResult, SteadyStateResult
 from .setup import as_setup
 
 LINEAR_RANGE_MPS2 = (0.5, 4.0)
-
-
-class SteadyStateResult(HandlingResult):
-    """Handling result of ISO 4138 with the quasi-steady curves in ``extra['curves']``."""
-
-    def plot(self, path: str | None = None):
-        """ISO 4138 plots: steering-wheel angle, sideslip and roll vs lateral acceleration; (fig, axes)."""
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        c = self.extra.get("curves")
-        if not c:
-            return super().plot(path)
-        fig, axes = plt.subplots(1, 3, figsize=(13, 4), constrained_layout=True)
-        ay = c["ay_mps2"]
-        for ax, key, label in zip(axes, ("road_wheel_rad", "sideslip_rad", "roll_rad"),
-                                  ("steering-wheel angle / deg", "sideslip / deg", "roll / deg"), strict=True):  # fmt: skip
-            y = np.degrees(c[key]) * (self.steering_ratio if key == "road_wheel_rad" else 1.0)
-            ax.plot(ay, y)
-            ax.axvspan(*LINEAR_RANGE_MPS2, color="0.9", zorder=0)
-            ax.set_xlabel("lateral acceleration / m/s²")
-            ax.set_ylabel(label)
-        m = self.metrics
-        fig.suptitle(f"{self.maneuver} - {self.vehicle_id}: understeer "
-                     f"{m.get('understeer_gradient_deg_per_g', float('nan')):.2f} deg/g, roll "
-                     f"{m.get('roll_gradient_deg_per_g', float('nan')):.2f} deg/g, max a_y "
-                     f"{m.get('max_lateral_accel_mps2', float('nan')):.2f} m/s²")  # fmt: skip
-        if path:
-            fig.savefig(path, dpi=110)
-        return fig, axes
-
-
-def _as_steady(res: HandlingResult) -> SteadyStateResult:
-    return SteadyStateResult(**{f.name: getattr(res, f.name) for f in fields(HandlingResult)})
 
 
 def _gradients(res: HandlingResult, ackermann_rad_per_mps2, range_mps2=LINEAR_RANGE_MPS2) -> None:
@@ -106,12 +70,12 @@ class RampSteer:
         )
         t = [0.0, self.settle_s, self.settle_s + self.ramp_duration_s]
         raw = run(setup, t[-1], steer_table(t, [0.0, 0.0, sw_end]), speed_constant(v), v)
-        res = _as_steady(HandlingResult.from_kernel(self.name, setup, raw))
+        res = HandlingResult.from_kernel(self.name, setup, raw).as_kind(SteadyStateResult)
         ch = res.channels
         ack = L / np.maximum(ch["vx_mps"], 1.0) ** 2
         if not res.ok:  # the ramp ends at the limit: a spin after the linear range is the expected end
-            res.notes.append(f"ramp ended at the handling limit: {res.status} at {res.failed_at_s:.2f} s")
-            res.status, res.failed_at_s = "ok", None
+            res.notes.append(f"ramp ended at the handling limit: {res.message} at {res.failed_at_s:.2f} s")
+            res.clear_failure()
         _gradients(res, ack)
         if "understeer_gradient_deg_per_g" not in res.metrics:
             res.fail("did not reach the linear range (spun or diverged too early)", len(ch["time_s"]) * res.dt_s)
@@ -143,7 +107,7 @@ class ConstantRadius:
         py = np.concatenate([[0.0], cy + R * np.sin(th)])
         path = path_from_points(px, py)
         raw = run(setup, t_acc, steer_path(*path), speed_track([0.0, 2.0, t_acc], [v0, v0, v1]), v0)
-        res = _as_steady(HandlingResult.from_kernel(self.name, setup, raw))
+        res = HandlingResult.from_kernel(self.name, setup, raw).as_kind(SteadyStateResult)
         ch = res.channels
         err = np.hypot(ch["x_m"] - cx, ch["y_m"] - cy) - R
         on_circle = ch["x_m"] > 0.0
@@ -151,8 +115,8 @@ class ConstantRadius:
         if res.ok and bad.size:
             res.notes.append(f"left the circle (>{self.path_tolerance_m} m) at {bad[0] * res.dt_s:.2f} s: limit")
         if not res.ok:
-            res.notes.append(f"ended at the handling limit: {res.status} at {res.failed_at_s:.2f} s")
-            res.status, res.failed_at_s = "ok", None
+            res.notes.append(f"ended at the handling limit: {res.message} at {res.failed_at_s:.2f} s")
+            res.clear_failure()
         end = bad[0] if bad.size else len(err)
         res.states, res.aux = res.states[:end], res.aux[:end]
         res.inputs, res.steering_wheel_rad = res.inputs[:end], res.steering_wheel_rad[:end]

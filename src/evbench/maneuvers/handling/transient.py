@@ -11,13 +11,13 @@ to the measured yaw-rate response; ``yaw_rate_peak_hz`` is where the measured ga
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 
 from ...core.units import KMH_PER_MPS
 from .common import run, speed_constant, steer_table
-from .result import HandlingResult
+from .result import FrequencyResponseResult, HandlingResult
 from .setup import as_setup
 
 
@@ -71,34 +71,6 @@ class StepSteer:
         return res
 
 
-class FrequencyResponseResult(HandlingResult):
-    """Handling result with a frequency response (``extra['frequency_hz']``, ``extra['yaw_rate']``...)."""
-
-    def plot(self, path: str | None = None):
-        """Bode plot of yaw rate and lateral acceleration per steering-wheel angle; returns (fig, axes)."""
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        f = self.extra["frequency_hz"]
-        fig, axes = plt.subplots(2, 2, figsize=(11, 7), constrained_layout=True)
-        for j, (key, unit) in enumerate((("yaw_rate", "1/s"), ("lateral_accel", "m/s² per rad"))):
-            h = self.extra[key]
-            axes[0, j].semilogx(f, np.abs(h))
-            axes[0, j].set_ylabel(f"|{key} / steering wheel| / {unit}")
-            axes[1, j].semilogx(f, np.degrees(np.unwrap(np.angle(h))))
-            axes[1, j].set_ylabel("phase / deg")
-            axes[1, j].set_xlabel("frequency / Hz")
-        if "linear_yaw_rate" in self.extra:
-            axes[0, 0].semilogx(f, np.abs(self.extra["linear_yaw_rate"]), "--", label="linear single track")
-            axes[0, 0].legend()
-        fig.suptitle(f"{self.maneuver} - {self.vehicle_id} - {self.status}")
-        if path:
-            fig.savefig(path, dpi=110)
-        return fig, axes
-
-
 def _fit_yaw_mode(f_hz: np.ndarray, h: np.ndarray, zero_time_s: float) -> dict | None:
     """Fit H(s) = K (1 + T s) / (1 + 2 zeta s / w_n + s^2 / w_n^2) (the single-track yaw-rate form) to the
     measured response with the zero time constant T of the linear model (fixing T keeps the fit well
@@ -124,8 +96,13 @@ def _fit_yaw_mode(f_hz: np.ndarray, h: np.ndarray, zero_time_s: float) -> dict |
     if not sol.success:
         return None
     k, z, wn = sol.x
-    return {"gain_per_s": float(k), "zero_time_s": float(t), "damping_ratio": float(z),
-            "natural_frequency_hz": float(wn / (2 * np.pi)), "rms_residual": float(np.sqrt(np.mean(sol.fun**2)))}  # fmt: skip
+    return {
+        "gain_per_s": float(k),
+        "zero_time_s": float(t),
+        "damping_ratio": float(z),
+        "natural_frequency_hz": float(wn / (2 * np.pi)),
+        "rms_residual": float(np.sqrt(np.mean(sol.fun**2))),
+    }
 
 
 def _yaw_zero_time_s(setup, v_mps: float) -> float:
@@ -172,8 +149,7 @@ def _frequency_response(res: HandlingResult, f_lo: float, f_hi: float, segment_s
 def _steer_response(name, setup, t, sw, v, f_lo_hz, f_hi_hz, window_s) -> FrequencyResponseResult:
     """Run a steering-wheel input ``sw(t)`` at constant speed ``v`` and estimate the frequency response."""
     raw = run(setup, t[-1], steer_table(t, sw), speed_constant(v), v)
-    base = HandlingResult.from_kernel(name, setup, raw)
-    res = FrequencyResponseResult(**{f.name: getattr(base, f.name) for f in fields(HandlingResult)})
+    res = HandlingResult.from_kernel(name, setup, raw).as_kind(FrequencyResponseResult)
     if res.ok:
         _frequency_response(res, f_lo_hz, f_hi_hz, window_s, _yaw_zero_time_s(setup, v))
     return res
