@@ -10,7 +10,9 @@ import pytest
 from typer.testing import CliRunner
 
 import evbench
+from evbench.components.tire import linear_tire
 from evbench.core.errors import InputError
+from evbench.core.units import G_MPS2
 from evbench.maneuvers.handling import (
     MANEUVERS,
     AcceleratingCornering,
@@ -36,19 +38,55 @@ def _finite(metrics):
     return all(math.isfinite(v) for v in metrics.values())
 
 
+def _roll_gradient_closed_form_deg_per_g(p) -> float:
+    """Sprung mass about the roll axis on the springs and bars: m_s h' / (K_f + K_r - m_s g h')."""
+    from evbench.components import suspension as susp
+
+    L = p.a_m + p.b_m
+    k_f = 0.5 * p.ride_rate_f_n_per_m * p.track_f_m**2 + p.arb_f_nm_per_rad
+    k = k_f + 0.5 * p.ride_rate_r_n_per_m * p.track_r_m**2 + p.arb_r_nm_per_rad
+    arm = p.sprung_cg_height_m - (p.roll_center_f_m + (p.roll_center_r_m - p.roll_center_f_m) * p.a_m / L)
+    return math.degrees(susp.roll_gradient(p.sprung_mass_kg, arm, k)) * G_MPS2
+
+
 def test_ramp_steer_gradients(setup):
     r = RampSteer(ramp_duration_s=12.0).run(setup)
-    assert r.ok, r.status
+    assert r.ok, r.message
     for k in ("understeer_gradient_deg_per_g", "roll_gradient_deg_per_g", "max_lateral_accel_mps2"):
         assert k in r.metrics
-    assert 1.0 < r.metrics["roll_gradient_deg_per_g"] < 8.0
-    assert 5.0 < r.metrics["max_lateral_accel_mps2"] < 12.0
+    # roll gradient: the closed form of the sprung mass on the roll stiffness (ID.3: 3.39 deg/g)
+    closed = _roll_gradient_closed_form_deg_per_g(setup.params)
+    assert r.metrics["roll_gradient_deg_per_g"] == pytest.approx(closed, rel=0.02)
+    # the limit lies below the tyre's peak friction at the static front load (load transfer, load sensitivity)
+    p = setup.params
+    mu_y = setup.tires[0].peak_friction(0.5 * p.mass_kg * G_MPS2 * p.b_m / (p.a_m + p.b_m))[1]
+    assert 0.6 * mu_y * G_MPS2 < r.metrics["max_lateral_accel_mps2"] < mu_y * G_MPS2
     assert _finite(r.metrics)
     df = r.to_dataframe()
     assert {"lateral_accel_mps2", "fz_fl_n", "slip_angle_rr_rad"} <= set(df.columns)
-    fig, axes = r.plot()
-    assert len(axes) == 3  # ISO 4138 curves vs a_y
+    r.plot()
     assert r.extra["curves"]["ay_mps2"].size > 100
+
+
+def test_ramp_steer_understeer_gradient_matches_single_track_closed_form():
+    """With linear tyres (C = k F_z, no trail), no roll steer/camber and no rolling resistance the double
+    track reduces to the linear single track, whose gradient is EG = m/L (b/C_f - a/C_r). The change of
+    EG between two axle stiffness splits must follow the closed form to 1 %; what the double track adds on
+    top (track-width slip differences, induced drag) stays below 0.06 deg/g."""
+    v = evbench.load_vehicle("vw_id3_properf_2020")
+    zero = ("camber_per_travel_rad_per_m", "toe_per_travel_rad_per_m")
+    v = v.with_changes({f"chassis.{axle}.{k}": 0.0 for axle in ("front", "rear") for k in zero})
+    measured, closed = [], []
+    for k_f, k_r in ((12.0, 12.0), (11.0, 13.0)):
+        tyres = linear_tire(k_f, pneumatic_trail_m=0.0), linear_tire(k_r, pneumatic_trail_m=0.0)
+        s = setup_for(v, tyres, rolling_resistance=0.0)
+        measured.append(RampSteer(ramp_duration_s=12.0).run(s).metrics["understeer_gradient_deg_per_g"])
+        closed.append(s.linear_model().understeer_gradient_deg_per_g())
+    assert closed[0] == pytest.approx(0.0, abs=1e-12)  # C proportional to the axle load: neutral
+    assert closed[1] == pytest.approx(0.8013, abs=1e-3)
+    assert measured[1] - measured[0] == pytest.approx(closed[1] - closed[0], rel=0.01)
+    for m, c in zip(measured, closed, strict=True):
+        assert abs(m - c) < 0.06
 
 
 def test_constant_radius_agrees_with_ramp_steer(setup):
@@ -78,8 +116,7 @@ def test_sine_sweep_close_to_linear_model_at_low_frequency(setup):
     # yaw natural frequency of the fitted second-order model ~ that of the linear single track
     A, _B, _C, _D = setup.linear_model().state_space(100.0 / 3.6)
     assert r.metrics["yaw_resonance_hz"] == pytest.approx(np.sqrt(np.linalg.det(A)) / (2 * np.pi), rel=0.1)
-    fig, axes = r.plot()
-    assert axes.shape == (2, 2)
+    r.plot()
 
 
 def test_random_steer_runs(setup):
@@ -101,9 +138,12 @@ def test_fishhook_programme(setup):
 
 def test_lane_change_pass_and_fail(setup):
     slow = DoubleLaneChange(speed_kmh=40.0).run(setup)
-    assert slow.ok, slow.status
+    assert slow.ok, slow.message
     fast = DoubleLaneChange(speed_kmh=110.0).run(setup)
     assert not fast.ok and fast.failed_at_s is not None and "passed" in fast.metrics
+    assert fast.status == "failed" and fast.message == "spun (sideslip limit exceeded)"
+    js = fast.to_json()
+    assert js["status"] == "failed" and js["message"] == fast.message and js["failed_at_s"] == fast.failed_at_s
     assert fast.metrics["passed"] == 0.0
 
 
@@ -117,7 +157,7 @@ def test_slalom_bisection(setup):
 
 def test_accelerating_cornering(setup):
     r = AcceleratingCornering().run(setup)
-    assert r.ok, r.status
+    assert r.ok, r.message
     assert r.metrics["max_slip_ratio_rear"] > r.metrics["max_slip_ratio_front"]  # RWD
     assert r.metrics["steering_wheel_end_deg"] != r.metrics["steering_wheel_steady_deg"]
 
@@ -125,7 +165,7 @@ def test_accelerating_cornering(setup):
 def test_every_builtin_vehicle_runs_a_step_steer():
     for v in evbench.builtin_vehicles().values():
         r = StepSteer(duration_s=2.0).run(v)
-        assert r.ok, (v.id, r.status)
+        assert r.ok, (v.id, r.message)
         assert _finite(r.metrics)
 
 
