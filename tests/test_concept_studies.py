@@ -14,7 +14,7 @@ from evbench.cli import app
 from evbench.design.chassis_adaption import DesignTargets
 from evbench.design.studies import battery_placement, ev_conversion, in_wheel
 from evbench.design.studies.parameter_adaption import TOLERANCE_PCT, run_parameter_adaption
-from evbench.design.studies.quasi_static import steady_state_cornering
+from evbench.models.quasi_static import steady_state_cornering
 
 runner = CliRunner()
 

@@ -21,7 +21,7 @@ from evbench.design.chassis_adaption import (
     wheel_rate_for_body_mode,
 )
 from evbench.design.mass_cg import apply_rollup, mass_rollup, position_battery
-from evbench.design.studies.quasi_static import steady_state_cornering
+from evbench.models.quasi_static import steady_state_cornering
 from evbench.maneuvers.ride import full_car_from_vehicle
 from evbench.models import ride as rm
 from evbench.models.roll import roll_stiffness_budget

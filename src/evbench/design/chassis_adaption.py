@@ -274,7 +274,7 @@ def design_understeer_gradient(vehicle: Vehicle, targets: DesignTargets | None =
     ku2 (eq. 34) minus the front roll steer, or the quasi-static double-track linear-range slope."""
     t = targets or DesignTargets()
     if t.understeer_model == UndersteerModel.QUASI_STATIC:
-        from .studies.quasi_static import steady_state_cornering
+        from ..models.quasi_static import steady_state_cornering
 
         return steady_state_cornering(vehicle, QUASI_STATIC_ACCELS, tires=tires).understeer_gradient_rad_per_mps2
     ku2 = single_track_understeer_gradient(vehicle, t.single_track_correction_ks, tires)
@@ -407,7 +407,7 @@ def design_chassis(
     s_f = front_roll_travel_per_accel(trial)  # eqs. 30-31
     inter |= {"understeer_gradient_single_track_s2_per_m": ku2, "front_travel_per_accel_m_s2_per_m": s_f}
     if t.understeer_model in (UndersteerModel.QUASI_STATIC, UndersteerModel.DOUBLE_TRACK):
-        from .studies.quasi_static import steady_state_cornering
+        from ..models.quasi_static import steady_state_cornering
 
         ku0 = steady_state_cornering(trial, QUASI_STATIC_ACCELS, tires=tires).understeer_gradient_rad_per_mps2
         inter["understeer_gradient_quasi_static_no_toe_s2_per_m"] = ku0
@@ -467,7 +467,7 @@ def calibrate_on_double_track(
     try:
         from ..maneuvers.handling import RampSteer
     except ImportError:  # pragma: no cover - handling layer missing
-        from .studies.quasi_static import steady_state_cornering
+        from ..models.quasi_static import steady_state_cornering
 
         c = steady_state_cornering(vehicle, QUASI_STATIC_ACCELS, tires=tires)
         return vehicle, {"understeer_gradient_rad_per_mps2": c.understeer_gradient_rad_per_mps2,

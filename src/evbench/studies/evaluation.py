@@ -205,7 +205,7 @@ def evaluate_metrics(vehicle: Vehicle, options: Mapping[str, Any]) -> dict[str, 
 def steady_state_metrics(vehicle: Vehicle) -> dict[str, float]:
     """Quasi-static constant-radius cornering (design layer): ``understeer_gradient_deg_per_g``,
     ``roll_gradient_deg_per_g``, ``max_lateral_accel_mps2`` (evaluator option ``steady_state: true``)."""
-    from ..design.studies.quasi_static import steady_state_cornering
+    from ..models.quasi_static import steady_state_cornering
 
     return dict(steady_state_cornering(vehicle).metrics)
 

@@ -34,7 +34,7 @@ from ..chassis_adaption import DesignTargets, design_chassis
 from ..variants import in_wheel_conversion
 from ._common import default_targets as _default_targets
 from ._common import finite, with_chassis_of
-from .quasi_static import steady_state_cornering
+from ...models.quasi_static import steady_state_cornering
 
 DEFAULT_VEHICLE = "tesla_m3_srp_2021"
 RADIUS_M = 50.0  # constant radius of the cornering-while-accelerating test (assumption)

@@ -29,7 +29,7 @@ from ...core.units import G_MPS2, KMH_PER_MPS
 from ...params.vehicle import Vehicle
 from ..chassis_adaption import DesignTargets, UndersteerModel, design_chassis
 from ._common import finite, vary_mass_and_split, with_chassis_of
-from .quasi_static import SteadyStateCurve, equivalent_single_track, steady_state_cornering
+from ...models.quasi_static import SteadyStateCurve, equivalent_single_track, steady_state_cornering
 
 DEFAULT_VEHICLE = "tesla_ms_85d_2015"
 VARIATIONS = (  # name, mass factor, front load fraction (None: base)

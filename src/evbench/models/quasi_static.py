@@ -1,13 +1,13 @@
-"""Quasi-static steady-state cornering of a double-track vehicle (fallback check model of the design layer).
+"""Quasi-static steady-state cornering of a double-track vehicle (the fast check model of the design layer).
 
-Used by the concept studies while the handling manoeuvre runners are not available: for a list of
-lateral accelerations on a constant radius (ISO 4138 constant-radius variant), it solves the steady state
-algebraically instead of simulating it:
+Used by the chassis adaption and the concept studies: for a list of lateral accelerations on a constant
+radius (ISO 4138 constant-radius variant), it solves the steady state algebraically instead of simulating it:
 
 * axle side forces from the moment balance F_yf = m a_y b/l, F_yr = m a_y a/l (drive forces neglected);
 * sprung-mass roll about the roll axis with the gravity term, split over the axles by their series
-  (suspension + reduced tyre) roll stiffness exactly as in the seed-000 design model
-  (``models.roll.roll_stiffness_budget``), plus the roll-centre (link) and unsprung load transfer
+  (suspension + reduced tyre) roll stiffness exactly as in the design model of Angerer et al. (2019)
+  (:func:`evbench.models.roll.roll_stiffness_budget`); masses and CG from
+  :class:`evbench.models.body.MassGeometry`, plus the roll-centre (link) and unsprung load transfer
   -> per-wheel vertical loads (a lifted wheel is clipped at zero);
 * roll steer: toe change = toe gain x suspension travel (outer wheel compresses by phi_S t/2);
 * tyres: Magic Formula (symmetric copy of the vehicle's default tyres), one slip angle per axle solved so
@@ -16,7 +16,8 @@ algebraically instead of simulating it:
 * steering: delta = l/R + alpha_f - alpha_r - delta_roll_steer_f + delta_roll_steer_r, delta_H = i_s delta.
 
 The understeer gradient is the least-squares slope of (delta - l/R) over the linear range
-a_y <= ``LINEAR_RANGE_MPS2`` (seed 000 Fig. 3: curves compared up to 5 m/s^2; ISO 4138 linear range).
+a_y <= ``LINEAR_RANGE_MPS2`` (Angerer et al. (2019), Fig. 3: curves compared up to 5 m/s^2;
+ISO 4138 linear range).
 """
 
 from __future__ import annotations
@@ -26,9 +27,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ...core.units import G_MPS2
-from ...models.roll import roll_stiffness_budget
-from ...params.vehicle import Vehicle
+from ..core.units import G_MPS2
+from ..params.vehicle import Vehicle
+from .body import MassGeometry
+from .roll import roll_stiffness_budget
 
 LINEAR_RANGE_MPS2 = 4.0  # upper end of the linear range used for the gradients
 LINEAR_RANGE_START_MPS2 = 0.5
@@ -81,14 +83,16 @@ class SteadyStateCurve:
         """One row per lateral acceleration."""
         import pandas as pd
 
-        return pd.DataFrame({
-            "lateral_accel_mps2": self.lateral_accel_mps2,
-            "steering_wheel_angle_deg": np.degrees(self.steering_wheel_angle_rad),
-            "road_wheel_angle_deg": np.degrees(self.road_wheel_angle_rad),
-            "roll_angle_deg": np.degrees(self.roll_angle_rad),
-            "slip_angle_front_deg": np.degrees(self.slip_angle_front_rad),
-            "slip_angle_rear_deg": np.degrees(self.slip_angle_rear_rad),
-        })  # fmt: skip
+        return pd.DataFrame(
+            {
+                "lateral_accel_mps2": self.lateral_accel_mps2,
+                "steering_wheel_angle_deg": np.degrees(self.steering_wheel_angle_rad),
+                "road_wheel_angle_deg": np.degrees(self.road_wheel_angle_rad),
+                "roll_angle_deg": np.degrees(self.roll_angle_rad),
+                "slip_angle_front_deg": np.degrees(self.slip_angle_front_rad),
+                "slip_angle_rear_deg": np.degrees(self.slip_angle_rear_rad),
+            }
+        )
 
 
 def _axle_slip(tire, fz_outer: np.ndarray, fz_inner: np.ndarray, force_n: np.ndarray) -> np.ndarray:
@@ -114,6 +118,25 @@ def _axle_slip(tire, fz_outer: np.ndarray, fz_inner: np.ndarray, force_n: np.nda
     return out
 
 
+def _symmetric(tire):
+    return tire.symmetric() if hasattr(tire, "symmetric") else tire
+
+
+def _axle_state(vehicle, g: MassGeometry, budget: dict, axle: str, ay: np.ndarray, phi: np.ndarray):
+    """Outer/inner wheel loads (N) and the outer wheel's roll steer (rad) of ``axle`` on the curve."""
+    key = axle[0]
+    a = getattr(vehicle.chassis, axle)
+    t = g.track_m(axle)
+    r_w = g.wheel_radius_front_m if axle == "front" else g.wheel_radius_rear_m
+    m_axle = budget[f"axle_{key}"] * phi
+    link = g.sprung_axle_kg(axle) * ay * a.roll_center_height_m
+    dfz = (m_axle + link + 2 * g.unsprung_kg(axle) * ay * r_w) / t
+    static = g.static_wheel_load_n(axle)
+    travel = m_axle / budget[f"susp_{key}"] * t / 2  # outer-wheel suspension travel (bump +)
+    # both wheels steer into the turn per toe-in
+    return static + dfz, np.maximum(static - dfz, 0.0), a.toe_per_travel_rad_per_m * travel
+
+
 def steady_state_cornering(
     vehicle: Vehicle,
     lateral_accel_mps2: np.ndarray | None = None,
@@ -127,58 +150,53 @@ def steady_state_cornering(
     Beyond the tyres' limit the curve ends (``status`` 'limit reached' with the acceleration); never NaN
     in the returned channels.
     """
-    from ...components.tire import tires_for_vehicle
+    from ..components.tire import tires_for_vehicle
 
     ay = np.arange(0.25, 12.01, 0.25) if lateral_accel_mps2 is None else np.asarray(lateral_accel_mps2, float)
     tf, tr = tires if tires is not None else tires_for_vehicle(vehicle)
-    tf, tr = tf.symmetric() if hasattr(tf, "symmetric") else tf, tr.symmetric() if hasattr(tr, "symmetric") else tr
-    ch, d = vehicle.chassis, vehicle.dimensions
-    m = vehicle.mass.test_mass_kg
-    lam = vehicle.mass.front_axle_load_frac
-    L = d.wheelbase_m
-    a_m, b_m = L * (1 - lam), L * lam
+    tyre = {"front": _symmetric(tf), "rear": _symmetric(tr)}
+    g = MassGeometry.from_vehicle(vehicle)
+    m, L, m_s = g.mass_kg, g.wheelbase_m, g.sprung_mass_kg
     budget = roll_stiffness_budget(vehicle)
-    mu = {"f": ch.front.unsprung_mass_kg, "r": ch.rear.unsprung_mass_kg}
-    m_s = m - 2 * (mu["f"] + mu["r"])
-    m_sax = {"f": m * lam - 2 * mu["f"], "r": m * (1 - lam) - 2 * mu["r"]}
-    arm = budget["roll_arm_m"]
-    c_tot = budget["total"]
-    # eqs. 21-22 of seed 000: M_s = m_s arm (a_y + g phi), phi = M_s / c_tot
-    m_susp = m_s * arm * ay / (1.0 - m_s * G_MPS2 * arm / c_tot)
-    phi = m_susp / c_tot
+    arm, c_tot = budget["roll_arm_m"], budget["total"]
+    # Angerer et al. (2019), eqs. 21-22: M_s = m_s arm (a_y + g phi), phi = M_s / c_tot
+    phi = m_s * arm * ay / (1.0 - m_s * G_MPS2 * arm / c_tot) / c_tot
+    axle_force = {"front": m * ay * g.b_m / L, "rear": m * ay * g.a_m / L}
     fz, alpha, steer_roll = {}, {}, {}
-    for key, ax, force in (("f", "front", m * ay * b_m / L), ("r", "rear", m * ay * a_m / L)):
-        axle = getattr(ch, ax)
-        t = getattr(d, f"track_{ax}_m")
-        r_w = getattr(vehicle.tires, ax).dynamic_radius_m
-        m_axle = budget[f"axle_{key}"] * phi
-        dfz = (m_axle + m_sax[key] * ay * axle.roll_center_height_m + 2 * mu[key] * ay * r_w) / t
-        static = m * G_MPS2 * (lam if key == "f" else 1 - lam) / 2
-        fo, fi = static + dfz, np.maximum(static - dfz, 0.0)
-        fz[key] = (fi, fo)
-        travel = m_axle / budget[f"susp_{key}"] * t / 2  # outer-wheel suspension travel (bump +)
-        steer_roll[key] = axle.toe_per_travel_rad_per_m * travel  # both wheels steer into the turn per toe-in
-        alpha[key] = _axle_slip(tf if key == "f" else tr, fo, fi, force)
-    ok = np.isfinite(alpha["f"]) & np.isfinite(alpha["r"])
+    for axle in ("front", "rear"):
+        fo, fi, steer_roll[axle] = _axle_state(vehicle, g, budget, axle, ay, phi)
+        fz[axle] = (fi, fo)
+        alpha[axle] = _axle_slip(tyre[axle], fo, fi, axle_force[axle])
+    ok = np.isfinite(alpha["front"]) & np.isfinite(alpha["rear"])
     n_ok = int(np.argmin(ok)) if not ok.all() else ok.size
     sl = slice(0, n_ok)
-    delta = L / radius_m + alpha["f"] - alpha["r"] - steer_roll["f"] + steer_roll["r"]
+    delta = L / radius_m + alpha["front"] - alpha["rear"] - steer_roll["front"] + steer_roll["rear"]
     status, msg = ("ok", "")
     if n_ok < ay.size:
         status, msg = "limit reached", f"steady state not reachable above a_y = {ay[max(n_ok - 1, 0)]:.2f} m/s^2"
-    loads = np.stack([fz["f"][0], fz["f"][1], fz["r"][0], fz["r"][1]], axis=1)
+    loads = np.stack([fz["front"][0], fz["front"][1], fz["rear"][0], fz["rear"][1]], axis=1)
     return SteadyStateCurve(
-        name or vehicle.id, radius_m, ay[sl], delta[sl], ch.steering_ratio * delta[sl], phi[sl], alpha["f"][sl],
-        alpha["r"][sl], loads[sl], float(ay[n_ok - 1]) if n_ok else 0.0, status, msg,
-    )  # fmt: skip
+        name=name or vehicle.id,
+        radius_m=radius_m,
+        lateral_accel_mps2=ay[sl],
+        road_wheel_angle_rad=delta[sl],
+        steering_wheel_angle_rad=vehicle.chassis.steering_ratio * delta[sl],
+        roll_angle_rad=phi[sl],
+        slip_angle_front_rad=alpha["front"][sl],
+        slip_angle_rear_rad=alpha["rear"][sl],
+        wheel_load_n=loads[sl],
+        max_lateral_accel_mps2=float(ay[n_ok - 1]) if n_ok else 0.0,
+        status=status,
+        message=msg,
+    )
 
 
 def equivalent_single_track(vehicle: Vehicle, curve: SteadyStateCurve, tires=None):
     """Linear single-track model whose understeer gradient equals the curve's (front cornering stiffness
     adjusted; rear kept at the static-load value) — the transient (Bode) fallback of the studies."""
-    from ...models.single_track import linear_single_track
+    from .single_track import LinearSingleTrack
 
-    lst = linear_single_track(vehicle, tires)
+    lst = LinearSingleTrack.from_vehicle(vehicle, tires)
     eg = curve.understeer_gradient_rad_per_mps2
     m, L, a, b = lst.mass_kg, lst.wheelbase_m, lst.a_m, lst.b_m
     cr = lst.cornering_stiffness_rear_n_per_rad
