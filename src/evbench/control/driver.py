@@ -35,10 +35,25 @@ class DriverParams(NamedTuple):
 
 
 DEFAULT_DRIVER = DriverParams(
-    preview_time_s=0.15, preview_min_m=0.5, tracking_time_s=0.45, understeer_gradient_rad_per_mps2=0.0,
-    steer_lag_s=0.04, steer_rate_max_radps=math.radians(1000.0),
-    speed_kp_per_s=2.0, speed_ki_per_s2=0.5,
-)  # fmt: skip
+    preview_time_s=0.15,
+    preview_min_m=0.5,
+    tracking_time_s=0.45,
+    understeer_gradient_rad_per_mps2=0.0,
+    steer_lag_s=0.04,
+    steer_rate_max_radps=math.radians(1000.0),
+    speed_kp_per_s=2.0,
+    speed_ki_per_s2=0.5,
+)
+
+
+class DriverPath(NamedTuple):
+    """A path for the preview driver, resampled at equal arc length (:func:`path_from_points`)."""
+
+    x_m: np.ndarray
+    y_m: np.ndarray
+    s_m: np.ndarray  # arc length
+    psi_rad: np.ndarray  # heading
+    kappa_per_m: np.ndarray  # curvature
 
 
 @njit(cache=True)
@@ -78,22 +93,23 @@ def nearest_path_index(x_m, y_m, path_x, path_y, idx):
 
 
 @njit(cache=True)
-def preview_steer(x_m, y_m, psi_rad, course_rad, vx_mps, path_x, path_y, path_s, path_psi, path_kappa, idx, d,
-                  wheelbase_m):  # fmt: skip
-    """(road-wheel angle command rad, nearest index, lateral error m) of the preview driver.
+def preview_steer(x_m, y_m, course_rad, vx_mps, path, idx, d, wheelbase_m):
+    """(road-wheel angle command rad, nearest index, lateral error m) of the preview driver on ``path``
+    (:class:`DriverPath`) with parameters ``d`` (:class:`DriverParams`).
 
     ``course_rad`` = yaw + sideslip (direction of travel); lateral error + = vehicle left of the path.
     """
-    i = nearest_path_index(x_m, y_m, path_x, path_y, idx)
-    n = path_x.shape[0]
+    path_s, path_psi, path_kappa = path.s_m, path.psi_rad, path.kappa_per_m
+    i = nearest_path_index(x_m, y_m, path.x_m, path.y_m, idx)
+    n = path.x_m.shape[0]
     v = max(abs(vx_mps), 1.0)
     lp = max(d.preview_min_m, d.preview_time_s * v)
     j = i
     while j < n - 1 and path_s[j] - path_s[i] < lp:
         j += 1
     kappa_ff = path_kappa[j]
-    ex = x_m - path_x[i]
-    ey = y_m - path_y[i]
+    ex = x_m - path.x_m[i]
+    ey = y_m - path.y_m[i]
     e_lat = -math.sin(path_psi[i]) * ex + math.cos(path_psi[i]) * ey
     e_psi = course_rad - path_psi[i]
     e_psi = (e_psi + math.pi) % (2.0 * math.pi) - math.pi
@@ -119,7 +135,7 @@ def speed_pi(v_ref_mps, v_mps, integral, dt_s, d):
     return d.speed_kp_per_s * e + d.speed_ki_per_s2 * integral, integral
 
 
-def path_from_points(x_m, y_m, ds_m: float = 0.25) -> tuple[np.ndarray, ...]:
+def path_from_points(x_m, y_m, ds_m: float = 0.25) -> DriverPath:
     """Resample a polyline at ``ds_m``: (x, y, arc length, heading rad, curvature 1/m) for the driver.
 
     Curvature from the heading derivative, smoothed over 1 m.
@@ -133,4 +149,4 @@ def path_from_points(x_m, y_m, ds_m: float = 0.25) -> tuple[np.ndarray, ...]:
     kappa = np.gradient(psi, si)
     n = max(int(1.0 / ds_m), 1)
     kappa = np.convolve(kappa, np.ones(n) / n, mode="same")
-    return xi, yi, si, psi, kappa
+    return DriverPath(xi, yi, si, psi, kappa)

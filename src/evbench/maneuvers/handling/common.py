@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from ...control.driver import DriverPath
 from ...models.double_track import initial_state
 from .setup import HandlingSetup
 from .simulate import (
@@ -21,25 +22,26 @@ from .simulate import (
 )
 
 _D = np.zeros(1)
+_NO_PATH = DriverPath(_D, _D, _D, _D, _D)
 
 
 def steer_table(t_s, sw_rad) -> SteerInput:
     """Open-loop steering-wheel angle table."""
     t = np.ascontiguousarray(t_s, dtype=float)
     sw = np.ascontiguousarray(sw_rad, dtype=float)  # one numba specialisation: C-contiguous float64
-    return SteerInput(STEER_TABLE, t, sw, _D, _D, _D, _D, _D, 0.0, 0.0, 0.0, 0.0, 1.0)
+    return SteerInput(STEER_TABLE, t, sw, _NO_PATH, 0.0, 0.0, 0.0, 0.0, 1.0)
 
 
 def steer_path(path_x, path_y, path_s, path_psi, path_kappa) -> SteerInput:
     """Preview driver on a path (arrays from :func:`evbench.control.driver.path_from_points`)."""
     f = [np.ascontiguousarray(a, dtype=float) for a in (path_x, path_y, path_s, path_psi, path_kappa)]
-    return SteerInput(STEER_PATH, _D, _D, *f, 0.0, 0.0, 0.0, 0.0, 1.0)
+    return SteerInput(STEER_PATH, _D, _D, DriverPath(*f), 0.0, 0.0, 0.0, 0.0, 1.0)
 
 
 def steer_fishhook(amplitude_rad, rate_radps, roll_rate_radps, hold_s, direction) -> SteerInput:
     """NHTSA fishhook programme (roll-rate feedback)."""
     fish = (float(amplitude_rad), float(rate_radps), float(roll_rate_radps), float(hold_s), float(direction))
-    return SteerInput(STEER_FISHHOOK, _D, _D, _D, _D, _D, _D, _D, *fish)
+    return SteerInput(STEER_FISHHOOK, _D, _D, _NO_PATH, *fish)
 
 
 def speed_coast() -> SpeedInput:

@@ -19,7 +19,7 @@ import numpy as np
 from numba import njit
 
 from ...components.drivetrain import Drivetrain, wheel_torques
-from ...control.driver import DriverParams, preview_steer, speed_pi, steer_actuate, table_value
+from ...control.driver import DriverParams, DriverPath, preview_steer, speed_pi, steer_actuate, table_value
 from ...core.units import G_MPS2
 from ...models.double_track import (
     A_BETA,
@@ -59,11 +59,7 @@ class SteerInput(NamedTuple):
     mode: int
     table_t_s: np.ndarray
     table_sw_rad: np.ndarray  # steering-wheel angle
-    path_x_m: np.ndarray
-    path_y_m: np.ndarray
-    path_s_m: np.ndarray
-    path_psi_rad: np.ndarray
-    path_kappa_per_m: np.ndarray
+    path: DriverPath
     fish_amplitude_rad: float  # steering-wheel
     fish_rate_radps: float
     fish_roll_rate_radps: float
@@ -170,21 +166,7 @@ def simulate(x0, p, tyres, ctl, dt_s, n_steps):
             dh = table_value(t, steer.table_t_s, steer.table_sw_rad)
         elif steer.mode == STEER_PATH:
             course = x[S_PSI] + math.atan2(x[S_VY], max(abs(x[S_VX]), 0.1))
-            cmd, idx, _e = preview_steer(
-                x[S_X],
-                x[S_Y],
-                x[S_PSI],
-                course,
-                x[S_VX],
-                steer.path_x_m,
-                steer.path_y_m,
-                steer.path_s_m,
-                steer.path_psi_rad,
-                steer.path_kappa_per_m,
-                idx,
-                drv,
-                wheelbase_m,
-            )
+            cmd, idx, _e = preview_steer(x[S_X], x[S_Y], course, x[S_VX], steer.path, idx, drv, wheelbase_m)
             dh = steer_actuate(dh, cmd * steering_ratio, dt_s, drv)
         else:
             dh, phase, t_phase = _fishhook(dh, phase, t_phase, t, x, steer, dt_s)
