@@ -47,10 +47,9 @@ def _run_and_report(name: str, man, fleet, search: bool, json_: bool, plot: str 
         if plot:
             p = Path(plot)
             out = p if len(fleet) == 1 else p.with_name(f"{p.stem}_{v.id}{p.suffix or '.png'}")
-            fig, _ = res.plot(path=str(out))
-            import matplotlib.pyplot as plt
+            from ..report.handling import write_figure
 
-            plt.close(fig)
+            write_figure(res, str(out))
     if json_:
         print_json({"maneuver": name, "results": [r.to_json() for r in results]})
         return

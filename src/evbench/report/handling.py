@@ -29,6 +29,14 @@ def _title(result) -> str:
     return f"{result.maneuver} - {result.vehicle_id} - {state}"
 
 
+def write_figure(result, path: str) -> None:
+    """Draw the standard figure of a handling result into ``path`` (PNG/SVG) and close it."""
+    import matplotlib.pyplot as plt
+
+    fig, _ = result.plot(path=path)
+    plt.close(fig)
+
+
 def plot_handling(result, path: str | None = None):
     """Steering, yaw rate, lateral acceleration, roll/sideslip, speed over time and the path; (fig, axes)."""
     ch = result.channels

@@ -11,14 +11,29 @@ from typing import Any
 
 _LAZY = {
     "MFCoefficients": "coefficients",
-    "LINEAR": "kernel", "MAGIC_FORMULA": "kernel", "QUADRATIC": "kernel", "SimpleTireParams": "kernel",
+    "LINEAR": "kernel",
+    "MAGIC_FORMULA": "kernel",
+    "QUADRATIC": "kernel",
+    "SimpleTireParams": "kernel",
     "tire_forces": "kernel",
-    "TirData": "tir", "parse_tir_text": "tir", "read_tir": "tir",
-    "SHIPPED": "tire", "MagicFormulaTire": "tire", "SimpleTire": "tire", "TireForces": "tire",
-    "default_tire": "tire", "linear_tire": "tire", "load_tire": "tire", "quadratic_tire": "tire",
+    "AxleTyre": "kernel",
+    "TyrePack": "kernel",
+    "tyre_pack": "kernel",
+    "TirData": "tir",
+    "parse_tir_text": "tir",
+    "read_tir": "tir",
+    "SHIPPED": "tire",
+    "MagicFormulaTire": "tire",
+    "SimpleTire": "tire",
+    "TireForces": "tire",
+    "default_tire": "tire",
+    "linear_tire": "tire",
+    "load_tire": "tire",
+    "quadratic_tire": "tire",
     "tires_for_vehicle": "tire",
-    "TireGeometry": "size", "parse_tire_size": "size",
-}  # fmt: skip
+    "TireGeometry": "size",
+    "parse_tire_size": "size",
+}
 
 
 def __getattr__(name: str) -> Any:

@@ -13,32 +13,37 @@ from collections import namedtuple
 import numpy as np
 
 # model/dimension entries carried in the tuple
-_MODEL = (
-    "FITTYP", "LONGVL", "UNLOADED_RADIUS", "WIDTH", "ASPECT_RATIO", "RIM_RADIUS", "FNOMIN",
-    "VERTICAL_STIFFNESS", "VERTICAL_DAMPING", "NOMPRES", "INFLPRES",
-    "KPUMIN", "KPUMAX", "ALPMIN", "ALPMAX", "CAMMIN", "CAMMAX", "FZMIN", "FZMAX",
-)  # fmt: skip
-_SCALING = (
-    "LFZO", "LCX", "LMUX", "LEX", "LKX", "LHX", "LVX", "LGAX", "LCY", "LMUY", "LEY", "LKY", "LKYC", "LHY",
-    "LVY", "LGAY", "LTR", "LRES", "LGAZ", "LXAL", "LYKA", "LVYKA", "LS", "LSGKP", "LSGAL", "LMX", "LVMX",
-    "LMY",
-)  # fmt: skip
-_LONGITUDINAL = (
-    "PCX1", "PDX1", "PDX2", "PDX3", "PEX1", "PEX2", "PEX3", "PEX4", "PKX1", "PKX2", "PKX3", "PHX1", "PHX2",
-    "PVX1", "PVX2", "PPX1", "PPX2", "PPX3", "PPX4", "RBX1", "RBX2", "RBX3", "RCX1", "REX1", "REX2", "RHX1",
-    "PTX1", "PTX2", "PTX3",
-)  # fmt: skip
-_LATERAL = (
-    "PCY1", "PDY1", "PDY2", "PDY3", "PEY1", "PEY2", "PEY3", "PEY4", "PEY5", "PKY1", "PKY2", "PKY3", "PKY4",
-    "PKY5", "PKY6", "PKY7", "PHY1", "PHY2", "PHY3", "PVY1", "PVY2", "PVY3", "PVY4", "PPY1", "PPY2", "PPY3",
-    "PPY4", "PPY5", "RBY1", "RBY2", "RBY3", "RBY4", "RCY1", "REY1", "REY2", "RHY1", "RHY2", "RVY1", "RVY2",
-    "RVY3", "RVY4", "RVY5", "RVY6", "PTY1", "PTY2",
-)  # fmt: skip
-_ALIGNING = (
-    "QBZ1", "QBZ2", "QBZ3", "QBZ4", "QBZ5", "QBZ9", "QBZ10", "QCZ1", "QDZ1", "QDZ2", "QDZ3", "QDZ4", "QDZ6",
-    "QDZ7", "QDZ8", "QDZ9", "QDZ10", "QDZ11", "QEZ1", "QEZ2", "QEZ3", "QEZ4", "QEZ5", "QHZ1", "QHZ2",
-    "QHZ3", "QHZ4", "SSZ1", "SSZ2", "SSZ3", "SSZ4", "PPZ1", "PPZ2",
-)  # fmt: skip
+_MODEL = tuple(
+    """
+    FITTYP LONGVL UNLOADED_RADIUS WIDTH ASPECT_RATIO RIM_RADIUS FNOMIN VERTICAL_STIFFNESS
+    VERTICAL_DAMPING NOMPRES INFLPRES KPUMIN KPUMAX ALPMIN ALPMAX CAMMIN CAMMAX FZMIN FZMAX
+    """.split()
+)
+_SCALING = tuple(
+    """
+    LFZO LCX LMUX LEX LKX LHX LVX LGAX LCY LMUY LEY LKY LKYC LHY LVY LGAY LTR LRES LGAZ LXAL LYKA
+    LVYKA LS LSGKP LSGAL LMX LVMX LMY
+    """.split()
+)
+_LONGITUDINAL = tuple(
+    """
+    PCX1 PDX1 PDX2 PDX3 PEX1 PEX2 PEX3 PEX4 PKX1 PKX2 PKX3 PHX1 PHX2 PVX1 PVX2 PPX1 PPX2 PPX3 PPX4
+    RBX1 RBX2 RBX3 RCX1 REX1 REX2 RHX1 PTX1 PTX2 PTX3
+    """.split()
+)
+_LATERAL = tuple(
+    """
+    PCY1 PDY1 PDY2 PDY3 PEY1 PEY2 PEY3 PEY4 PEY5 PKY1 PKY2 PKY3 PKY4 PKY5 PKY6 PKY7 PHY1 PHY2 PHY3
+    PVY1 PVY2 PVY3 PVY4 PPY1 PPY2 PPY3 PPY4 PPY5 RBY1 RBY2 RBY3 RBY4 RCY1 REY1 REY2 RHY1 RHY2 RVY1
+    RVY2 RVY3 RVY4 RVY5 RVY6 PTY1 PTY2
+    """.split()
+)
+_ALIGNING = tuple(
+    """
+    QBZ1 QBZ2 QBZ3 QBZ4 QBZ5 QBZ9 QBZ10 QCZ1 QDZ1 QDZ2 QDZ3 QDZ4 QDZ6 QDZ7 QDZ8 QDZ9 QDZ10 QDZ11
+    QEZ1 QEZ2 QEZ3 QEZ4 QEZ5 QHZ1 QHZ2 QHZ3 QHZ4 SSZ1 SSZ2 SSZ3 SSZ4 PPZ1 PPZ2
+    """.split()
+)
 _MOMENTS = ("QSX1", "QSX2", "QSX3", "QSY1", "QSY2", "QSY3", "QSY4")
 
 NAMES: tuple[str, ...] = _MODEL + _SCALING + _LONGITUDINAL + _LATERAL + _ALIGNING + _MOMENTS
@@ -54,10 +59,11 @@ def coefficient_record(coefficients) -> np.void:
 
 
 # Keys without which the pure-slip forces cannot be evaluated: a file lacking one is rejected.
-REQUIRED: tuple[str, ...] = (
-    "UNLOADED_RADIUS", "FNOMIN", "PCX1", "PDX1", "PKX1", "PCY1", "PDY1", "PKY1", "PKY2", "QBZ1", "QCZ1",
-    "QDZ1",
-)  # fmt: skip
+REQUIRED: tuple[str, ...] = tuple(
+    """
+    UNLOADED_RADIUS FNOMIN PCX1 PDX1 PKX1 PCY1 PDY1 PKY1 PKY2 QBZ1 QCZ1 QDZ1
+    """.split()
+)
 REQUIRED_MF61: tuple[str, ...] = ("PKY4", "NOMPRES")
 
 # Groups that are used together: either all of a group's keys are in the file, or none (then the
@@ -78,13 +84,8 @@ GENERIC_GROUP_VALUES: dict[str, dict[str, float]] = {
 _ONE = set(_SCALING) | {"LONGVL"}
 # neutral value of each optional coefficient: 1 for scaling factors, 0 otherwise; a few model entries
 NEUTRAL: dict[str, float] = {name: (1.0 if name in _ONE else 0.0) for name in NAMES}
-NEUTRAL.update(
-    {
-        "FITTYP": 6.0, "LONGVL": 16.7, "PKY4": 2.0, "KPUMIN": -1.5, "KPUMAX": 1.5, "ALPMIN": -1.5708,
-        "ALPMAX": 1.5708, "CAMMIN": -0.2618, "CAMMAX": 0.2618, "FZMIN": 0.0, "FZMAX": 1e6,
-        "VERTICAL_STIFFNESS": 2.0e5, "VERTICAL_DAMPING": 50.0,
-    }
-)  # fmt: skip
+NEUTRAL.update(FITTYP=6.0, LONGVL=16.7, PKY4=2.0, KPUMIN=-1.5, KPUMAX=1.5, ALPMIN=-1.5708, ALPMAX=1.5708)
+NEUTRAL.update(CAMMIN=-0.2618, CAMMAX=0.2618, FZMIN=0.0, FZMAX=1e6, VERTICAL_STIFFNESS=2.0e5, VERTICAL_DAMPING=50.0)
 
 
 def make_coefficients(values: dict[str, float]) -> MFCoefficients:
