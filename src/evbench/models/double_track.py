@@ -146,6 +146,43 @@ def _wheel_geometry(p, i):
     return -p.b_m, -0.5 * p.track_r_m, False
 
 
+@njit(cache=True, inline="always")
+def _axle(p, front):
+    """Per-wheel parameters of the front or rear axle: ride rate, bar, track, dampers (bump, rebound),
+    unsprung mass, wheel radius and inertia, camber and toe gains, relaxation lengths, roll-centre height."""
+    if front:
+        return (
+            p.ride_rate_f_n_per_m,
+            p.arb_f_nm_per_rad,
+            p.track_f_m,
+            p.damper_bump_f_ns_per_m,
+            p.damper_rebound_f_ns_per_m,
+            p.unsprung_f_kg,
+            p.wheel_radius_f_m,
+            p.wheel_inertia_f_kgm2,
+            p.camber_gain_f_rad_per_m,
+            p.toe_gain_f_rad_per_m,
+            p.sigma_alpha_f_m,
+            p.sigma_kappa_f_m,
+            p.roll_center_f_m,
+        )
+    return (
+        p.ride_rate_r_n_per_m,
+        p.arb_r_nm_per_rad,
+        p.track_r_m,
+        p.damper_bump_r_ns_per_m,
+        p.damper_rebound_r_ns_per_m,
+        p.unsprung_r_kg,
+        p.wheel_radius_r_m,
+        p.wheel_inertia_r_kgm2,
+        p.camber_gain_r_rad_per_m,
+        p.toe_gain_r_rad_per_m,
+        p.sigma_alpha_r_m,
+        p.sigma_kappa_r_m,
+        p.roll_center_r_m,
+    )
+
+
 @njit(cache=True)
 def static_wheel_loads(p):
     """Static wheel loads FL, FR, RL, RR, N."""
@@ -185,26 +222,8 @@ def derivatives_into(x, u, p, tyres, aux, dx):
     for i in range(4):
         xi, yi, front = _wheel_geometry(p, i)
         side = 1.0 if yi > 0.0 else -1.0
-        if front:
-            k_ride, arb, t_axle = p.ride_rate_f_n_per_m, p.arb_f_nm_per_rad, p.track_f_m
-            c_b, c_rb, m_us = p.damper_bump_f_ns_per_m, p.damper_rebound_f_ns_per_m, p.unsprung_f_kg
-            rw, iw, cam, toe = (
-                p.wheel_radius_f_m,
-                p.wheel_inertia_f_kgm2,
-                p.camber_gain_f_rad_per_m,
-                p.toe_gain_f_rad_per_m,
-            )
-            s_a, s_k, h_rc, ms_ax = p.sigma_alpha_f_m, p.sigma_kappa_f_m, p.roll_center_f_m, ms_f
-        else:
-            k_ride, arb, t_axle = p.ride_rate_r_n_per_m, p.arb_r_nm_per_rad, p.track_r_m
-            c_b, c_rb, m_us = p.damper_bump_r_ns_per_m, p.damper_rebound_r_ns_per_m, p.unsprung_r_kg
-            rw, iw, cam, toe = (
-                p.wheel_radius_r_m,
-                p.wheel_inertia_r_kgm2,
-                p.camber_gain_r_rad_per_m,
-                p.toe_gain_r_rad_per_m,
-            )
-            s_a, s_k, h_rc, ms_ax = p.sigma_alpha_r_m, p.sigma_kappa_r_m, p.roll_center_r_m, ms_r
+        k_ride, arb, t_axle, c_b, c_rb, m_us, rw, iw, cam, toe, s_a, s_k, h_rc = _axle(p, front)
+        ms_ax = ms_f if front else ms_r
         # suspension travel (bump +) and rate from body heave/roll/pitch
         travel = -(x[S_Z] + yi * sin_phi - xi * sin_th)
         travel_rate = -(x[S_ZD] + yi * phid * cos_phi - xi * thd * cos_th)
