@@ -237,4 +237,4 @@ def test_roll_gradient_matches_closed_form(vehicle):
     arm = p.sprung_cg_height_m - (p.roll_center_f_m + (p.roll_center_r_m - p.roll_center_f_m) * p.a_m / L)
     # a_y of the whole vehicle acts on the sprung mass: gradient per m/s^2
     closed = susp.roll_gradient(p.sprung_mass_kg, arm, k)
-    assert res.metrics["roll_gradient_deg_per_g"] == pytest.approx(math.degrees(closed) * 9.80665, rel=0.05)
+    assert res.metrics["roll_gradient_deg_per_g"] == pytest.approx(math.degrees(closed) * 9.80665, rel=0.02)

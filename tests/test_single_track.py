@@ -84,7 +84,16 @@ def test_rk4_matches_solve_ivp_with_magic_formula():
 
 
 def test_linear_model_of_vehicle():
+    """Vehicle -> linear model: test mass, a = L (1 - f), b = L f, C = 2 K_ya at the static wheel load, and
+    EG = m/L (b/C_f - a/C_r) (written out here from the vehicle data)."""
     v = evbench.load_vehicle("tesla_m3_srp_2021")
     lin = linear_single_track(v)
-    assert lin.cornering_stiffness_front_n_per_rad > 5e4
-    assert abs(lin.understeer_gradient_deg_per_g()) < 5.0
+    tf, tr = tires_for_vehicle(v)
+    m, L, f = v.mass.test_mass_kg, v.dimensions.wheelbase_m, v.mass.front_axle_load_frac
+    c_f = 2 * tf.cornering_stiffness_n_per_rad(m * 9.80665 * f / 2)
+    c_r = 2 * tr.cornering_stiffness_n_per_rad(m * 9.80665 * (1 - f) / 2)
+    assert lin.a_m == pytest.approx(L * (1 - f), rel=1e-12) and lin.b_m == pytest.approx(L * f, rel=1e-12)
+    assert lin.cornering_stiffness_front_n_per_rad == pytest.approx(c_f, rel=1e-12)
+    eg = m / L * (L * f / c_f - L * (1 - f) / c_r)
+    assert lin.understeer_gradient_rad_per_mps2() == pytest.approx(eg, rel=1e-9)
+    assert lin == LinearSingleTrack.from_vehicle(v)
