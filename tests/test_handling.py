@@ -102,7 +102,13 @@ def test_step_steer_metrics(setup):
     assert r.ok
     assert 0.05 < r.metrics["yaw_rate_response_time_s"] < 1.0
     assert r.metrics["yaw_rate_peak_response_time_s"] >= r.metrics["yaw_rate_response_time_s"]
-    assert 2.0 < r.metrics["steady_lateral_accel_mps2"] < 6.0
+    # steady state: delta = (L / v^2 + EG) a_y with the car's own gradient EG from the ISO 4138 ramp
+    v = StepSteer().speed_kmh / 3.6
+    ramp = RampSteer(speed_kmh=StepSteer().speed_kmh, ramp_duration_s=12.0).run(setup)
+    eg = math.radians(ramp.metrics["understeer_gradient_deg_per_g"]) / G_MPS2
+    delta = math.radians(r.metrics["steering_wheel_amplitude_deg"]) / setup.steering_ratio
+    expected = delta / (setup.wheelbase_m / v**2 + eg)
+    assert r.metrics["steady_lateral_accel_mps2"] == pytest.approx(expected, rel=0.06)
 
 
 def test_sine_sweep_close_to_linear_model_at_low_frequency(setup):

@@ -69,8 +69,6 @@ def plot_handling(result, path: str | None = None):
 
 def plot_steady_state(result, path: str | None = None):
     """ISO 4138 curves: steering-wheel angle, sideslip and roll over lateral acceleration; (fig, axes)."""
-    from ..maneuvers.handling.steady_state import LINEAR_RANGE_MPS2
-
     c = result.extra.get("curves")
     if not c:
         return plot_handling(result, path)
@@ -82,7 +80,7 @@ def plot_steady_state(result, path: str | None = None):
     )
     for ax, (key, label, factor) in zip(axes, curves, strict=True):
         ax.plot(c["ay_mps2"], np.degrees(c[key]) * factor)
-        ax.axvspan(*LINEAR_RANGE_MPS2, color="0.9", zorder=0)
+        ax.axvspan(*result.extra.get("linear_range_mps2", (0.5, 4.0)), color="0.9", zorder=0)
         ax.set_xlabel("lateral acceleration / m/s²")
         ax.set_ylabel(label)
     m = result.metrics

@@ -44,6 +44,7 @@ def _gradients(res: HandlingResult, ackermann_rad_per_mps2, range_mps2=LINEAR_RA
     res.set_metric("sideslip_gradient_deg_per_g", math.degrees(linear_fit(ay, beta, *range_mps2)[0]) * G_MPS2)
     res.set_metric("max_lateral_accel_mps2", float(np.max(ay)) if ay.size else math.nan)
     res.extra["curves"] = {"ay_mps2": ay, "road_wheel_rad": delta, "roll_rad": roll, "sideslip_rad": beta}
+    res.extra["linear_range_mps2"] = tuple(range_mps2)
 
 
 @dataclass(frozen=True)
