@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from ...control.driver import DriverPath
 from ...models.double_track import initial_state
 from .setup import HandlingSetup
 from .simulate import (
@@ -14,32 +15,33 @@ from .simulate import (
     STEER_FISHHOOK,
     STEER_PATH,
     STEER_TABLE,
+    Controls,
     SpeedInput,
     SteerInput,
     simulate,
 )
 
 _D = np.zeros(1)
+_NO_PATH = DriverPath(_D, _D, _D, _D, _D)
 
 
 def steer_table(t_s, sw_rad) -> SteerInput:
     """Open-loop steering-wheel angle table."""
     t = np.ascontiguousarray(t_s, dtype=float)
     sw = np.ascontiguousarray(sw_rad, dtype=float)  # one numba specialisation: C-contiguous float64
-    return SteerInput(STEER_TABLE, t, sw, _D, _D, _D, _D, _D,
-                      0.0, 0.0, 0.0, 0.0, 1.0)  # fmt: skip
+    return SteerInput(STEER_TABLE, t, sw, _NO_PATH, 0.0, 0.0, 0.0, 0.0, 1.0)
 
 
 def steer_path(path_x, path_y, path_s, path_psi, path_kappa) -> SteerInput:
     """Preview driver on a path (arrays from :func:`evbench.control.driver.path_from_points`)."""
     f = [np.ascontiguousarray(a, dtype=float) for a in (path_x, path_y, path_s, path_psi, path_kappa)]
-    return SteerInput(STEER_PATH, _D, _D, *f, 0.0, 0.0, 0.0, 0.0, 1.0)
+    return SteerInput(STEER_PATH, _D, _D, DriverPath(*f), 0.0, 0.0, 0.0, 0.0, 1.0)
 
 
 def steer_fishhook(amplitude_rad, rate_radps, roll_rate_radps, hold_s, direction) -> SteerInput:
     """NHTSA fishhook programme (roll-rate feedback)."""
-    return SteerInput(STEER_FISHHOOK, _D, _D, _D, _D, _D, _D, _D, float(amplitude_rad), float(rate_radps),
-                      float(roll_rate_radps), float(hold_s), float(direction))  # fmt: skip
+    fish = (float(amplitude_rad), float(rate_radps), float(roll_rate_radps), float(hold_s), float(direction))
+    return SteerInput(STEER_FISHHOOK, _D, _D, _NO_PATH, *fish)
 
 
 def speed_coast() -> SpeedInput:
@@ -57,14 +59,20 @@ def speed_constant(v_mps: float) -> SpeedInput:
     return speed_track([0.0, 1e6], [v_mps, v_mps])
 
 
-def run(setup: HandlingSetup, duration_s: float, steer: SteerInput, speed: SpeedInput, v0_mps: float,
-        x0: np.ndarray | None = None):  # fmt: skip
-    """Run the closed-loop kernel; returns the raw kernel tuple."""
+def run(
+    setup: HandlingSetup,
+    duration_s: float,
+    steer: SteerInput,
+    speed: SpeedInput,
+    v0_mps: float,
+    x0: np.ndarray | None = None,
+):
+    """Run the closed-loop kernel; returns the raw kernel tuple ``(states, aux, inputs, sw, stop code,
+    last step)`` (see :func:`~evbench.maneuvers.handling.simulate.simulate`)."""
     n = max(int(round(duration_s / setup.dt_s)), 1)
     x = initial_state(setup.params, float(v0_mps)) if x0 is None else x0
-    cf, sf, cr, sr = setup.tire_args
-    return simulate(x, setup.params, cf, sf, cr, sr, float(setup.dt_s), n, steer, speed, setup.driver,
-                    setup.drivetrain, setup.limits, float(setup.wheelbase_m), float(setup.steering_ratio))  # fmt: skip
+    ctl = Controls(steer, speed, setup.driver, setup.drivetrain, setup.limits, float(setup.steering_ratio))
+    return simulate(x, setup.params, setup.tyre_pack, ctl, float(setup.dt_s), n)
 
 
 def linear_fit(x: np.ndarray, y: np.ndarray, lo: float, hi: float) -> tuple[float, int]:
