@@ -9,7 +9,7 @@ from harness import Case
 def cases() -> list[Case]:
     import evbench
     from evbench.design.chassis_adaption import DesignTargets, UndersteerModel, design_chassis
-    from evbench.design.mass_cg import mass_rollup, position_battery
+    from evbench.design.mass.rollup import mass_rollup, position_battery
     from evbench.design.studies.battery_placement import run_battery_placement
     from evbench.design.studies.ev_conversion import run_ev_conversion
     from evbench.design.studies.in_wheel import run_in_wheel

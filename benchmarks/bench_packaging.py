@@ -9,7 +9,7 @@ def cases() -> list[Case]:
     import matplotlib.pyplot as plt
 
     import evbench
-    from evbench.design.mass_model import fit_mass_model
+    from evbench.design.mass.model import fit_mass_model
     from evbench.design.packaging import fit_package_factors, package
     from evbench.design.reference import reference_vehicle
 

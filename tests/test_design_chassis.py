@@ -20,7 +20,7 @@ from evbench.design.chassis_adaption import (
     total_frequency_hz,
     wheel_rate_for_body_mode,
 )
-from evbench.design.mass_cg import apply_rollup, mass_rollup, position_battery
+from evbench.design.mass.rollup import apply_rollup, mass_rollup, position_battery
 from evbench.design.studies.quasi_static import steady_state_cornering
 from evbench.maneuvers.ride import full_car_from_vehicle
 from evbench.models import ride as rm
@@ -53,7 +53,7 @@ def test_rollup_reproduces_every_builtin_vehicle(fleet):
 def test_inertia_validity_flag():
     import dataclasses
 
-    from evbench.design.mass_cg import MassRollup
+    from evbench.design.mass.rollup import MassRollup
 
     r = mass_rollup(evbench.load_vehicle("tesla_ms_85d_2015"))
     assert r.inertia_valid

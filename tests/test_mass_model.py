@@ -8,7 +8,7 @@ from scipy import stats
 
 import evbench
 from evbench.core.errors import InputError
-from evbench.design.mass_model import (
+from evbench.design.mass.model import (
     SECONDARY_MASS_SHARE,
     SIGNIFICANCE_ALPHA,
     battery_pack_mass_kg,

@@ -270,14 +270,19 @@ def test_in_wheel_drive_frees_the_rear_package():
     assert inwheel.trunk.volume_m3 > central.trunk.volume_m3
 
 
-def test_fallback_machine_scaling_follows_eq1():
-    from evbench.design.packaging.drive_unit import REFERENCE_MACHINES, fallback_machine_geometry
+def test_machine_geometry_scales_the_component_reference_by_eq1():
+    from evbench.components.machine.scaled import REFERENCES
+    from evbench.design.packaging.drive_unit import machine_geometry
 
-    ref = REFERENCE_MACHINES["IM"]["torque_nm"]
-    g = fallback_machine_geometry("IM", 8 * ref)
-    assert g.scale_factor == pytest.approx(2.0)  # lambda = (8)^(1/3)
-    assert g.mass_kg > fallback_machine_geometry("IM", ref).mass_kg
-    assert g.volume_m3 == pytest.approx(math.pi / 4 * g.diameter_m**2 * g.length_m)
+    ref = REFERENCES["IM"]
+    g = machine_geometry("IM", 8 * ref.peak_torque_nm)
+    assert g.scale_factor == pytest.approx(2.0, rel=1e-12)  # lambda = 8^(1/3) (Rosenberger et al., eq. 1)
+    g1 = machine_geometry("IM", ref.peak_torque_nm)
+    assert g1.scale_factor == pytest.approx(1.0, rel=1e-12)
+    # active dimensions scale with lambda: outer diameter = lambda D_ref + wall(lambda D_ref)
+    wall = ref.housing_radial_m + ref.housing_radial_frac * 2 * ref.active_diameter_m
+    assert g.diameter_m == pytest.approx(2 * ref.active_diameter_m + 2 * wall, rel=1e-12)
+    assert g.volume_m3 == pytest.approx(math.pi / 4 * g.diameter_m**2 * g.length_m, rel=1e-12)
 
 
 def test_given_factor_fit_is_used():

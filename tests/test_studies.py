@@ -10,6 +10,7 @@ from typer.testing import CliRunner
 
 import evbench
 from evbench.core.errors import InputError
+from evbench.design.mass.rules import battery_pack_mass_kg
 from evbench.studies import derive as dv
 from evbench.studies.evaluation import EvalJob, evaluate_metrics, evaluate_metrics_batch, run_chunk
 from evbench.studies.results import pareto_rows
@@ -125,7 +126,7 @@ def test_derive_reproduces_base_and_moves_masses(id3):
     assert same.mass.front_axle_load_frac == pytest.approx(id3.mass.front_axle_load_frac)
     big = dv.derive_vehicle(id3, {"battery_net_kwh": 77.0})
     gross_new = 77.0 * id3.battery.gross_energy_j / id3.battery.net_energy_j
-    dm = (gross_new - id3.battery.gross_energy_j / 3.6e6) / dv.PACK_SPECIFIC_ENERGY_KWH_PER_KG["NMC"]
+    dm = battery_pack_mass_kg(gross_new * 3.6e6, "pouch") - battery_pack_mass_kg(id3.battery.gross_energy_j, "pouch")
     assert big.mass.test_mass_kg - id3.mass.test_mass_kg == pytest.approx(dm, rel=1e-9)
     assert big.battery.net_energy_j == pytest.approx(77.0 * 3.6e6)
     assert big.charging.dc_max_power_w > id3.charging.dc_max_power_w  # same C-rate

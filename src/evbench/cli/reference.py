@@ -52,7 +52,7 @@ def register(app: typer.Typer) -> None:
         opts = _options(integration, battery_width, second_level)
         mass_fit = factors = None
         if refit:
-            from ..design.mass_model import fit_mass_model
+            from ..design.mass.model import fit_mass_model
             from ..design.packaging import fit_package_factors
 
             mass_fit, factors = fit_mass_model(vehicles), fit_package_factors(vehicles)

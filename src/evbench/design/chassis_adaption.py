@@ -540,7 +540,7 @@ def design_concept(
 
     The whole seed 000 §3.3-3.6 chain; the report's ``intermediate`` adds the roll-up figures.
     """
-    from .mass_cg import apply_rollup, mass_rollup, position_battery
+    from .mass.rollup import apply_rollup, mass_rollup, position_battery
 
     r = mass_rollup(vehicle)
     if target_front_frac is not None:

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 from ..core.units import J_PER_KWH
 from ..params.vehicle import Vehicle
-from .mass_model import MassBreakdown, MassModelFit, predict_mass, shipped_mass_model
+from .mass.model import MassBreakdown, MassModelFit, predict_mass, shipped_mass_model
 from .packaging.calibration import PackageFactorFit
 from .packaging.layout import Package, PackagingOptions, package
 
@@ -149,7 +149,7 @@ def reference_vehicle(
     """Build the state-of-the-art reference of ``vehicle`` (same size and topology) and the comparison report.
 
     ``mass_fit`` and ``factors`` replace the shipped-fleet mass model and package factors (refits on a user's
-    fleet: :func:`~evbench.design.mass_model.fit_mass_model`,
+    fleet: :func:`~evbench.design.mass.model.fit_mass_model`,
     :func:`~evbench.design.packaging.fit_package_factors`). Raises :class:`~evbench.core.errors.InputError` when
     the package geometry does not close.
     """  # fmt: skip

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from ..components.machine.scaled import added_unsprung_mass_kg, scaled_machine_for
 from ..params.vehicle import Axle, DriveLayout, DriveUnit, MotorType, Vehicle
-from .mass_cg import Component, MassRollup, apply_rollup, mass_rollup
+from .mass.rollup import Component, MassRollup, apply_rollup, mass_rollup
 
 IN_WHEEL_GEARBOX_EFFICIENCY = 0.99  # direct drive: wheel bearings only (assumption)
 TOP_SPEED_MARGIN = 1.02  # the machines reach 2 % above the car's top speed (assumption)

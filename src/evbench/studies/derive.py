@@ -1,31 +1,32 @@
 """Design point -> vehicle: apply the design variables to the base and re-derive dependent parameters.
 
-Seed 000 (Angerer et al. 2019, Fig. 1): the design variables (machine torques and speeds per axle, gear
+Angerer et al. (2019), Fig. 1: the design variables (machine torques and speeds per axle, gear
 ratios, battery size, topology) go through a *parameter adaption* before the manoeuvre simulation so that
 every concept is parameterised by the same rules and concepts stay comparable. The rule set here:
 
 1. **Topology** (``FWD``, ``RWD``, ``AWD``, ``in_wheel_FWD``, ``in_wheel_RWD``, ``in_wheel_AWD``; ``in_wheel``
-   = four in-wheel machines as in seed 001): a newly driven axle copies the drive unit of the base's other
-   axle unless its own variables are given. A central unit turned in-wheel keeps its wheel torque and
-   wheel speed (torque x ratio, max speed / ratio), gear ratio 1, no gearbox loss.
+   = four in-wheel machines as in the in-wheel study): a newly driven axle copies the drive unit of the base's
+   other axle unless its own variables are given. A central unit turned in-wheel keeps its wheel torque and
+   wheel speed (torque x ratio, max speed / ratio); the in-wheel unit itself is the design layer's
+   (:func:`evbench.design.variants.in_wheel_unit`: gear ratio 1, gearbox efficiency 0.99 for the wheel
+   bearings, rotor inertia of the two scaled in-wheel machines).
 2. **Machines**: power/torque/ratio/type per axle; the maximum machine speed is a machine property and is
    kept (a longer ratio lowers the motor-limited top speed) but raised to 1.2 x base speed P/T when the
-   envelope needs it; rotor inertia scales with torque (``params.estimate.ROTOR_INERTIA_PER_NM``).
+   envelope needs it; central rotor inertia scales with torque (``params.estimate.ROTOR_INERTIA_PER_NM``).
 3. **Battery**: ``battery_net_kwh`` keeps the base's net/gross ratio, cells in series and pack voltage (the
    cell capacity follows the energy); DC charging and regen power keep the base's C-rate.
 4. **Masses** (changes relative to the base, so the base car is reproduced exactly):
-   pack mass = gross energy / pack specific energy by chemistry (``PACK_SPECIFIC_ENERGY_KWH_PER_KG``);
-   machine mass from the torque-scaled reference machines (``components.machine.scaled``, seed 004 eq. 1);
-   inverter and gearbox masses from the linear rules below. Curb and test mass change by the sum;
-   the front axle load moves with the masses (battery at mid-wheelbase, units on their axles).
+   the component mass rules of the design layer (:mod:`evbench.design.mass.rules`: pack mass from the cell
+   format's gravimetric density, scaled machines, gearbox from its output torque, inverter per kW).
+   Curb and test mass change by the sum; the front axle load moves with the masses (battery at
+   mid-wheelbase, units on their axles).
 5. **Chassis**: re-estimated for the new mass and load split with ``params.chassis.estimate_chassis``
-   plus the in-wheel machines' unsprung mass per wheel; or ``derive.chassis: adaption`` = the seed-000
-   chassis adaption of the design layer (``design.chassis_adaption.design_chassis``: springs, dampers,
+   plus the in-wheel machines' unsprung mass per wheel; or ``derive.chassis: adaption`` = the
+   chassis adaption (Angerer et al. 2019) of the design layer (``design.chassis_adaption.design_chassis``: springs, dampers,
    anti-roll bars, roll centres, kinematics for the target understeer; ~50 ms per point), or any hook
    ``"module:function"`` with ``f(vehicle) -> Vehicle``.
-   ``evbench.design.mass_model`` can replace rule 4 later through the same kind of hook.
 
-Assumptions (stated, not from the seeds): the constants below; CG height kept; tyres kept.
+Assumptions (stated, not from the papers): the constants below; CG height kept; tyres kept.
 """
 
 from __future__ import annotations
@@ -37,12 +38,15 @@ from typing import Any
 
 from pydantic import ValidationError
 
+from ..components.machine.scaled import unsprung_mass_added_per_wheel
 from ..core.errors import InputError
 from ..core.units import J_PER_KWH, RADPS_PER_RPM
+from ..design.mass.rules import drive_unit_mass_kg, vehicle_battery_mass_kg
+from ..design.variants import in_wheel_unit
 from ..params import estimate as est
 from ..params.base import validation_error_to_input_error
 from ..params.chassis import estimate_chassis
-from ..params.vehicle import CellChemistry, CellFormat, DriveLayout, MotorType, Vehicle
+from ..params.vehicle import Axle, CellChemistry, CellFormat, DriveUnit, MotorType, Vehicle
 
 TOPOLOGIES: dict[str, tuple[tuple[str, ...], str]] = {
     "FWD": (("front",), "central"),
@@ -54,10 +58,6 @@ TOPOLOGIES: dict[str, tuple[tuple[str, ...], str]] = {
 }
 TOPOLOGY_ALIASES = {"in_wheel": "in_wheel_AWD", "in-wheel": "in_wheel_AWD", "inwheel": "in_wheel_AWD"}
 
-# pack-level gravimetric energy density (gross kWh per kg pack), assumption of 2020-24 series packs
-PACK_SPECIFIC_ENERGY_KWH_PER_KG = {"NMC": 0.165, "NCA": 0.175, "LFP": 0.135}
-INVERTER_MASS_FIXED_KG, INVERTER_MASS_PER_KW = 3.0, 0.04  # per machine; ~9 kg for 150 kW (assumption)
-GEARBOX_MASS_FIXED_KG, GEARBOX_MASS_PER_KNM_WHEEL = 12.0, 3.0  # ~24 kg for 4 kN m wheel torque (assumption)
 BATTERY_X_FROM_REAR_FRAC = 0.5  # floor pack centred between the axles
 MIN_MAX_SPEED_OVER_BASE = 1.2
 
@@ -125,23 +125,6 @@ def base_topology(vehicle: Vehicle) -> str:
     return vehicle.drive
 
 
-def pack_mass_kg(gross_energy_j: float, chemistry: str) -> float:
-    """Battery pack mass from gross energy and chemistry, kg (rule 4)."""
-    return gross_energy_j / J_PER_KWH / PACK_SPECIFIC_ENERGY_KWH_PER_KG[chemistry]
-
-
-def drive_unit_mass_kg(du) -> float:
-    """Machines + inverters + gearbox of a drive unit, kg (rule 4)."""
-    from ..components.machine.scaled import scaled_machine_for
-
-    n = du.n_machines
-    m = n * scaled_machine_for(du).mass_kg
-    m += n * (INVERTER_MASS_FIXED_KG + INVERTER_MASS_PER_KW * du.peak_power_w / 1e3 / n)
-    if du.layout == DriveLayout.CENTRAL:
-        m += GEARBOX_MASS_FIXED_KG + GEARBOX_MASS_PER_KNM_WHEEL * du.peak_torque_nm * du.gear_ratio / 1e3
-    return m
-
-
 @lru_cache(maxsize=64)
 def _hook(spec: str):
     module, func = spec.split(":")
@@ -155,69 +138,83 @@ def _unit_dict(du) -> dict[str, Any]:
     return d
 
 
-def derive_vehicle(base: Vehicle, point: Mapping[str, Any], chassis_hook: str = "simple") -> Vehicle:
-    """The vehicle of one design point: variables applied to ``base``, dependent parameters re-derived.
+def _converted_unit(tmpl: DriveUnit, ax: str, layout: str) -> dict[str, Any]:
+    """The base axle's unit as a dict for ``ax``; a central unit turned in-wheel keeps its wheel torque and
+    wheel speed (torque x ratio, max speed / ratio), an in-wheel unit turned central gets the motor type's
+    default maximum speed."""
+    d = _unit_dict(tmpl)
+    d["axle"] = ax
+    if tmpl.layout.value == layout:
+        return d
+    if layout == "in_wheel":
+        d["peak_torque_nm"] = tmpl.peak_torque_nm * tmpl.gear_ratio
+        d["max_speed_radps"] = tmpl.max_speed_radps / tmpl.gear_ratio
+        d["gear_ratio"] = 1.0
+    else:
+        d["gear_ratio"] = est.MOTOR_MAX_SPEED_DEFAULT_RPM[d["motor_type"]] * RADPS_PER_RPM / tmpl.max_speed_radps
+        d["peak_torque_nm"] = tmpl.peak_torque_nm / d["gear_ratio"]
+        d["max_speed_radps"] = tmpl.max_speed_radps * d["gear_ratio"]
+        d["gearbox_efficiency"] = est.GEARBOX_EFFICIENCY
+    d["layout"] = layout
+    return d
 
-    ``point`` maps design keys (see :data:`DESIGN_KEYS`; kW, N m, rpm, kWh) or vehicle field paths (SI)
-    to values. Raises :class:`InputError` when the combination is not a valid vehicle.
-    """
-    note = "study design variable"
-    notes: dict[str, str] = {}
-    source = f"design point {dict(point)}"
-    topo = normalise_topology(str(point["topology"])) if "topology" in point else base_topology(base)
+
+def _apply_axle_variables(d: dict[str, Any], ax: str, point: Mapping[str, Any], source: str) -> None:
+    """Write the axle's design variables (kW, N m, rpm, motor type) of ``point`` into the unit dict ``d``."""
+    if "gear_ratio" in point and d["layout"] == "central":
+        d["gear_ratio"] = float(point["gear_ratio"])
+    for key in AXLE_KEYS:
+        name = f"{ax}_{key}"
+        if name not in point:
+            continue
+        v = point[name]
+        if key == "power_kw":
+            d["peak_power_w"] = float(v) * 1e3
+        elif key == "torque_nm":
+            d["peak_torque_nm"] = float(v)
+        elif key == "gear_ratio":
+            d["gear_ratio"] = float(v)
+        elif key == "max_speed_rpm":
+            d["max_speed_radps"] = float(v) * RADPS_PER_RPM
+        elif key == "motor_type":
+            try:
+                d["motor_type"] = MotorType(str(v).upper()).value
+            except ValueError:
+                raise InputError(
+                    f"unknown motor type {v!r}; accepted: PMSM, IM, EESM", source=source, field=name
+                ) from None
+
+
+def _drive_units(
+    base: Vehicle, topo: str, point: Mapping[str, Any], notes: dict[str, str], source: str
+) -> list[dict[str, Any]]:
+    """Drive units of the design point (rules 1-2); in-wheel units from :func:`evbench.design.variants.in_wheel_unit`."""
     axles, layout = TOPOLOGIES[topo]
     base_units = {du.axle.value: du for du in base.drive_units}
-
     units: list[dict[str, Any]] = []
     for ax in axles:
         tmpl = base_units.get(ax) or next(iter(base_units.values()))
-        d = _unit_dict(tmpl)
-        d["axle"] = ax
-        if tmpl.layout.value != layout:
-            if layout == "in_wheel":  # keep wheel torque and wheel speed, direct drive
-                d["peak_torque_nm"] = tmpl.peak_torque_nm * tmpl.gear_ratio
-                d["max_speed_radps"] = tmpl.max_speed_radps / tmpl.gear_ratio
-                d["gear_ratio"], d["gearbox_efficiency"] = 1.0, 1.0
-            else:
-                d["gear_ratio"] = (
-                    est.MOTOR_MAX_SPEED_DEFAULT_RPM[d["motor_type"]] * RADPS_PER_RPM / (tmpl.max_speed_radps)
-                )
-                d["peak_torque_nm"] = tmpl.peak_torque_nm / d["gear_ratio"]
-                d["max_speed_radps"] = tmpl.max_speed_radps * d["gear_ratio"]
-                d["gearbox_efficiency"] = est.GEARBOX_EFFICIENCY
-            d["layout"] = layout
-        if "gear_ratio" in point and layout == "central":
-            d["gear_ratio"] = float(point["gear_ratio"])
-        for key in AXLE_KEYS:
-            name = f"{ax}_{key}"
-            if name not in point:
-                continue
-            v = point[name]
-            if key == "power_kw":
-                d["peak_power_w"] = float(v) * 1e3
-            elif key == "torque_nm":
-                d["peak_torque_nm"] = float(v)
-            elif key == "gear_ratio":
-                d["gear_ratio"] = float(v)
-            elif key == "max_speed_rpm":
-                d["max_speed_radps"] = float(v) * RADPS_PER_RPM
-            elif key == "motor_type":
-                try:
-                    d["motor_type"] = MotorType(str(v).upper()).value
-                except ValueError:
-                    raise InputError(f"unknown motor type {v!r}; accepted: PMSM, IM, EESM", source=source,
-                                     field=name) from None  # fmt: skip
+        d = _converted_unit(tmpl, ax, layout)
+        _apply_axle_variables(d, ax, point, source)
         base_speed = d["peak_power_w"] / d["peak_torque_nm"]
         if d["max_speed_radps"] < MIN_MAX_SPEED_OVER_BASE * base_speed:
             d["max_speed_radps"] = MIN_MAX_SPEED_OVER_BASE * base_speed
             notes[f"drive_units.{ax}.max_speed_radps"] = "raised to 1.2 x base speed P/T (study derive rule)"
-        d["rotor_inertia_kgm2"] = est.ROTOR_INERTIA_PER_NM * d["peak_torque_nm"] / (2 if layout == "in_wheel" else 1)
+        if layout == "in_wheel":
+            try:
+                du = in_wheel_unit(Axle(ax), MotorType(d["motor_type"]), d["peak_power_w"], d["peak_torque_nm"],
+                                   d["max_speed_radps"], d["inverter_efficiency"])  # fmt: skip
+            except (ValidationError, InputError) as exc:
+                raise InputError(f"in-wheel unit of the {ax} axle: {exc}", source=source) from None
+            d = _unit_dict(du)
+        else:
+            d["rotor_inertia_kgm2"] = est.ROTOR_INERTIA_PER_NM * d["peak_torque_nm"]
         units.append(d)
+    return units
 
-    data = base.model_dump(mode="python")
-    data["drive_units"] = units
 
-    # battery (rule 3)
+def _battery(base: Vehicle, data: dict[str, Any], point: Mapping[str, Any], source: str) -> None:
+    """Battery, DC charging and regen of the design point into ``data`` (rule 3)."""
     bat = dict(data["battery"])
     chem = str(point.get("battery_chemistry", base.battery.chemistry.value)).upper()
     fmt = str(point.get("cell_format", base.battery.cell_format.value)).lower()
@@ -233,30 +230,24 @@ def derive_vehicle(base: Vehicle, point: Mapping[str, Any], chassis_hook: str = 
         bat["cells_series"] = max(1, round(base.battery.nominal_voltage_v / est.CELL_VOLTAGE_V[bat["chemistry"]]))
     data["battery"] = bat
     c_rate = bat["gross_energy_j"] / base.battery.gross_energy_j
-    data["charging"] = {**data["charging"], "dc_max_power_w": base.charging.dc_max_power_w * c_rate,
-                        "dc_mean_power_w": base.charging.dc_mean_power_w * c_rate}  # fmt: skip
+    data["charging"] = {
+        **data["charging"],
+        "dc_max_power_w": base.charging.dc_max_power_w * c_rate,
+        "dc_mean_power_w": base.charging.dc_mean_power_w * c_rate,
+    }
     data["brakes"] = {**data["brakes"], "regen_max_power_w": base.brakes.regen_max_power_w * c_rate}
 
-    # vehicle field paths set directly (SI)
-    direct = {k: v for k, v in point.items() if k not in DESIGN_KEYS}
-    try:
-        probe = Vehicle.model_validate({**data, "chassis": base.chassis.model_dump()})
-        if direct:
-            probe = probe.with_changes(direct)
-    except ValidationError as exc:
-        raise validation_error_to_input_error(exc, source) from None
 
-    # masses (rule 4), relative to the base
+def _mass_changes(base: Vehicle, probe: Vehicle, direct: Mapping[str, Any], source: str) -> dict[str, Any]:
+    """Test/curb mass and front load of ``probe`` relative to ``base`` (rule 4, ``design.mass.rules``)."""
     try:
-        dm_batt = pack_mass_kg(probe.battery.gross_energy_j, probe.battery.chemistry.value) - pack_mass_kg(
-            base.battery.gross_energy_j, base.battery.chemistry.value
-        )
+        dm_batt = vehicle_battery_mass_kg(probe) - vehicle_battery_mass_kg(base)
         dm_units = {ax: 0.0 for ax in ("front", "rear")}
         for du in base.drive_units:
             dm_units[du.axle.value] -= drive_unit_mass_kg(du)
         for du in probe.drive_units:
             dm_units[du.axle.value] += drive_unit_mass_kg(du)
-    except (ValueError, KeyError) as exc:
+    except (ValueError, KeyError, InputError) as exc:
         raise InputError(f"mass rule failed: {exc}", source=source) from None
     dm = dm_batt + dm_units["front"] + dm_units["rear"]
     m_base = base.mass.test_mass_kg
@@ -264,35 +255,58 @@ def derive_vehicle(base: Vehicle, point: Mapping[str, Any], chassis_hook: str = 
     if m_new <= 0.5 * m_base:
         raise InputError(f"derived test mass {m_new:.0f} kg is implausible", source=source)
     front = (m_base * base.mass.front_axle_load_frac + dm_units["front"] + BATTERY_X_FROM_REAR_FRAC * dm_batt) / m_new
-    mass_changes: dict[str, Any] = {}
+    out: dict[str, Any] = {}
     if "mass.test_mass_kg" not in direct:
-        mass_changes["mass.test_mass_kg"] = m_new
-        mass_changes["mass.curb_mass_kg"] = base.mass.curb_mass_kg + dm
+        out["mass.test_mass_kg"] = m_new
+        out["mass.curb_mass_kg"] = base.mass.curb_mass_kg + dm
     if "mass.front_axle_load_frac" not in direct:
-        mass_changes["mass.front_axle_load_frac"] = front
+        out["mass.front_axle_load_frac"] = front
+    return out
 
+
+def _chassis(v: Vehicle, chassis_hook: str) -> Vehicle:
+    """Chassis of the derived vehicle (rule 5): re-estimated, the chassis adaption, or a user hook."""
+    if chassis_hook == "simple":
+        dims = v.dimensions
+        chassis, _ = estimate_chassis(
+            v.mass.test_mass_kg, v.mass.front_axle_load_frac, v.mass.cg_height_m, dims.wheelbase_m,
+            dims.track_front_m, dims.track_rear_m, dims.width_m, dims.height_m, dims.length_m,
+        )  # fmt: skip
+        ch = chassis.model_dump()
+        for ax, m_add in unsprung_mass_added_per_wheel(v).items():
+            ch[ax]["unsprung_mass_kg"] += m_add
+        return v.with_changes({"chassis": ch}, note="study derive rule: estimate_chassis + in-wheel unsprung mass")
+    if chassis_hook == "adaption":  # the chassis adaption of the design layer (Angerer et al. 2019)
+        from ..design.chassis_adaption import design_chassis
+
+        return design_chassis(v)[0]
+    return _hook(chassis_hook)(v)
+
+
+def derive_vehicle(base: Vehicle, point: Mapping[str, Any], chassis_hook: str = "simple") -> Vehicle:
+    """The vehicle of one design point: variables applied to ``base``, dependent parameters re-derived.
+
+    ``point`` maps design keys (see :data:`DESIGN_KEYS`; kW, N m, rpm, kWh) or vehicle field paths (SI)
+    to values. Raises :class:`InputError` when the combination is not a valid vehicle.
+    """
+    notes: dict[str, str] = {}
+    source = f"design point {dict(point)}"
+    topo = normalise_topology(str(point["topology"])) if "topology" in point else base_topology(base)
+    data = base.model_dump(mode="python")
+    data["drive_units"] = _drive_units(base, topo, point, notes, source)
+    _battery(base, data, point, source)
+    direct = {k: v for k, v in point.items() if k not in DESIGN_KEYS}  # vehicle field paths set directly (SI)
+    try:
+        probe = Vehicle.model_validate({**data, "chassis": base.chassis.model_dump()})
+        if direct:
+            probe = probe.with_changes(direct)
+    except ValidationError as exc:
+        raise validation_error_to_input_error(exc, source) from None
+    mass_changes = _mass_changes(base, probe, direct, source)
     try:
         v = probe.with_changes(mass_changes, note="study derive rule (mass change of battery and drive units)")
-        if chassis_hook == "simple":
-            dims = v.dimensions
-            chassis, _ = estimate_chassis(
-                v.mass.test_mass_kg, v.mass.front_axle_load_frac, v.mass.cg_height_m, dims.wheelbase_m,
-                dims.track_front_m, dims.track_rear_m, dims.width_m, dims.height_m, dims.length_m,
-            )  # fmt: skip
-            ch = chassis.model_dump()
-            from ..components.machine.scaled import unsprung_mass_added_per_wheel
-
-            for ax, m_add in unsprung_mass_added_per_wheel(v).items():
-                ch[ax]["unsprung_mass_kg"] += m_add
-            v = v.with_changes({"chassis": ch}, note="study derive rule: estimate_chassis + in-wheel unsprung mass")
-        elif chassis_hook == "adaption":  # seed-000 chassis adaption of the design layer
-            from ..design.chassis_adaption import design_chassis
-
-            v = design_chassis(v)[0]
-        else:
-            v = _hook(chassis_hook)(v)
-        changes = {k: val for k, val in point.items() if k in direct}
-        est_notes = {**v.estimated, **notes, **{k: note for k in changes}}
+        v = _chassis(v, chassis_hook)
+        est_notes = {**v.estimated, **notes, **{k: "study design variable" for k in direct}}
         v = v.model_copy(update={"estimated": est_notes, "id": f"{base.id}.design"})
     except ValidationError as exc:
         raise validation_error_to_input_error(exc, source) from None

@@ -1,16 +1,24 @@
-"""Packaging of a BEV concept (seed 004 §2.1, §3): SAE J1100 dimensional concept, battery installation
-space and cell filling, drive-unit sizes, interior and trunk.
+"""Packaging of a BEV concept (Rosenberger et al., §2.1, §3): SAE J1100 dimensional concept, battery
+installation space and cell filling, drive-unit sizes, interior and trunk.
 
-Main entry point: :func:`package` (vehicle -> :class:`Package`).
+Main entry point: :func:`package` (vehicle -> :class:`Package`). Names are re-exported lazily.
 """
 
-from .calibration import PackageFactorFit, fit_package_factors, shipped_package_factors
-from .cells import CellFill, cell_database, fill_cells, format_statistics
-from .layout import Package, PackagingOptions, package
-from .sae import SAE_CODES, DimensionalConcept, Manikin95
+from __future__ import annotations
 
-__all__ = [
-    "SAE_CODES", "CellFill", "DimensionalConcept", "Manikin95", "Package", "PackageFactorFit",
-    "PackagingOptions", "cell_database", "fill_cells", "fit_package_factors", "format_statistics", "package",
-    "shipped_package_factors",
-]  # fmt: skip
+from importlib import import_module
+
+_EXPORTS = {
+    "PackageFactorFit": "calibration", "fit_package_factors": "calibration", "shipped_package_factors": "calibration",
+    "CellFill": "cells", "cell_database": "cells", "fill_cells": "cells", "format_statistics": "cells",
+    "BatterySpace": "space", "MachineOrientation": "drive_unit",
+    "Package": "layout", "PackagingOptions": "layout", "package": "layout",
+    "SAE_CODES": "sae", "DimensionalConcept": "sae", "Manikin95": "sae",
+}
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name: str):
+    if name not in _EXPORTS:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(import_module(f".{_EXPORTS[name]}", __name__), name)

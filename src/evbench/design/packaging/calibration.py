@@ -1,4 +1,4 @@
-"""Package factors fitted on a fleet (seed 004 §3.1.5 "averaged package factors").
+"""Package factors fitted on a fleet (Rosenberger et al. §3.1.5 "averaged package factors").
 
 No module/pack teardown data are shipped, so the package factor of a cell format is the fleet mean of
 the factor at which each vehicle's filling reproduces its *given* gross energy (vehicles whose gross
@@ -18,6 +18,7 @@ from ...core.errors import InputError
 from ...params.vehicle import Vehicle
 from . import defaults as d
 from .cells import FillArea, package_factor_for_energy
+from .space import battery_space
 
 
 @dataclass(frozen=True)
@@ -52,8 +53,6 @@ class PackageFactorFit:
 
 def fit_package_factors(vehicles: Iterable[Vehicle]) -> PackageFactorFit:
     """Fit package factors on vehicles with given gross energy and cell format."""
-    from .layout import PackagingOptions, _space
-
     per: dict[str, tuple[str, float]] = {}
     skipped: dict[str, str] = {}
     for v in vehicles:
@@ -61,14 +60,14 @@ def fit_package_factors(vehicles: Iterable[Vehicle]) -> PackageFactorFit:
             skipped[v.id] = "gross energy or cell format estimated"
             continue
         try:
-            sp = _space(v, PackagingOptions())
+            sp = battery_space(v)
         except InputError as exc:
             skipped[v.id] = f"package does not close: {exc}"
             continue
         fmt = v.battery.cell_format.value
         n = v.battery.cells_series * v.battery.cells_parallel
-        f = package_factor_for_energy([FillArea(a.name, a.length_m, a.width_m) for a in sp["areas"]], n, fmt,
-                                      sp["cell_height_m"], v.battery.gross_energy_j)  # fmt: skip
+        areas = [FillArea(a.name, a.length_m, a.width_m) for a in sp.areas]
+        f = package_factor_for_energy(areas, n, fmt, sp.cell_height_m, v.battery.gross_energy_j)
         if f is None:
             skipped[v.id] = "no package factor in 1.0-3.0 reproduces the gross energy"
             continue

@@ -1,10 +1,8 @@
-"""Electric machine and single-speed two-stage gearbox size and mass (seed 004 §3.2).
+"""Electric machine and single-speed two-stage gearbox size and mass (Rosenberger et al., §3.2).
 
-The machine is scaled from a reference machine of its type with seed 004 eq. 1,
-λ = (T_real / T_ref)^(1/3); all active dimensions scale with λ (torque ∝ D² L ∝ λ³, Pries & Hofmann), the
-housing keeps its wall thickness. This is the packaging-side fallback: when the powertrain issue's
-``evbench.components.machine.scaled`` (powertrain issue) is importable its ``scale_reference`` is used
-instead (see :func:`machine_geometry`).
+The machine is the reference machine of its type scaled with Rosenberger et al., eq. 1,
+λ = (T_real / T_ref)^(1/3) (:func:`evbench.components.machine.scaled.scale_reference`: the one set of
+reference machines).
 
 The gearbox follows the usual two-stage parallel-axis layout: stage ratios i1 = i2 = √i, centre distances
 from the stage output torque with the empirical rule a = K_A (T_out)^(1/3) (the cube-root law of gear
@@ -15,23 +13,22 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from enum import StrEnum
 
+from ...components.machine.scaled import scale_reference
 from . import defaults as d
 
-# Reference machines (assumption, typical 2020 traction machines): torque, stator outer diameter, active
-# (stack + end-winding) length, active mass; the housing adds a wall and end shields.
-REFERENCE_MACHINES = {
-    "PMSM": {"torque_nm": 250.0, "diameter_m": 0.200, "length_m": 0.170, "active_mass_kg": 30.0},
-    "IM": {"torque_nm": 300.0, "diameter_m": 0.230, "length_m": 0.190, "active_mass_kg": 42.0},
-    "EESM": {"torque_nm": 250.0, "diameter_m": 0.220, "length_m": 0.185, "active_mass_kg": 36.0},
-}
-HOUSING_WALL_M = 0.020  # radial housing + cooling jacket
-END_SHIELDS_M = 0.060  # both end shields + bearings + resolver, axial
-HOUSING_MASS_PER_M2_KG = 60.0  # aluminium housing mass per m^2 of outer surface, assumption
+
+class MachineOrientation(StrEnum):
+    """Where the machine sits relative to its axle (the gearbox output is on the axle)."""
+
+    FRONT = "front"
+    COAXIAL = "coaxial"
+    REAR = "rear"
+
 GEAR_CENTRE_K_M = 0.0115  # a = K (T_out [N m])^(1/3), m: ~0.18 m final stage at 4 kN m output, assumption
 GEAR_FACE_K_M = 0.0022  # gear face width b = K (T_out)^(1/3): 25-35 mm per stage, assumption
 GEARBOX_MASS_K_KG = 0.12  # m = K T_out^(2/3) incl. differential and housing (~23 kg at 2.7 kN m)
-INVERTER_MASS_PER_KW_KG = 0.07  # power electronics, assumption (~10 kg at 150 kW)
 
 
 @dataclass(frozen=True)
@@ -92,7 +89,7 @@ class DriveUnitPackage:
     """Machine + gearbox of one axle placed in the vehicle (x rearwards from the front axle, z up from ground)."""
 
     axle: str
-    orientation: str  # "front", "coaxial" or "rear" of the axle
+    orientation: MachineOrientation
     machine: MachineGeometry
     gearbox: GearboxGeometry
     inverter_mass_kg: float
@@ -109,31 +106,11 @@ class DriveUnitPackage:
 
 
 def machine_geometry(motor_type: str, peak_torque_nm: float, layout: str = "central") -> MachineGeometry:
-    """Scaled machine size and mass for one machine of ``peak_torque_nm`` (seed 004 eq. 1).
-
-    Uses :func:`evbench.components.machine.scaled.scale_reference` (the powertrain issue's scaling) when
-    it is importable, otherwise the local fallback references of this module.
-    """
-    try:
-        from ...components.machine.scaled import scale_reference
-    except ImportError:  # pragma: no cover - fallback for a tree without the powertrain scaling
-        scale_reference = None
-    if scale_reference is not None:
-        m = scale_reference(motor_type, peak_torque_nm, layout=layout)
-        return MachineGeometry(m.scale_factor, m.outer_diameter_m, m.outer_length_m, m.mass_kg,
-                               f"seed 004 eq. 1, {m.reference.name} (components.machine.scaled)")  # fmt: skip
-    return fallback_machine_geometry(motor_type, peak_torque_nm)
-
-
-def fallback_machine_geometry(motor_type: str, peak_torque_nm: float) -> MachineGeometry:
-    """Local eq.-1 scaling from :data:`REFERENCE_MACHINES` (used only without ``components.machine.scaled``)."""
-    ref = REFERENCE_MACHINES[motor_type]
-    lam = (peak_torque_nm / ref["torque_nm"]) ** (1.0 / 3.0)  # seed 004 eq. 1
-    dia = lam * ref["diameter_m"] + 2 * HOUSING_WALL_M
-    length = lam * ref["length_m"] + END_SHIELDS_M
-    surface = math.pi * dia * length + 2 * math.pi / 4 * dia**2
-    mass = ref["active_mass_kg"] * lam**3 + HOUSING_MASS_PER_M2_KG * surface
-    return MachineGeometry(lam, dia, length, mass, f"seed 004 eq. 1 from the local {motor_type} reference")
+    """Scaled machine size and mass for one machine of ``peak_torque_nm`` (Rosenberger et al., eq. 1)."""
+    m = scale_reference(motor_type, peak_torque_nm, layout=layout)
+    return MachineGeometry(m.scale_factor, m.outer_diameter_m, m.outer_length_m, m.mass_kg,
+                           f"Rosenberger et al. eq. 1, {m.reference.name} (components.machine.scaled)",
+    )
 
 
 def gearbox_geometry(motor_torque_nm: float, ratio: float) -> GearboxGeometry:
@@ -153,20 +130,21 @@ def gearbox_geometry(motor_torque_nm: float, ratio: float) -> GearboxGeometry:
 
 def place_drive_unit(
     axle: str,
-    orientation: str,
+    orientation: MachineOrientation | str,
     axle_x_m: float,
     axle_z_m: float,
     machine: MachineGeometry,
     gearbox: GearboxGeometry,
     inverter_mass_kg: float,
 ) -> DriveUnitPackage:
-    """Place machine + gearbox at an axle; ``orientation`` = machine "front"/"coaxial"/"rear" of the axle."""  # fmt: skip
+    """Place machine + gearbox at an axle; ``orientation``: machine front of, coaxial with or rear of the axle."""
+    orientation = MachineOrientation(orientation)
     r_m = machine.diameter_m / 2
     r_g = gearbox.wheel_diameter_m / 2 + d.GEARBOX_HOUSING_M
-    if orientation == "coaxial":
+    if orientation == MachineOrientation.COAXIAL:
         cx, cz = axle_x_m, axle_z_m
     else:
-        sign = -1.0 if orientation == "front" else 1.0
+        sign = -1.0 if orientation == MachineOrientation.FRONT else 1.0
         off = gearbox.axis_offset_m
         cx = axle_x_m + sign * off * math.cos(d.MACHINE_AXIS_ELEVATION_RAD)
         cz = axle_z_m + off * math.sin(d.MACHINE_AXIS_ELEVATION_RAD)

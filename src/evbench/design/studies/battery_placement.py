@@ -25,7 +25,7 @@ import numpy as np
 from ...models.roll import roll_stiffness_budget
 from ...params.vehicle import Vehicle
 from ..chassis_adaption import DesignTargets, design_chassis
-from ..mass_cg import Component, MassRollup, apply_rollup, mass_rollup
+from ..mass.rollup import Component, MassRollup, apply_rollup, mass_rollup
 from ._common import default_targets as _default_targets
 from ._common import finite
 
@@ -46,7 +46,7 @@ def four_pack_rollup(rollup: MassRollup, vehicle: Vehicle) -> MassRollup:
     side = math.sqrt(bat.length_m * bat.width_m / 4.0)  # square footprint, same stack height
     comps = [c for c in rollup.components if c.name != "battery"]
     l = rollup.wheelbase_m  # noqa: E741
-    from ..mass_cg import BATTERY_SIDE_CLEARANCE_M
+    from ..mass.rollup import BATTERY_SIDE_CLEARANCE_M
 
     half_width = vehicle.dimensions.width_m / 2
     for axle in ("front", "rear"):

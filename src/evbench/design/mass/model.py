@@ -1,19 +1,17 @@
-"""Gravimetric model of the reference vehicle (seed 004 §2.1.4, §2.2.2): component masses from regressions
+"""Gravimetric model of the reference vehicle (Rosenberger et al., §2.1.4, §2.2.2): component masses from regressions
 on dimensions and powertrain, iterated to convergence with the battery.
 
 Components of the curb mass:
 
-* **battery** = cell mass (gross energy / mean gravimetric density of the cell format, ``data/cells.yaml``)
-  / cell-to-pack mass ratio (housing, cooling, BMS, wiring);
-* **drive units** = scaled machine(s) (seed 004 eq. 1) + two-stage gearbox + inverter
-  (:mod:`evbench.design.packaging.drive_unit`);
+* **battery** and **drive units** (machines, gearbox, inverter): the component mass rules of
+  :mod:`evbench.design.mass.rules`;
 * **secondary (mass-dependent) chassis share** = ``SECONDARY_MASS_SHARE`` × curb mass (suspension, brakes,
   wheels and tyres, body reinforcement grow with the mass they carry: the reason for the iteration);
 * **body and the rest** = linear regression on footprint L103 × W103 and height H100, fitted on the fleet:
   ``(1 - s) m_curb - m_battery - m_drive_units = b0 + b1 (L103 W103) + b2 H100``; regressors whose
-  t-test is not significant at 5 % are eliminated (backward elimination, seed 004 §2.2.2).
+  t-test is not significant at 5 % are eliminated (backward elimination, Rosenberger et al. §2.2.2).
 
-The regression is validated as in seed 004 §2.2.2 with the F-test (whole model) and t-tests (each
+The regression is validated as in Rosenberger et al. §2.2.2 with the F-test (whole model) and t-tests (each
 coefficient); :class:`MassModelFit` carries coefficients, standard errors, t and p values, R², adjusted R²,
 F and its p value. Only vehicles with a *given* curb mass enter the fit; refit on your own fleet with
 :func:`fit_mass_model`. Prediction iterates m ← body + battery + drive units + s·m to |Δm| < 0.01 kg.
@@ -28,22 +26,21 @@ from functools import cache
 
 import numpy as np
 
-from ..core.errors import InputError
-from ..params.vehicle import DriveLayout, Vehicle
-from .packaging.cells import format_statistics
-from .packaging.drive_unit import INVERTER_MASS_PER_KW_KG, gearbox_geometry, machine_geometry
+from ...core.errors import InputError
+from ...core.result import Result, clean_json, finite_metrics
+from ...params.vehicle import Vehicle
+from .rules import battery_pack_mass_kg, drive_units_mass_kg
 
-CELL_TO_PACK_MASS_RATIO = 0.70  # cell mass / pack mass of 2018-22 BEV packs (0.6-0.75), assumption
 SECONDARY_MASS_SHARE = 0.10  # mass-dependent chassis share of the curb mass, assumption (lightweight-design rule)
-#: candidate regressors of the body-and-rest mass; insignificant ones are eliminated (seed 004 §2.2.2)
+#: candidate regressors of the body-and-rest mass; insignificant ones are eliminated (Rosenberger et al. §2.2.2)
 CANDIDATE_REGRESSORS = ("footprint_m2", "height_m")
 SIGNIFICANCE_ALPHA = 0.05  # t-test level for keeping a regressor
 MIN_FIT_VEHICLES = 5
 
 
 @dataclass(frozen=True)
-class MassModelFit:
-    """OLS fit of the body-and-rest mass with its statistics (seed 004 §2.2.2: F- and t-tests)."""
+class MassModelFit(Result):
+    """OLS fit of the body-and-rest mass with its statistics (Rosenberger et al. §2.2.2: F- and t-tests)."""
 
     regressors: tuple[str, ...]
     coefficients: tuple[float, ...]  # intercept first
@@ -65,16 +62,37 @@ class MassModelFit:
         x = _features(vehicle)
         return self.coefficients[0] + sum(c * x[r] for c, r in zip(self.coefficients[1:], self.regressors, strict=True))
 
-    def table(self) -> list[dict[str, float | str]]:
-        """Coefficient table (term, value, std error, t, p)."""
+    def coefficient_rows(self) -> list[dict[str, float | str]]:
+        """Coefficient table rows (term, value, std error, t, p)."""
         names = ("intercept", *self.regressors)
-        return [{"term": n, "value": c, "std_error": s, "t": t, "p": p}
-                for n, c, s, t, p in zip(names, self.coefficients, self.std_errors, self.t_values, self.p_values,
-                                         strict=True)]  # fmt: skip
+        columns = zip(names, self.coefficients, self.std_errors, self.t_values, self.p_values, strict=True)
+        return [{"term": n, "value": c, "std_error": s, "t": t, "p": p} for n, c, s, t, p in columns]
+
+    def table(self) -> list[dict[str, float | str]]:
+        """Deprecated alias of :meth:`coefficient_rows`."""
+        return self.coefficient_rows()
+
+    @property
+    def metrics(self) -> dict[str, float]:
+        """Fit statistics: R², adjusted R², F and its p value, number of vehicles."""
+        return finite_metrics({"r2": self.r2, "r2_adjusted": self.r2_adjusted, "f_value": self.f_value,
+                               "f_p_value": self.f_p_value, "n": self.n})
+
+    def to_dataframe(self):
+        """One row per coefficient (term, value, std error, t, p)."""
+        import pandas as pd
+
+        return pd.DataFrame(self.coefficient_rows())
+
+    def to_json(self) -> dict:
+        """Coefficients, statistics, dropped regressors and notes."""
+        return clean_json({"status": str(self.status), "metrics": self.metrics, "regressors": list(self.regressors),
+                           "coefficients": self.coefficient_rows(), "dropped": list(self.dropped),
+                           "vehicles": list(self.vehicle_ids), "notes": list(self.notes)})
 
 
 @dataclass(frozen=True)
-class MassBreakdown:
+class MassBreakdown(Result):
     """Component masses of one vehicle (kg) and the iteration that closed them."""
 
     battery_kg: float
@@ -88,29 +106,21 @@ class MassBreakdown:
         """Sum of the components, kg."""
         return self.battery_kg + self.drive_units_kg + self.secondary_kg + self.body_kg
 
-    def as_dict(self) -> dict[str, float]:
+    @property
+    def metrics(self) -> dict[str, float]:
         """Components and total, kg."""
         return {"battery_kg": self.battery_kg, "drive_units_kg": self.drive_units_kg,
-                "secondary_kg": self.secondary_kg, "body_kg": self.body_kg, "curb_mass_kg": self.curb_mass_kg}  # fmt: skip
+                "secondary_kg": self.secondary_kg, "body_kg": self.body_kg, "curb_mass_kg": self.curb_mass_kg}
 
+    def as_dict(self) -> dict[str, float]:
+        """Deprecated alias of :attr:`metrics`."""
+        return self.metrics
 
-def battery_pack_mass_kg(gross_energy_j: float, cell_format: str) -> float:
-    """Pack mass from gross energy: cells (mean gravimetric density of the format) / cell-to-pack ratio, kg."""
-    return gross_energy_j / format_statistics(cell_format).gravimetric_density_j_per_kg / CELL_TO_PACK_MASS_RATIO
+    def to_dataframe(self):
+        """One row per component, kg."""
+        import pandas as pd
 
-
-def drive_units_mass_kg(vehicle: Vehicle) -> float:
-    """Machines (eq. 1 scaling) + gearboxes + inverters of all drive units, kg."""
-    total = 0.0
-    for du in vehicle.drive_units:
-        if du.layout == DriveLayout.IN_WHEEL:
-            m = machine_geometry(du.motor_type.value, du.peak_torque_nm / 2, layout="in_wheel")
-            total += 2 * m.mass_kg
-        else:
-            total += machine_geometry(du.motor_type.value, du.peak_torque_nm).mass_kg
-            total += gearbox_geometry(du.peak_torque_nm, du.gear_ratio).mass_kg
-        total += INVERTER_MASS_PER_KW_KG * du.peak_power_w / 1e3
-    return total
+        return pd.DataFrame([{"component": k, "mass_kg": v} for k, v in self.metrics.items()])
 
 
 def _features(v: Vehicle) -> dict[str, float]:
@@ -185,7 +195,7 @@ def _ols(kept, rows, ys, ids, notes, dropped) -> MassModelFit:
 @cache
 def shipped_mass_model() -> MassModelFit:
     """Mass model fitted on the built-in fleet (computed once)."""
-    from ..params import builtin_vehicles
+    from ...params import builtin_vehicles
 
     return fit_mass_model(builtin_vehicles().values())
 

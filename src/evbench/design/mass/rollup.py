@@ -1,21 +1,21 @@
-"""Component mass roll-up, battery positioning, CG and inertia (seed 000 §3.2-3.3).
+"""Component mass roll-up, battery positioning, CG and inertia (Angerer et al. 2019, §3.2-3.3).
 
 The vehicle is split into lumped components, each a uniform box with a position (x rearward from the front
 axle, z up from the ground, y = 0: the roll-up is symmetric):
 
 * **glider** (body, interior, chassis, test load; everything not listed below), a box of the vehicle's
   length x width x (height - ground clearance);
-* **battery** pack (mass from ``design/mass_model.py``) as its cell stacks: seed 000 §3.3 — 100 mm side clearance to the outer sill on each side, 100 mm stack
+* **battery** pack (mass from ``design/mass/rules.py``) as its cell stacks: Angerer et al. (2019) §3.3 — 100 mm side clearance to the outer sill on each side, 100 mm stack
   height, length from the gross energy and a volumetric energy density; auxiliaries (BMS, contactors)
   belong to the glider;
-* **drive units**: machine + gearbox + inverter mass of ``design/mass_model.py`` (packaging layer), on their
+* **drive units**: machine + gearbox + inverter mass of ``design/mass/rules.py`` (packaging layer), on their
   axle; in-wheel machines are unsprung and counted with the wheels;
 * **four wheels** (unsprung masses from ``vehicle.chassis``, in-wheel machines included) at the wheel centres.
 
 The glider's CG is *calibrated* so that, with the battery in its reference position (centred between the
 axles), the roll-up reproduces the vehicle's test mass, front axle load fraction and CG height exactly. The
 battery is then moved longitudinally between the axles (within the package bounds) to reach a target load
-distribution (default 50/50, seed 000 §3.3); CG and inertias follow from the component positions.
+distribution (default 50/50, Angerer et al. (2019) §3.3); CG and inertias follow from the component positions.
 
 Validity check of the yaw inertia (assumption, the seed's reference [27] is not available): the *dynamic
 index* k_z^2 / (a b) of passenger cars lies between 0.8 and 1.2 (Milliken & Milliken, RCVD ch. 5; the
@@ -26,13 +26,16 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import ClassVar
 
-from ..core.errors import InputError
-from ..params.vehicle import DriveLayout, Vehicle
+from ...core.errors import InputError
+from ...core.result import Result
+from ...params.vehicle import DriveLayout, Vehicle
+from .rules import drive_unit_mass_kg, vehicle_battery_mass_kg
 
 # --- named assumptions -----------------------------------------------------------------------------------
-BATTERY_SIDE_CLEARANCE_M = 0.10  # seed 000 §3.3: battery to outer end of the side skirts, each side
-BATTERY_STACK_HEIGHT_M = 0.10  # seed 000 §3.3: cell-stack height
+BATTERY_SIDE_CLEARANCE_M = 0.10  # Angerer et al. (2019) §3.3: battery to outer end of the side skirts, each side
+BATTERY_STACK_HEIGHT_M = 0.10  # Angerer et al. (2019) §3.3: cell-stack height
 BATTERY_UNDERBODY_GAP_M = 0.02  # pack floor above the ground clearance plane (assumption)
 BATTERY_VOLUMETRIC_WH_PER_L = 330.0  # cell-stack level energy density (assumption; 2020 NMC pouch/cyl.)
 DYNAMIC_INDEX_RANGE = (0.8, 1.2)  # published range of k_z^2/(a b) for passenger cars (RCVD)
@@ -59,12 +62,14 @@ class Component:
 
 
 @dataclass(frozen=True)
-class MassRollup:
+class MassRollup(Result):
     """Components, totals, CG, inertias and the battery's allowed range.
 
     Inertias: ``yaw_inertia_kgm2`` of the whole vehicle about z through the CG; ``roll_inertia_kgm2`` and
     ``pitch_inertia_kgm2`` of the sprung mass about x and y through the sprung CG (as in ``params.Chassis``).
     """
+
+    plotter: ClassVar[str] = "evbench.report.design:plot_rollup"
 
     components: tuple[Component, ...]
     wheelbase_m: float
@@ -191,36 +196,14 @@ class MassRollup:
         comps = tuple(Component(**{**c.__dict__, "x_m": x}) if c.name == "battery" else c for c in self.components)
         return MassRollup(comps, self.wheelbase_m, self.battery_x_bounds_m)
 
-    def plot(self):
-        """Side view of the components (boxes) and the CG; returns (fig, ax)."""
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        from matplotlib.patches import Rectangle
-
-        fig, ax = plt.subplots(figsize=(8, 3))
-        for c in self.components:
-            ax.add_patch(Rectangle((c.x_m - c.length_m / 2, c.z_m - c.height_m / 2), c.length_m, c.height_m,
-                                   fill=False, lw=1.0))  # fmt: skip
-            ax.annotate(c.name, (c.x_m, c.z_m), fontsize=7, ha="center")
-        ax.plot([self.cg_x_m], [self.cg_height_m], "k+", ms=12)
-        ax.set_xlabel("x behind front axle / m")
-        ax.set_ylabel("z / m")
-        ax.set_aspect("equal")
-        ax.autoscale()
-        return fig, ax
-
 
 def battery_mass_kg(vehicle: Vehicle) -> float:
-    """Pack mass from the packaging layer's mass model (cells of the format / cell-to-pack ratio), kg."""
-    from .mass_model import battery_pack_mass_kg
-
-    return battery_pack_mass_kg(vehicle.battery.gross_energy_j, vehicle.battery.cell_format.value)
+    """Pack mass of the component mass rules (cells of the format / cell-to-pack ratio), kg."""
+    return vehicle_battery_mass_kg(vehicle)
 
 
 def battery_box_m(vehicle: Vehicle) -> tuple[float, float, float]:
-    """(length, width, height) of the cell stacks, m (seed 000 §3.3: 100 mm side clearance, 100 mm high)."""
+    """(length, width, height) of the cell stacks, m (Angerer et al. (2019) §3.3: 100 mm side clearance, 100 mm high)."""
     width = vehicle.dimensions.width_m - 2.0 * BATTERY_SIDE_CLEARANCE_M
     volume_m3 = vehicle.battery.gross_energy_j / 3600.0 / BATTERY_VOLUMETRIC_WH_PER_L / 1000.0
     return volume_m3 / (width * BATTERY_STACK_HEIGHT_M), width, BATTERY_STACK_HEIGHT_M
@@ -228,14 +211,12 @@ def battery_box_m(vehicle: Vehicle) -> tuple[float, float, float]:
 
 def drive_unit_masses_kg(vehicle: Vehicle) -> dict[str, tuple[float, bool]]:
     """Per axle: (sprung drive-unit mass, kg; whether it is in-wheel), from the packaging layer's mass model
-    (machine, gearbox, inverter). In-wheel machines are unsprung and already part of
+    (machine, gearbox, inverter; ``design/mass/rules.py``). In-wheel machines are unsprung and already part of
     ``chassis.<axle>.unsprung_mass_kg``, so they contribute 0 sprung mass here."""
-    from .mass_model import drive_units_mass_kg
-
     out: dict[str, tuple[float, bool]] = {}
     for du in vehicle.drive_units:
         in_wheel = du.layout == DriveLayout.IN_WHEEL
-        m = 0.0 if in_wheel else drive_units_mass_kg(vehicle.model_copy(update={"drive_units": (du,)}))
+        m = 0.0 if in_wheel else drive_unit_mass_kg(du)
         out[du.axle.value] = (m, in_wheel)
     return out
 
@@ -314,7 +295,7 @@ def inertia_changes(rollup: MassRollup) -> dict[str, float]:
 
 def apply_rollup(vehicle: Vehicle, rollup: MassRollup) -> Vehicle:
     """Vehicle with the roll-up's load split, CG height and inertias (marked in ``estimated``)."""
-    return vehicle.with_changes(inertia_changes(rollup), note="design.mass_cg: component roll-up (seed 000 §3.3)")
+    return vehicle.with_changes(inertia_changes(rollup), note="design.mass: component roll-up (Angerer et al. 2019, §3.3)")
 
 
 def point_mass_yaw_inertia_kgm2(mass_kg: float, a_m: float, b_m: float) -> float:

@@ -1,0 +1,24 @@
+"""Masses of a BEV concept: ONE set of component mass rules (:mod:`.rules`), the regression mass model of
+the reference vehicle (:mod:`.model`, Rosenberger et al.) and the component roll-up with CG and inertias
+(:mod:`.rollup`, Angerer et al. 2019). Names are re-exported lazily."""
+
+from __future__ import annotations
+
+from importlib import import_module
+
+_EXPORTS = {
+    "CELL_TO_PACK_MASS_RATIO": "rules", "INVERTER_MASS_PER_KW_KG": "rules", "battery_pack_mass_kg": "rules",
+    "drive_unit_mass_kg": "rules", "drive_units_mass_kg": "rules", "gearbox_mass_kg": "rules",
+    "inverter_mass_kg": "rules", "machines_mass_kg": "rules", "vehicle_battery_mass_kg": "rules",
+    "MassBreakdown": "model", "MassModelFit": "model", "fit_mass_model": "model", "predict_mass": "model",
+    "shipped_mass_model": "model",
+    "Component": "rollup", "MassRollup": "rollup", "apply_rollup": "rollup", "inertia_changes": "rollup",
+    "mass_rollup": "rollup", "position_battery": "rollup",
+}
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name: str):
+    if name not in _EXPORTS:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(import_module(f".{_EXPORTS[name]}", __name__), name)
