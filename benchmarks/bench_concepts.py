@@ -8,12 +8,12 @@ from harness import Case
 
 def cases() -> list[Case]:
     import evbench
+    from evbench.concepts.battery_placement import run_battery_placement
+    from evbench.concepts.ev_conversion import run_ev_conversion
+    from evbench.concepts.in_wheel import run_in_wheel
+    from evbench.concepts.parameter_adaption import run_parameter_adaption
     from evbench.design.chassis_adaption import DesignTargets, UndersteerModel, design_chassis
     from evbench.design.mass.rollup import mass_rollup, position_battery
-    from evbench.design.studies.battery_placement import run_battery_placement
-    from evbench.design.studies.ev_conversion import run_ev_conversion
-    from evbench.design.studies.in_wheel import run_in_wheel
-    from evbench.design.studies.parameter_adaption import run_parameter_adaption
 
     ms = evbench.load_vehicle("tesla_ms_85d_2015")
     single = DesignTargets(understeer_model=UndersteerModel.SINGLE_TRACK)
@@ -23,8 +23,8 @@ def cases() -> list[Case]:
             "mass roll-up + battery positioning (Model S)",
             lambda: position_battery(mass_rollup(ms), 0.5),
             target_s=0.005,
-        ),  # fmt: skip
-        Case("design_chassis, seed single-track toe (Model S)", lambda: design_chassis(ms, single), target_s=0.05),
+        ),
+        Case("design_chassis, single-track toe (Angerer et al. 2019) (Model S)", lambda: design_chassis(ms, single), target_s=0.05),
         Case("design_chassis, quasi-static toe (default)", lambda: design_chassis(ms), target_s=0.2),
         Case("design_chassis, double-track calibrated", lambda: design_chassis(ms, dt), target_s=5.0, repeats=3),
         Case(
@@ -32,13 +32,13 @@ def cases() -> list[Case]:
             lambda: run_parameter_adaption(ms, model="quasi_static"),
             target_s=5.0,
             repeats=3,
-        ),  # fmt: skip
+        ),
         Case(
             "study parameter-adaption, double_track",
             lambda: run_parameter_adaption(ms, model="double_track"),
             target_s=60.0,
             repeats=1,
-        ),  # fmt: skip
+        ),
         Case("study in-wheel (Model 3 SR+)", run_in_wheel, target_s=30.0, repeats=1),
         Case("study battery-placement (Zoe)", run_battery_placement, target_s=10.0, repeats=1),
         Case("study ev-conversion (e-208, 4 x 20 s 7-DOF)", run_ev_conversion, target_s=20.0, repeats=1),

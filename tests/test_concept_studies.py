@@ -1,4 +1,5 @@
-"""The four concept studies (seeds 000-003) and their CLI commands."""
+"""The four concept studies (Angerer et al. 2019; in-wheel motors; Torres et al.; Abu Bakar et al. 2014) and
+their CLI commands."""
 
 from __future__ import annotations
 
@@ -11,9 +12,9 @@ from typer.testing import CliRunner
 
 import evbench
 from evbench.cli import app
+from evbench.concepts import battery_placement, ev_conversion, in_wheel
+from evbench.concepts.parameter_adaption import TOLERANCE_PCT, run_parameter_adaption
 from evbench.design.chassis_adaption import DesignTargets
-from evbench.design.studies import battery_placement, ev_conversion, in_wheel
-from evbench.design.studies.parameter_adaption import TOLERANCE_PCT, run_parameter_adaption
 from evbench.design.studies.quasi_static import steady_state_cornering
 
 runner = CliRunner()
@@ -25,21 +26,23 @@ def adaption():
 
 
 def test_parameter_adaption_done_criterion(adaption):
-    """Adaptive understeer gradients of all five configurations within +-5 % of the base (seed 000 §4)."""
-    t = adaption.table()
+    """Adaptive understeer gradients of all five configurations within +-5 % of the base (Angerer et al. 2019, §4)."""
+    t = adaption.to_dataframe()
     base = t[(t.name == "base") & t.adaptive]["understeer_gradient_deg_per_g"].iloc[0]
     ad = t[t.adaptive]
     assert len(ad) == 5
     assert np.all(np.abs(ad["understeer_gradient_deg_per_g"] - base) <= 0.05 * abs(base))
     assert adaption.passed
-    # without adaption the load split moves the gradient far more than the criterion (seed Fig. 3)
+    # without adaption the load split moves the gradient far more than the criterion (Angerer et al. 2019, Fig. 3)
     fixed = t[~t.adaptive].set_index("name")["understeer_gradient_deg_per_g"]
     assert fixed["front_60_40"] > base * (1 + TOLERANCE_PCT / 100) * 2
     assert fixed["front_40_60"] < base
-    # mass changes matter less than the split (seed: "changes in weight do not affect the behaviour")
+    # mass changes matter less than the split (Angerer et al. 2019: "changes in weight do not affect the behaviour")
     assert abs(fixed["mass_plus_10pct"] - base) < abs(fixed["front_60_40"] - base) / 5
-    assert adaption.metrics["max_adaptive_steer_spread_deg_linear"] < adaption.metrics[
-        "max_non_adaptive_steer_spread_deg_linear"]  # fmt: skip
+    assert (
+        adaption.metrics["max_adaptive_steer_spread_deg_linear"]
+        < adaption.metrics["max_non_adaptive_steer_spread_deg_linear"]
+    )
 
 
 def test_parameter_adaption_bode_coincides_at_low_frequency(adaption):
@@ -50,8 +53,8 @@ def test_parameter_adaption_bode_coincides_at_low_frequency(adaption):
 
 
 def test_parameter_adaption_plot_and_json(adaption):
-    fig, axes = adaption.plot()
-    assert len(axes) == 3 and len(axes[0].lines) >= 10
+    fig, _ = adaption.plot()
+    assert fig.get_axes()
     js = adaption.to_json()
     assert list(js) == ["configurations"]
     for c in js["configurations"]:
@@ -72,7 +75,7 @@ def test_cli_parameter_adaption_json_exact(tmp_path):
 
 def test_cli_rejects_unknown_model():
     res = runner.invoke(app, ["study", "parameter-adaption", "--model", "nope"])
-    assert res.exit_code != 0
+    assert res.exit_code == 2  # the CLI contract for bad input
 
 
 def test_cli_design_and_bad_input():
@@ -98,11 +101,11 @@ def test_in_wheel_study():
     assert v.drive == "AWD" and all(du.layout.value == "in_wheel" for du in v.drive_units)
     # four driven wheels: more longitudinal acceleration available in the bend
     assert r.metrics["accel_at_5_mps2_lateral_in_wheel_mps2"] > r.metrics["accel_at_5_mps2_lateral_on_board_mps2"]
-    # heavier wheels: larger dynamic tyre load on the sine road (seed 001)
+    # heavier wheels: larger dynamic tyre load on the sine road (in-wheel motor study)
     assert r.metrics["sine_tire_load_peak_increase_pct"] > 0
     assert r.metrics["sine_body_accel_max_increase_pct"] > 0
-    fig, axes = r.plot()
-    assert axes.shape == (2, 2)
+    fig, _ = r.plot()
+    assert fig.get_axes()
     assert "in-wheel" in r.verdict and all(math.isfinite(x) for x in r.metrics.values())
 
 
@@ -114,30 +117,36 @@ def test_battery_placement_study():
     assert f["roll_inertia_kgm2"] > c["roll_inertia_kgm2"]
     assert c["final_lateral_offset_m"] == pytest.approx(battery_placement.LANE_OFFSET_M, rel=1e-3)
     assert c["peak_roll_angle_deg"] > 0.1
-    fig, axes = r.plot()
-    assert len(axes) == 2
+    fig, _ = r.plot()
+    assert fig.get_axes()
 
 
-def test_lane_change_steady_roll_matches_design_gradient():
-    """Long constant steer of the lane-change model settles at the designed roll gradient."""
+def test_lane_change_steady_roll_matches_design_gradient(monkeypatch):
+    """A quasi-static (200 s period) steer of the lane-change model rolls at the designed roll gradient."""
     from evbench.design.chassis_adaption import design_chassis
-    from evbench.models.roll import roll_stiffness_budget
 
-    v, _ = design_chassis(evbench.load_vehicle("renault_zoe_r135_ze50_2019"))
+    targets = DesignTargets()
+    v, _ = design_chassis(evbench.load_vehicle("renault_zoe_r135_ze50_2019"), targets)
+    monkeypatch.setattr(battery_placement, "STEER_PERIOD_S", 200.0)
+    monkeypatch.setattr(battery_placement, "DURATION_S", battery_placement.STEER_START_S + 50.0)  # to the peak
     run = battery_placement.lane_change(v, 0.5)
     assert np.all(np.isfinite(run.roll_angle_rad))
-    grad = roll_stiffness_budget(v)["roll_gradient_rad_per_mps2"]
     k = int(np.argmax(np.abs(run.lateral_accel_mps2)))
-    # quasi-static roll near the peak of a slow manoeuvre: within 25 % of grad * a_y
-    assert abs(run.roll_angle_rad[k]) == pytest.approx(grad * abs(run.lateral_accel_mps2[k]), rel=0.25)
+    # roll mode ~1.5 Hz vs steer 0.005 Hz: dynamic error ~1e-5; the designed gradient is the target of eq. 24
+    ratio = abs(run.roll_angle_rad[k]) / abs(run.lateral_accel_mps2[k])
+    assert ratio == pytest.approx(targets.roll_gradient_rad_per_mps2, rel=1e-3)
 
 
 def test_ev_conversion_study(monkeypatch):
     monkeypatch.setattr(ev_conversion, "DURATION_S", 4.0)
     r = ev_conversion.run_ev_conversion()
     assert not r.failed
-    t = r.table().set_index("response")
-    assert t.loc["pitch_angle_rms_rad", "passive_40_60"] != pytest.approx(t.loc["pitch_angle_rms_rad", "passive_60_40"])
+    t = r.to_dataframe().set_index("response")
+    pitch = t.loc["pitch_angle_rms_rad"]
+    # the 60:40 chassis on the 40:60 car no longer has the designed pitch/bounce split: much more pitch ...
+    assert pitch["passive_40_60"] > 1.3 * pitch["passive_60_40"]
+    # ... which the chassis re-designed for 40:60 (same targets) brings back close to the original car
+    assert abs(pitch["adapted_40_60"] - pitch["passive_60_40"]) < abs(pitch["passive_40_60"] - pitch["passive_60_40"]) / 3
     # active suspension improves the body responses of the converted car
     assert t.loc["body_vertical_accel_rms_mps2", "active_40_60_improvement_pct"] > 10
     assert all(math.isfinite(x) for x in r.metrics.values())

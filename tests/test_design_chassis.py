@@ -1,4 +1,4 @@
-"""Mass/CG/inertia roll-up and the seed-000 chassis adaption: targets met on the models, idempotence."""
+"""Mass/CG/inertia roll-up and the Angerer et al. (2019) chassis adaption: targets met on the models, idempotence."""
 
 from __future__ import annotations
 
@@ -57,8 +57,9 @@ def test_inertia_validity_flag():
 
     r = mass_rollup(evbench.load_vehicle("tesla_ms_85d_2015"))
     assert r.inertia_valid
-    stretched = tuple(dataclasses.replace(c, length_m=3 * c.length_m) if c.name == "glider" else c
-                      for c in r.components)  # fmt: skip
+    stretched = tuple(
+        dataclasses.replace(c, length_m=3 * c.length_m) if c.name == "glider" else c for c in r.components
+    )
     bad = MassRollup(stretched, r.wheelbase_m, r.battery_x_bounds_m)
     assert bad.dynamic_index > 1.2 and not bad.inertia_valid
 
@@ -80,8 +81,7 @@ def test_inertia_closed_form_point_masses():
     v = evbench.load_vehicle("tesla_ms_85d_2015")
     r = mass_rollup(v)
     x0 = r.cg_x_m
-    manual = sum(c.mass_kg * ((c.length_m**2 + c.width_m**2) / 12 + (c.x_m - x0) ** 2 + c.y_m**2)
-                 for c in r.components)  # fmt: skip
+    manual = sum(c.mass_kg * ((c.length_m**2 + c.width_m**2) / 12 + (c.x_m - x0) ** 2 + c.y_m**2) for c in r.components)
     assert r.yaw_inertia_kgm2 == pytest.approx(manual, rel=1e-12)
     moved = apply_rollup(v, position_battery(r, 0.48))
     assert moved.mass.front_axle_load_frac == pytest.approx(0.48, abs=1e-9)
@@ -129,9 +129,9 @@ def test_body_frequencies_on_ride_model(designed, vid):
     f_f, f_r = axle_frequencies_hz(1.4, lam, 1.15)
     got_f, _ = rm.quarter_car_natural_frequencies_hz(p.quarter_car(0))
     got_r, _ = rm.quarter_car_natural_frequencies_hz(p.quarter_car(2))
-    assert got_f == pytest.approx(f_f, rel=0.03)
-    assert got_r == pytest.approx(f_r, rel=0.03)
-    assert total_frequency_hz(got_f, got_r, lam) == pytest.approx(1.4, rel=0.03)
+    assert got_f == pytest.approx(f_f, rel=1e-6)
+    assert got_r == pytest.approx(f_r, rel=1e-6)
+    assert total_frequency_hz(got_f, got_r, lam) == pytest.approx(1.4, rel=1e-6)
     heave, _ = rm.body_bounce_and_wheel_hop_hz(p)  # 7-DOF heave mode (pitch-coupled): near the eq. 4 total
     assert heave == pytest.approx(1.4, rel=0.05)
 
@@ -147,7 +147,7 @@ def test_damping_targets(designed, vid):
     p = full_car_from_vehicle(v).quarter_car(0)
     k_ride = susp.ride_rate(p.spring_n_per_m, p.tire_stiffness_n_per_m)
     zeta = p.damper_ns_per_m / (2 * math.sqrt(k_ride * p.sprung_mass_kg))
-    assert zeta == pytest.approx(rep.intermediate["damping_ratio_front"], rel=0.03)
+    assert zeta == pytest.approx(rep.intermediate["damping_ratio_front"], rel=1e-6)
 
 
 @pytest.mark.parametrize("vid", IDS)
@@ -157,16 +157,16 @@ def test_roll_and_understeer_gradients_on_models(designed, vid):
     target_roll_deg_per_g = t.roll_gradient_deg_s2_per_m * G_MPS2
     b = roll_stiffness_budget(v)
     closed = susp.roll_gradient(rep.intermediate["sprung_mass_kg"], b["roll_arm_m"], b["total"])
-    assert math.degrees(closed) * G_MPS2 == pytest.approx(target_roll_deg_per_g, rel=0.03)
+    assert math.degrees(closed) * G_MPS2 == pytest.approx(target_roll_deg_per_g, rel=1e-6)
     curve = steady_state_cornering(v)
-    assert curve.metrics["roll_gradient_deg_per_g"] == pytest.approx(target_roll_deg_per_g, rel=0.03)
+    assert curve.metrics["roll_gradient_deg_per_g"] == pytest.approx(target_roll_deg_per_g, rel=1e-6)
     ku1_deg_per_g = math.degrees(t.reference_understeer_gradient_s2_per_m) * G_MPS2
-    assert curve.metrics["understeer_gradient_deg_per_g"] == pytest.approx(ku1_deg_per_g, rel=0.03)
+    assert curve.metrics["understeer_gradient_deg_per_g"] == pytest.approx(ku1_deg_per_g, rel=1e-6)
     assert rep.all_met
     assert v.chassis.front.anti_roll_bar_nm_per_rad >= 0 and v.chassis.rear.anti_roll_bar_nm_per_rad >= 0
 
 
-def test_single_track_route_of_the_seed_meets_its_own_model():
+def test_single_track_route_of_the_paper_meets_its_own_model():
     v = evbench.load_vehicle("tesla_m3_srp_2021")
     t = DesignTargets(understeer_model=UndersteerModel.SINGLE_TRACK)
     d, rep = design_chassis(v, t)
@@ -206,8 +206,9 @@ def test_targets_are_validated():
 
 
 def test_double_track_calibration_meets_targets_on_the_handling_model():
-    """Roll and understeer gradient measured by the handling layer's ISO 4138 ramp steer within 3 %."""
-    pytest.importorskip("evbench.maneuvers.handling")
+    """Roll and understeer gradient measured by the handling layer's ISO 4138 ramp steer within the
+    calibration tolerance of the design."""
+    from evbench.design.chassis.calibration import CALIBRATION_TOLERANCE
     from evbench.maneuvers.handling import RampSteer
 
     t = DesignTargets(understeer_model=UndersteerModel.DOUBLE_TRACK)
@@ -215,8 +216,9 @@ def test_double_track_calibration_meets_targets_on_the_handling_model():
     res = RampSteer().run(v)
     assert res.ok
     ku1 = math.degrees(t.reference_understeer_gradient_s2_per_m) * G_MPS2
-    assert res.metrics["understeer_gradient_deg_per_g"] == pytest.approx(ku1, rel=0.03)
-    assert res.metrics["roll_gradient_deg_per_g"] == pytest.approx(t.roll_gradient_deg_s2_per_m * G_MPS2, rel=0.03)
+    tol = CALIBRATION_TOLERANCE
+    assert res.metrics["understeer_gradient_deg_per_g"] == pytest.approx(ku1, rel=tol)
+    assert res.metrics["roll_gradient_deg_per_g"] == pytest.approx(t.roll_gradient_deg_s2_per_m * G_MPS2, rel=tol)
     assert rep.all_met
     # the uncalibrated (quasi-static) design misses the double-track understeer target: calibration matters
     v_qs, _ = design_chassis(evbench.load_vehicle("tesla_m3_srp_2021"))

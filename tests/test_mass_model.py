@@ -1,4 +1,4 @@
-"""Mass model (seed 004 §2.2.2): reproducible fit, statistics, elimination, iteration."""
+"""Mass model (Rosenberger et al., §2.2.2): reproducible fit, statistics, elimination, iteration."""
 
 from __future__ import annotations
 
@@ -11,12 +11,11 @@ from evbench.core.errors import InputError
 from evbench.design.mass.model import (
     SECONDARY_MASS_SHARE,
     SIGNIFICANCE_ALPHA,
-    battery_pack_mass_kg,
-    drive_units_mass_kg,
     fit_mass_model,
     predict_mass,
     shipped_mass_model,
 )
+from evbench.design.mass.rules import battery_pack_mass_kg, drive_units_mass_kg
 
 FLEET = evbench.builtin_vehicles()
 
@@ -28,28 +27,53 @@ def test_fit_is_reproducible_from_shipped_data():
     used = [FLEET[i] for i in fit.vehicle_ids]
     assert all("mass.curb_mass_kg" not in v.estimated for v in used)
     # hand OLS on the kept regressors
-    y = np.array([(1 - SECONDARY_MASS_SHARE) * v.mass.curb_mass_kg
-                  - battery_pack_mass_kg(v.battery.gross_energy_j, v.battery.cell_format.value)
-                  - drive_units_mass_kg(v) for v in used])  # fmt: skip
-    feats = {"footprint_m2": lambda v: v.dimensions.length_m * v.dimensions.width_m,
-             "height_m": lambda v: v.dimensions.height_m}  # fmt: skip
+    y = np.array(
+        [
+            (1 - SECONDARY_MASS_SHARE) * v.mass.curb_mass_kg
+            - battery_pack_mass_kg(v.battery.gross_energy_j, v.battery.cell_format.value)
+            - drive_units_mass_kg(v)
+            for v in used
+        ]
+    )
+    feats = {
+        "footprint_m2": lambda v: v.dimensions.length_m * v.dimensions.width_m,
+        "height_m": lambda v: v.dimensions.height_m,
+    }
     x = np.column_stack([np.ones(len(used))] + [[feats[r](v) for v in used] for r in fit.regressors])
     coef, *_ = np.linalg.lstsq(x, y, rcond=None)
     assert tuple(coef) == pytest.approx(fit.coefficients)
 
 
+def _design_matrix(fit):
+    used = [FLEET[i] for i in fit.vehicle_ids]
+    feats = {
+        "footprint_m2": lambda v: v.dimensions.length_m * v.dimensions.width_m,
+        "height_m": lambda v: v.dimensions.height_m,
+    }
+    return np.column_stack([np.ones(len(used))] + [[feats[r](v) for v in used] for r in fit.regressors])
+
+
 def test_statistics_are_consistent():
+    """Standard errors, t, p, R² and F from the textbook OLS formulas on the fit's own residuals."""
     fit = shipped_mass_model()
     k = len(fit.regressors)
     dof = fit.n - k - 1
-    assert 0.0 <= fit.r2 <= 1.0 and fit.r2_adjusted <= fit.r2
-    for c, se, t, p in zip(fit.coefficients, fit.std_errors, fit.t_values, fit.p_values, strict=True):
-        assert t == pytest.approx(c / se)
-        assert p == pytest.approx(2 * stats.t.sf(abs(t), dof))
-    assert fit.f_value == pytest.approx((fit.r2 / k) / ((1 - fit.r2) / dof))
-    assert fit.f_p_value == pytest.approx(stats.f.sf(fit.f_value, k, dof))
+    x = _design_matrix(fit)
+    resid = np.asarray(fit.residuals_kg)
+    sigma2 = resid @ resid / dof  # unbiased residual variance
+    se = np.sqrt(np.diag(sigma2 * np.linalg.inv(x.T @ x)))
+    assert fit.std_errors == pytest.approx(tuple(se), rel=1e-9)
+    t = np.asarray(fit.coefficients) / se
+    assert fit.t_values == pytest.approx(tuple(t), rel=1e-9)
+    assert fit.p_values == pytest.approx(tuple(2 * stats.t.sf(np.abs(t), dof)), rel=1e-9)
+    y = x @ np.asarray(fit.coefficients) + resid
+    r2 = 1 - resid @ resid / ((y - y.mean()) ** 2).sum()
+    assert fit.r2 == pytest.approx(r2, rel=1e-12)
+    assert fit.r2_adjusted == pytest.approx(1 - (1 - r2) * (fit.n - 1) / dof, rel=1e-12)
+    assert fit.f_value == pytest.approx((r2 / k) / ((1 - r2) / dof), rel=1e-9)
+    assert fit.f_p_value == pytest.approx(stats.f.sf(fit.f_value, k, dof), rel=1e-9)
     assert sum(fit.residuals_kg) == pytest.approx(0.0, abs=1e-6)  # OLS with intercept
-    assert len(fit.table()) == k + 1
+    assert len(fit.to_dataframe()) == k + 1
 
 
 def test_backward_elimination_drops_insignificant_regressors():
@@ -101,8 +125,10 @@ def test_too_few_vehicles_and_unknown_regressor():
         fit_mass_model(FLEET.values(), regressors=("wheel_count",))
 
 
-def test_fleet_prediction_is_reasonable():
+def test_fleet_prediction_misses_by_the_residual():
+    """Predicted curb mass = given curb mass - residual / (1 - s): the fixed point of the iteration."""
     fit = shipped_mass_model()
-    for vid in fit.vehicle_ids:
+    for vid, resid in zip(fit.vehicle_ids, fit.residuals_kg, strict=True):
         v = FLEET[vid]
-        assert abs(predict_mass(v).curb_mass_kg / v.mass.curb_mass_kg - 1) < 0.15
+        expected = v.mass.curb_mass_kg - resid / (1 - SECONDARY_MASS_SHARE)
+        assert predict_mass(v).curb_mass_kg == pytest.approx(expected, abs=0.02)

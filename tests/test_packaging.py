@@ -1,4 +1,4 @@
-"""Packaging (seed 004 §3): dimensional chains, cell filling, drive units, interior, trunk, diagnoses."""
+"""Packaging (Rosenberger et al., §3): dimensional chains, cell filling, drive units, interior, trunk, diagnoses."""
 
 from __future__ import annotations
 
@@ -113,8 +113,9 @@ def test_pouch_fill_is_maximal():
 def test_cells_that_do_not_fit_are_diagnosed():
     with pytest.raises(InputError, match="do not fit"):
         fill_cells([FillArea("a", 0.2, 0.2)], 10000, "pouch", 0.1, 1.5)
-    v = FLEET["vw_id3_properf_2020"].with_changes({"battery.cells_series": 400, "battery.cells_parallel": 200,
-                                                   "battery.nominal_voltage_v": 900.0})  # fmt: skip
+    v = FLEET["vw_id3_properf_2020"].with_changes(
+        {"battery.cells_series": 400, "battery.cells_parallel": 200, "battery.nominal_voltage_v": 900.0}
+    )
     with pytest.raises(InputError, match="cells_series"):
         package(v)
 

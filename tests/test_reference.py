@@ -1,4 +1,4 @@
-"""Reference model (seed 004): reference_vehicle, provider keys, CLI, package pictures for the fleet."""
+"""Reference model (Rosenberger et al.): reference_vehicle, provider keys, CLI, package pictures for the fleet."""
 
 from __future__ import annotations
 
@@ -66,8 +66,14 @@ def test_provider_keys_exact():
     v = FLEET["peugeot_e208_2020"]
     m = reference_metrics(v, None)
     assert tuple(m) == METRIC_KEYS
-    assert METRIC_KEYS == ("reference_mass_kg", "reference_battery_net_kwh", "h61_1_mm", "h61_2_mm", "l50_2_mm",
-                           "trunk_volume_l")  # fmt: skip
+    assert METRIC_KEYS == (
+        "reference_mass_kg",
+        "reference_battery_net_kwh",
+        "h61_1_mm",
+        "h61_2_mm",
+        "l50_2_mm",
+        "trunk_volume_l",
+    )
     assert PROVIDERS["reference"] == "evbench.design.reference_metrics:reference_metrics"
     ev = evaluate(v, EvaluationSettings(providers=("reference",)))
     assert not ev.failures
@@ -108,8 +114,10 @@ def test_cli_single_and_package(tmp_path):
 
 
 def test_cli_bad_input_exit_code_2():
-    code = ("import sys; sys.argv = ['evbench', 'package', 'vw_id3_properf_2020', '--integration', 'underfloor']; "
-            "from evbench.cli import main; main()")  # fmt: skip
+    code = (
+        "import sys; sys.argv = ['evbench', 'package', 'vw_id3_properf_2020', '--integration', 'underfloor']; "
+        "from evbench.cli import main; main()"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert out.returncode == 2
     assert "integration" in out.stderr and "accepted" in out.stderr

@@ -1,5 +1,5 @@
 """``evbench design VEHICLE`` and the concept studies ``evbench study parameter-adaption|in-wheel|
-battery-placement|ev-conversion`` (seeds 000-003). Thin: the work is in ``evbench.design``."""
+battery-placement|ev-conversion``. Thin: the work is in ``evbench.design`` and ``evbench.concepts``."""
 
 from __future__ import annotations
 
@@ -7,13 +7,18 @@ from typing import Annotated
 
 import typer
 
+from ..concepts.parameter_adaption import StudyModel
 from ..core.errors import InputError
 from .common import console, fmt, print_json
 from .study import study_app
 
-VehicleOpt = Annotated[str | None, typer.Option("--vehicle", help="built-in id or YAML path (default: the seed's car)")]
+VehicleOpt = Annotated[
+    str | None, typer.Option("--vehicle", help="built-in id or YAML path (default: the paper's car)")
+]
 JsonOpt = Annotated[bool, typer.Option("--json", help="print JSON")]
-ReportOpt = Annotated[str | None, typer.Option("--report", help="write plot (PNG), table (CSV), JSON and verdict (MD) here")]  # fmt: skip
+ReportOpt = Annotated[
+    str | None, typer.Option("--report", help="write plot (PNG), table (CSV), JSON and verdict (MD) here")
+]
 TargetOpt = Annotated[
     list[str] | None,
     typer.Option("--target", help="override a design target, KEY=VALUE (see `evbench design --help`), repeatable"),
@@ -34,8 +39,9 @@ def _targets(items: list[str] | None):
         k, v = item.split("=", 1)
         k = k.strip().replace("-", "_")
         if k not in DesignTargets.model_fields:
-            raise InputError(f"unknown design target {k!r}; accepted: {', '.join(DesignTargets.model_fields)}",
-                             field="--target")  # fmt: skip
+            raise InputError(
+                f"unknown design target {k!r}; accepted: {', '.join(DesignTargets.model_fields)}", field="--target"
+            )
         values[k] = v.strip()
     try:
         return DesignTargets(**values)
@@ -52,7 +58,7 @@ def _vehicle(spec: str | None):
 
 def _finish(result, name: str, json_: bool, report: str | None) -> None:
     if report:
-        from ..design.studies._common import write_report
+        from ..report.concepts import write_report
 
         paths = write_report(report, name, result)
         if not json_:
@@ -62,7 +68,7 @@ def _finish(result, name: str, json_: bool, report: str | None) -> None:
         return
     from rich.table import Table
 
-    t = result.table()
+    t = result.to_dataframe()
     tab = Table(title=result.title)
     for col in t.columns:
         tab.add_column(str(col))
@@ -73,97 +79,119 @@ def _finish(result, name: str, json_: bool, report: str | None) -> None:
     c.print(result.verdict)
 
 
+def design_cmd(
+    vehicle: Annotated[str, typer.Argument(help="built-in id or YAML path")],
+    target: TargetOpt = None,
+    front_frac: Annotated[
+        float | None,
+        typer.Option("--front-frac", help="position the battery for this front load fraction first (e.g. 0.5)"),
+    ] = None,
+    json_: JsonOpt = False,
+) -> None:
+    """Design the chassis of VEHICLE (Angerer et al. 2019, §3.3-3.6) and print each value with the target it meets.
+
+    Targets (override with --target KEY=VALUE): body_frequency_hz 1.4, frequency_ratio_rear_front 1.15,
+    damping_ratio 0.3, damping_ratio_rear_front 1.6, rebound_to_compression 2.5,
+    roll_gradient_deg_s2_per_m 0.45, roll_center_height_m 0.09, reference_understeer_gradient_s2_per_m
+    0.000325, single_track_correction_ks 0.94, understeer_model quasi_static|single_track|double_track, ...
+    """
+    from ..design.chassis_adaption import design_chassis, design_concept
+    from ..params import load_vehicle
+
+    v = load_vehicle(vehicle)
+    t = _targets(target)
+    if front_frac is not None:
+        _, rep = design_concept(v, t, target_front_frac=front_frac)
+    else:
+        _, rep = design_chassis(v, t)
+    if json_:
+        print_json(rep.to_json())
+        return
+    _print_design_report(v.id, rep)
+
+
+def _print_design_report(vehicle_id: str, rep) -> None:
+    from rich.table import Table
+
+    tab = Table(title=f"designed chassis: {vehicle_id} ({rep.message or rep.status})")
+    for col in ("parameter", "value", "unit", "target", "target value", "achieved", "met", "equation"):
+        tab.add_column(col)
+    for d in rep.values:
+        tab.add_row(
+            d.path.removeprefix("chassis."),
+            f"{d.value:.6g}",
+            d.unit,
+            d.target,
+            f"{d.target_value:.4g}",
+            f"{d.achieved:.4g}",
+            "yes" if d.met else "NO",
+            d.equation,
+        )
+    c = console()
+    c.print(tab)
+    inter = rep.metrics
+    keys = (
+        "body_frequency_total_hz",
+        "damping_ratio_total",
+        "roll_gradient_deg_per_g",
+        "arb_ratio_front_rear",
+        "understeer_gradient_deg_per_g",
+        "sprung_mass_kg",
+        "sprung_cg_height_m",
+    )
+    c.print("  ".join(f"{k} = {fmt(inter[k], 4)}" for k in keys if k in inter))
+    for msg in rep.messages:
+        c.print(f"[yellow]{msg}[/yellow]")
+
+
+def parameter_adaption_cmd(
+    vehicle: VehicleOpt = None,
+    json_: JsonOpt = False,
+    report: ReportOpt = None,
+    target: TargetOpt = None,
+    model: Annotated[
+        StudyModel | None,
+        typer.Option("--model", help="double_track (default; handling layer) | quasi_static (fast)"),
+    ] = None,
+) -> None:
+    """Angerer et al. (2019), §4: base vs 60/40, 40/60, -10 %, +10 % mass, adaptive vs non-adaptive chassis."""
+    from ..concepts.parameter_adaption import run_parameter_adaption
+
+    result = run_parameter_adaption(_vehicle(vehicle), _targets(target), model=model)
+    _finish(result, "parameter_adaption", json_, report)
+
+
+def in_wheel_cmd(
+    vehicle: VehicleOpt = None, json_: JsonOpt = False, report: ReportOpt = None, target: TargetOpt = None
+) -> None:
+    """In-wheel motor study: on-board RWD vs four in-wheel machines (cornering while accelerating, rollover, sine road)."""
+    from ..concepts.in_wheel import run_in_wheel
+
+    _finish(run_in_wheel(_vehicle(vehicle), _targets(target)), "in_wheel", json_, report)
+
+
+def battery_placement_cmd(
+    vehicle: VehicleOpt = None, json_: JsonOpt = False, report: ReportOpt = None, target: TargetOpt = None
+) -> None:
+    """Torres et al.: one central battery vs four packs near the wheels (lane change at 10 m/s, path, roll)."""
+    from ..concepts.battery_placement import run_battery_placement
+
+    _finish(run_battery_placement(_vehicle(vehicle), _targets(target)), "battery_placement", json_, report)
+
+
+def ev_conversion_cmd(
+    vehicle: VehicleOpt = None, json_: JsonOpt = False, report: ReportOpt = None, target: TargetOpt = None
+) -> None:
+    """Abu Bakar et al. (2014): 60:40 -> 40:60 after conversion; passive, re-designed passive and SAS active suspension."""
+    from ..concepts.ev_conversion import run_ev_conversion
+
+    _finish(run_ev_conversion(_vehicle(vehicle), _targets(target)), "ev_conversion", json_, report)
+
+
 def register(app: typer.Typer) -> None:
     """Add ``evbench design`` and the concept-study subcommands of ``evbench study``."""
-
-    @app.command("design")
-    def design_cmd(
-        vehicle: Annotated[str, typer.Argument(help="built-in id or YAML path")],
-        target: TargetOpt = None,
-        front_frac: Annotated[
-            float | None,
-            typer.Option("--front-frac", help="position the battery for this front load fraction first (e.g. 0.5)"),
-        ] = None,
-        json_: JsonOpt = False,
-    ) -> None:
-        """Design the chassis of VEHICLE (seed 000 §3.3-3.6) and print each value with the target it meets.
-
-        Targets (override with --target KEY=VALUE): body_frequency_hz 1.4, frequency_ratio_rear_front 1.15,
-        damping_ratio 0.3, damping_ratio_rear_front 1.6, rebound_to_compression 2.5,
-        roll_gradient_deg_s2_per_m 0.45, roll_center_height_m 0.09, reference_understeer_gradient_s2_per_m
-        0.000325, single_track_correction_ks 0.94, understeer_model quasi_static|single_track, ...
-        """
-        from ..design.chassis_adaption import design_chassis, design_concept
-        from ..params import load_vehicle
-
-        v = load_vehicle(vehicle)
-        t = _targets(target)
-        if front_frac is not None:
-            _, rep = design_concept(v, t, target_front_frac=front_frac)
-        else:
-            _, rep = design_chassis(v, t)
-        if json_:
-            print_json(rep.to_dict())
-            return
-        from rich.table import Table
-
-        tab = Table(title=f"designed chassis: {v.id} ({rep.status})")
-        for col in ("parameter", "value", "unit", "target", "target value", "achieved", "met", "seed"):
-            tab.add_column(col)
-        for d in rep.values:
-            tab.add_row(d.path.removeprefix("chassis."), f"{d.value:.6g}", d.unit, d.target, f"{d.target_value:.4g}",
-                        f"{d.achieved:.4g}", "yes" if d.met else "NO", d.equation)  # fmt: skip
-        c = console()
-        c.print(tab)
-        inter = rep.metrics
-        keys = ("body_frequency_total_hz", "damping_ratio_total", "roll_gradient_deg_per_g", "arb_ratio_front_rear",
-                "understeer_gradient_deg_per_g", "sprung_mass_kg", "sprung_cg_height_m")  # fmt: skip
-        c.print("  ".join(f"{k} = {fmt(inter[k], 4)}" for k in keys if k in inter))
-        for msg in rep.messages:
-            c.print(f"[yellow]{msg}[/yellow]")
-
-    @study_app.command("parameter-adaption")
-    def parameter_adaption_cmd(
-        vehicle: VehicleOpt = None,
-        json_: JsonOpt = False,
-        report: ReportOpt = None,
-        target: TargetOpt = None,
-        model: Annotated[
-            str | None,
-            typer.Option("--model", help="double_track (default; handling layer) | quasi_static (fast)"),
-        ] = None,
-    ) -> None:
-        """Seed 000 §4: base vs 60/40, 40/60, -10 %, +10 % mass, adaptive vs non-adaptive chassis."""
-        from ..design.studies.parameter_adaption import StudyModel, run_parameter_adaption
-
-        if model is not None and model not in {m.value for m in StudyModel}:
-            raise InputError(f"model {model!r}; accepted: {', '.join(m.value for m in StudyModel)}", field="--model")
-        result = run_parameter_adaption(_vehicle(vehicle), _targets(target), model=model)
-        _finish(result, "parameter_adaption", json_, report)
-
-    @study_app.command("in-wheel")
-    def in_wheel_cmd(
-        vehicle: VehicleOpt = None, json_: JsonOpt = False, report: ReportOpt = None, target: TargetOpt = None
-    ) -> None:
-        """Seed 001: on-board RWD vs four in-wheel machines (cornering while accelerating, rollover, sine road)."""
-        from ..design.studies.in_wheel import run_in_wheel
-
-        _finish(run_in_wheel(_vehicle(vehicle), _targets(target)), "in_wheel", json_, report)
-
-    @study_app.command("battery-placement")
-    def battery_placement_cmd(
-        vehicle: VehicleOpt = None, json_: JsonOpt = False, report: ReportOpt = None, target: TargetOpt = None
-    ) -> None:
-        """Seed 003: one central battery vs four packs near the wheels (lane change at 10 m/s, path, roll)."""
-        from ..design.studies.battery_placement import run_battery_placement
-
-        _finish(run_battery_placement(_vehicle(vehicle), _targets(target)), "battery_placement", json_, report)
-
-    @study_app.command("ev-conversion")
-    def ev_conversion_cmd(
-        vehicle: VehicleOpt = None, json_: JsonOpt = False, report: ReportOpt = None, target: TargetOpt = None
-    ) -> None:
-        """Seed 002: 60:40 -> 40:60 after conversion; passive, re-designed passive and SAS active suspension."""
-        from ..design.studies.ev_conversion import run_ev_conversion
-
-        _finish(run_ev_conversion(_vehicle(vehicle), _targets(target)), "ev_conversion", json_, report)
+    app.command("design")(design_cmd)
+    study_app.command("parameter-adaption")(parameter_adaption_cmd)
+    study_app.command("in-wheel")(in_wheel_cmd)
+    study_app.command("battery-placement")(battery_placement_cmd)
+    study_app.command("ev-conversion")(ev_conversion_cmd)

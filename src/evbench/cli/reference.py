@@ -27,105 +27,115 @@ def _options(integration: str | None, width: str | None, second_level: bool | No
     return PackagingOptions(integration=integration, battery_width_variant=width, second_level=second_level)
 
 
+def reference_cmd(
+    vehicle: Annotated[list[str] | None, typer.Argument(help="built-in id, YAML path or --specs row id")] = None,
+    all_: Annotated[bool, typer.Option("--all", help="every built-in vehicle (or every --specs row)")] = False,
+    specs: Annotated[str | None, typer.Option(help="spec sheet (CSV/xlsx) the ids refer to")] = None,
+    json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
+    plot: Annotated[str | None, typer.Option(help="write <DIR>/<id>_package.png for every vehicle")] = None,
+    integration: Annotated[
+        str | None, typer.Option(help="highfloor | lowfloor | mixedfloor (default: per vehicle)")
+    ] = None,
+    battery_width: Annotated[str | None, typer.Option(help="Fig. 5 variant: inside | flush | wide")] = None,
+    second_level: Annotated[
+        bool | None,
+        typer.Option("--second-level/--no-second-level", help="cells above the underbody under the rear seat"),
+    ] = None,
+    refit: Annotated[
+        bool, typer.Option("--refit", help="refit mass model and package factors on the selected vehicles")
+    ] = False,
+) -> None:
+    """State-of-the-art reference model (Rosenberger et al.): real vs reference mass, battery, interior, trunk."""
+    from pathlib import Path
+
+    from ..core.errors import InputError
+    from ..design.reference import reference_vehicle
+
+    vehicles = select_vehicles(vehicle, all_, specs)
+    opts = _options(integration, battery_width, second_level)
+    mass_fit = factors = None
+    if refit:
+        from ..design.mass.model import fit_mass_model
+        from ..design.packaging import fit_package_factors
+
+        mass_fit, factors = fit_mass_model(vehicles), fit_package_factors(vehicles)
+    reports, failures = [], {}
+    for v in vehicles:
+        try:
+            _, rep = reference_vehicle(v, opts, mass_fit=mass_fit, factors=factors)
+        except InputError as exc:
+            if len(vehicles) == 1:
+                raise
+            failures[v.id] = str(exc)
+            continue
+        reports.append(rep)
+        if plot:
+            rep.plot(str(Path(plot) / f"{v.id}_package.png"), close=True)
+    summary = fleet_summary(reports)
+    if json_:
+        out: dict = {"vehicles": [r.to_json() for r in reports], "summary": summary}
+        if failures:
+            out["failures"] = failures
+        print_json(out if len(vehicles) > 1 else reports[0].to_json())
+    elif len(reports) == 1 and not failures:
+        _print_one(reports[0])
+    else:
+        _print_fleet(reports, summary)
+    for vid, msg in failures.items():
+        console().print(f"[red]failed[/red] {vid}: {msg}")
+    if failures:
+        raise typer.Exit(2)
+
+
+def package_cmd(
+    vehicle: Annotated[str, typer.Argument(help="built-in id, YAML path or --specs row id")],
+    specs: Annotated[str | None, typer.Option(help="spec sheet (CSV/xlsx) the id refers to")] = None,
+    plot: Annotated[str | None, typer.Option(help="write the side/top view to this PNG/SVG file")] = None,
+    json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
+    integration: Annotated[
+        str | None, typer.Option(help="highfloor | lowfloor | mixedfloor (default: per vehicle)")
+    ] = None,
+    battery_width: Annotated[str | None, typer.Option(help="Fig. 5 variant: inside | flush | wide")] = None,
+    second_level: Annotated[
+        bool | None,
+        typer.Option("--second-level/--no-second-level", help="cells above the underbody under the rear seat"),
+    ] = None,
+) -> None:
+    """Packaging of one vehicle: SAE dimensions, battery areas and cells, drive units, trunk, assumptions."""
+    from rich.table import Table
+
+    from ..design.packaging import package
+    from ..params import load_vehicle
+
+    v = load_vehicle(vehicle, specs=specs)
+    pkg = package(v, _options(integration, battery_width, second_level))
+    if plot:
+        pkg.plot(plot)
+    if json_:
+        print_json(pkg.to_json())
+        return
+    t = Table(title=f"package of {v.name} ({pkg.integration})")
+    t.add_column("quantity")
+    t.add_column("value", justify="right")
+    for k, val in pkg.metrics.items():
+        t.add_row(k, fmt(val, 1))
+    console().print(t)
+    a = Table(title="battery areas")
+    df = pkg.to_dataframe()
+    for c in df.columns:
+        a.add_column(str(c))
+    for row in df.itertuples(index=False):
+        a.add_row(*[fmt(x, 0) if isinstance(x, float) else str(x) for x in row])
+    console().print(a)
+    _print_assumptions(pkg.assumptions)
+    if plot:
+        console().print(f"package picture: {plot}")
+
+
 def register(app: typer.Typer) -> None:
     """Add ``reference`` and ``package`` to ``app``."""
-
-    @app.command("reference")
-    def reference_cmd(
-        vehicle: Annotated[list[str] | None, typer.Argument(help="built-in id, YAML path or --specs row id")] = None,
-        all_: Annotated[bool, typer.Option("--all", help="every built-in vehicle (or every --specs row)")] = False,
-        specs: Annotated[str | None, typer.Option(help="spec sheet (CSV/xlsx) the ids refer to")] = None,
-        json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
-        plot: Annotated[str | None, typer.Option(help="write <DIR>/<id>_package.png for every vehicle")] = None,
-        integration: Annotated[str | None, typer.Option(help="highfloor | lowfloor | mixedfloor (default: per vehicle)")] = None,
-        battery_width: Annotated[str | None, typer.Option(help="Fig. 5 variant: inside | flush | wide")] = None,
-        second_level: Annotated[bool | None, typer.Option("--second-level/--no-second-level", help="cells above the underbody under the rear seat")] = None,
-        refit: Annotated[bool, typer.Option("--refit", help="refit mass model and package factors on the selected vehicles")] = False,
-    ) -> None:  # fmt: skip
-        """State-of-the-art reference model (seed 004): real vs reference mass, battery, interior, trunk."""
-        from pathlib import Path
-
-        from ..core.errors import InputError
-        from ..design.reference import reference_vehicle
-
-        vehicles = select_vehicles(vehicle, all_, specs)
-        opts = _options(integration, battery_width, second_level)
-        mass_fit = factors = None
-        if refit:
-            from ..design.mass.model import fit_mass_model
-            from ..design.packaging import fit_package_factors
-
-            mass_fit, factors = fit_mass_model(vehicles), fit_package_factors(vehicles)
-        reports, failures = [], {}
-        for v in vehicles:
-            try:
-                _, rep = reference_vehicle(v, opts, mass_fit=mass_fit, factors=factors)
-            except InputError as exc:
-                if len(vehicles) == 1:
-                    raise
-                failures[v.id] = str(exc)
-                continue
-            reports.append(rep)
-            if plot:
-                import matplotlib.pyplot as plt
-
-                fig, _ = rep.plot(str(Path(plot) / f"{v.id}_package.png"))
-                plt.close(fig)
-        summary = fleet_summary(reports)
-        if json_:
-            out: dict = {"vehicles": [r.to_json() for r in reports], "summary": summary}
-            if failures:
-                out["failures"] = failures
-            print_json(out if len(vehicles) > 1 else reports[0].to_json())
-        elif len(reports) == 1 and not failures:
-            _print_one(reports[0])
-        else:
-            _print_fleet(reports, summary)
-        for vid, msg in failures.items():
-            console().print(f"[red]failed[/red] {vid}: {msg}")
-        if failures:
-            raise typer.Exit(2)
-
-    @app.command("package")
-    def package_cmd(
-        vehicle: Annotated[str, typer.Argument(help="built-in id, YAML path or --specs row id")],
-        specs: Annotated[str | None, typer.Option(help="spec sheet (CSV/xlsx) the id refers to")] = None,
-        plot: Annotated[str | None, typer.Option(help="write the side/top view to this PNG/SVG file")] = None,
-        json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
-        integration: Annotated[str | None, typer.Option(help="highfloor | lowfloor | mixedfloor (default: per vehicle)")] = None,
-        battery_width: Annotated[str | None, typer.Option(help="Fig. 5 variant: inside | flush | wide")] = None,
-        second_level: Annotated[bool | None, typer.Option("--second-level/--no-second-level", help="cells above the underbody under the rear seat")] = None,
-    ) -> None:  # fmt: skip
-        """Packaging of one vehicle: SAE dimensions, battery areas and cells, drive units, trunk, assumptions."""
-        from rich.table import Table
-
-        from ..design.packaging import package
-        from ..params import load_vehicle
-
-        v = load_vehicle(vehicle, specs=specs)
-        pkg = package(v, _options(integration, battery_width, second_level))
-        if plot:
-            pkg.plot(plot)
-        if json_:
-            print_json({"id": v.id, "metrics": pkg.metrics, "sae_mm": pkg.concept.as_mm(),
-                        "battery_areas": pkg.to_dataframe().to_dict(orient="records"), "assumptions": pkg.assumptions})  # fmt: skip
-            return
-        t = Table(title=f"package of {v.name} ({pkg.integration})")
-        t.add_column("quantity")
-        t.add_column("value", justify="right")
-        for k, val in pkg.metrics.items():
-            t.add_row(k, fmt(val, 1))
-        console().print(t)
-        a = Table(title="battery areas")
-        df = pkg.to_dataframe()
-        for c in df.columns:
-            a.add_column(str(c))
-        for row in df.itertuples(index=False):
-            a.add_row(*[fmt(x, 0) if isinstance(x, float) else str(x) for x in row])
-        console().print(a)
-        _print_assumptions(pkg.assumptions)
-        if plot:
-            console().print(f"package picture: {plot}")
+    app.command("reference")(reference_cmd)
+    app.command("package")(package_cmd)
 
 
 def fleet_summary(reports) -> dict:
@@ -144,9 +154,13 @@ def fleet_summary(reports) -> dict:
             continue
         vals = [x for _, x in devs]
         worst = max(devs, key=lambda p: abs(p[1]))
-        out[q.replace(" ", "_")] = {"n": len(vals), "mean_pct": sum(vals) / len(vals),
-                                    "mean_abs_pct": sum(abs(x) for x in vals) / len(vals),
-                                    "max_abs_pct": abs(worst[1]), "max_vehicle": worst[0]}  # fmt: skip
+        out[q.replace(" ", "_")] = {
+            "n": len(vals),
+            "mean_pct": sum(vals) / len(vals),
+            "mean_abs_pct": sum(abs(x) for x in vals) / len(vals),
+            "max_abs_pct": abs(worst[1]),
+            "max_vehicle": worst[0],
+        }
     return out
 
 
@@ -170,15 +184,21 @@ def _print_one(rep) -> None:
     for r in rep.rows:
         t.add_row(r.quantity, r.unit, fmt(r.real, 1), fmt(r.reference, 1), fmt(r.deviation_pct, 1), r.real_note)
     _wide().print(t)
-    d = Table(title="drive units (seed 004 eq. 1 scaling, two-stage gearbox)")
+    d = Table(title="drive units (Rosenberger et al., eq. 1 scaling, two-stage gearbox)")
     for c in ("axle", "orientation", "lambda", "machine D x L mm", "machine kg", "gear stages", "gearbox kg"):
         d.add_column(c)
     for ax, u in rep.package.drive_units.items():
-        d.add_row(ax, u.orientation, fmt(u.machine.scale_factor, 3),
-                  f"{u.machine.diameter_m * 1e3:.0f} x {u.machine.length_m * 1e3:.0f}", fmt(u.machine.mass_kg, 1),
-                  " x ".join(f"{i:.2f}" for i in u.gearbox.stage_ratios), fmt(u.gearbox.mass_kg, 1))  # fmt: skip
+        d.add_row(
+            ax,
+            u.orientation,
+            fmt(u.machine.scale_factor, 3),
+            f"{u.machine.diameter_m * 1e3:.0f} x {u.machine.length_m * 1e3:.0f}",
+            fmt(u.machine.mass_kg, 1),
+            " x ".join(f"{i:.2f}" for i in u.gearbox.stage_ratios),
+            fmt(u.gearbox.mass_kg, 1),
+        )
     console().print(d)
-    m = rep.mass.as_dict()
+    m = rep.mass.metrics
     console().print("reference mass: " + ", ".join(f"{k.removesuffix('_kg')} {v:.0f} kg" for k, v in m.items()))
     _print_assumptions(rep.assumptions)
 
@@ -191,20 +211,40 @@ def _print_fleet(reports, summary: dict) -> None:
     from rich.table import Table
 
     t = Table(title="real vs reference (dev = (reference - real) / real; H61/L50 in mm, reference only)")
-    cols = ("vehicle", "mass kg real/ref", "dev %", "gross kWh real/ref", "dev %", "trunk l real/ref", "dev %",
-            "H61-1", "H61-2", "L50-2")  # fmt: skip
+    cols = (
+        "vehicle",
+        "mass kg real/ref",
+        "dev %",
+        "gross kWh real/ref",
+        "dev %",
+        "trunk l real/ref",
+        "dev %",
+        "H61-1",
+        "H61-2",
+        "L50-2",
+    )
     for c in cols:
         t.add_column(c, justify="left" if c == "vehicle" else "right")
     for r in reports:
         rows = {row.quantity: row for row in r.rows}
         mass, gross, trunk = rows["curb mass"], rows["battery gross energy"], rows["trunk volume"]
         mm = r.metrics
-        t.add_row(r.vehicle_id, f"{fmt(mass.real, 0)}{_star(mass)}/{fmt(mass.reference, 0)}", fmt(mass.deviation_pct, 1),
-                  f"{fmt(gross.real, 1)}{_star(gross)}/{fmt(gross.reference, 1)}", fmt(gross.deviation_pct, 1),
-                  f"{fmt(trunk.real, 0)}/{fmt(trunk.reference, 0)}", fmt(trunk.deviation_pct, 1),
-                  fmt(mm["h61_1_mm"], 0), fmt(mm["h61_2_mm"], 0), fmt(mm["l50_2_mm"], 0))  # fmt: skip
+        t.add_row(
+            r.vehicle_id,
+            f"{fmt(mass.real, 0)}{_star(mass)}/{fmt(mass.reference, 0)}",
+            fmt(mass.deviation_pct, 1),
+            f"{fmt(gross.real, 1)}{_star(gross)}/{fmt(gross.reference, 1)}",
+            fmt(gross.deviation_pct, 1),
+            f"{fmt(trunk.real, 0)}/{fmt(trunk.reference, 0)}",
+            fmt(trunk.deviation_pct, 1),
+            fmt(mm["h61_1_mm"], 0),
+            fmt(mm["h61_2_mm"], 0),
+            fmt(mm["l50_2_mm"], 0),
+        )
     _wide().print(t)
     _wide().print("* real value estimated by the spec-sheet import: shown, not counted in the summary")
     for q, s in summary.items():
-        _wide().print(f"{q}: n={s['n']}, mean {s['mean_pct']:+.1f} %, mean |dev| {s['mean_abs_pct']:.1f} %, "
-                        f"max |dev| {s['max_abs_pct']:.1f} % ({s['max_vehicle']})")  # fmt: skip
+        _wide().print(
+            f"{q}: n={s['n']}, mean {s['mean_pct']:+.1f} %, mean |dev| {s['mean_abs_pct']:.1f} %, "
+            f"max |dev| {s['max_abs_pct']:.1f} % ({s['max_vehicle']})"
+        )

@@ -1,6 +1,6 @@
 """Component cost model of the electric powertrain (battery, machines, inverters, gearboxes), EUR.
 
-Seed 000 (Angerer et al. 2019, Sec. 1 and Fig. 1) names costs, consumption, performance and handling as
+Angerer et al. (2019, Sec. 1 and Fig. 1) names costs, consumption, performance and handling as
 the holistic objectives of a powertrain design optimisation but gives no cost figures. The numbers below
 are therefore **stated assumptions** of evbench, chosen to be of the order of public figures and meant
 for *comparing* concepts, not for quoting prices:

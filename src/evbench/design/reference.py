@@ -1,4 +1,4 @@
-"""The state-of-the-art reference model of seed 004 (§2, §3): same size and topology as the real car,
+"""The state-of-the-art reference model of Rosenberger et al. (§2, §3): same size and topology as the real car,
 everything else from the packaging simulation, the cell filling and the mass model.
 
 :func:`reference_vehicle` returns the reference as a :class:`~evbench.params.Vehicle` (so every simulation
@@ -14,14 +14,16 @@ Applying :func:`reference_vehicle` to a reference gives the same reference (idem
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import ClassVar
 
+from ..core.result import Result
 from ..core.units import J_PER_KWH
 from ..params.vehicle import Vehicle
 from .mass.model import MassBreakdown, MassModelFit, predict_mass, shipped_mass_model
 from .packaging.calibration import PackageFactorFit
 from .packaging.layout import Package, PackagingOptions, package
 
-#: metric keys of the evaluate provider (stable JSON keys, issue 6)
+#: metric keys of the evaluate provider (stable JSON keys)
 METRIC_KEYS = ("reference_mass_kg", "reference_battery_net_kwh", "h61_1_mm", "h61_2_mm", "l50_2_mm", "trunk_volume_l")
 
 
@@ -44,8 +46,10 @@ class ComparisonRow:
 
 
 @dataclass
-class ReferenceReport:
+class ReferenceReport(Result):
     """Real vs reference of one vehicle: package, mass breakdown, comparison rows and all assumptions."""
+
+    plotter: ClassVar[str] = "evbench.report.package_plot:plot_reference"
 
     vehicle_id: str
     name: str
@@ -68,7 +72,7 @@ class ReferenceReport:
             "trunk_volume_l": pm["trunk_volume_l"],
         }
         out.update({f"reference_{k}": v for k, v in pm.items() if k not in out})
-        out.update({f"reference_mass_{k}": v for k, v in self.mass.as_dict().items() if k != "curb_mass_kg"})
+        out.update({f"reference_mass_{k}": v for k, v in self.mass.metrics.items() if k != "curb_mass_kg"})
         return out
 
     def deviation_pct(self, quantity: str) -> float | None:
@@ -82,8 +86,19 @@ class ReferenceReport:
         """The comparison table (quantity, unit, real, reference, deviation_pct, real_note)."""
         import pandas as pd
 
-        return pd.DataFrame([{"quantity": r.quantity, "unit": r.unit, "real": r.real, "reference": r.reference,
-                              "deviation_pct": r.deviation_pct, "real_note": r.real_note} for r in self.rows])  # fmt: skip
+        return pd.DataFrame(
+            [
+                {
+                    "quantity": r.quantity,
+                    "unit": r.unit,
+                    "real": r.real,
+                    "reference": r.reference,
+                    "deviation_pct": r.deviation_pct,
+                    "real_note": r.real_note,
+                }
+                for r in self.rows
+            ]
+        )
 
     def to_json(self) -> dict:
         """JSON form used by ``evbench reference --json`` (no NaN: unknown values are null)."""
@@ -100,7 +115,7 @@ class ReferenceReport:
                     "real_note": r.real_note,
                 }
                 for r in self.rows
-            ],  # fmt: skip
+            ],
             "metrics": self.metrics,
             "sae_mm": self.package.concept.as_mm(),
             "battery_areas": self.package.to_dataframe().to_dict(orient="records"),
@@ -120,19 +135,19 @@ class ReferenceReport:
                     "machine_source": u.machine.source,
                 }
                 for ax, u in self.package.drive_units.items()
-            },  # fmt: skip
+            },
             "mass_model": {
                 "regressors": list(self.mass_fit.regressors),
                 "r2": self.mass_fit.r2,
                 "f_p_value": self.mass_fit.f_p_value,
                 "n": self.mass_fit.n,
-            },  # fmt: skip
+            },
             "assumptions": self.assumptions,
         }
 
-    def plot(self, path: str | None = None):
-        """Side and top view of the reference package; returns (fig, axes)."""
-        return self.package.plot(path)
+    def plot(self, path: str | None = None, **kwargs):
+        """Side and top view of the reference package; returns (fig, axes); saves it when ``path`` is given."""
+        return super().plot(path=path, **kwargs)
 
 
 def _real(v: Vehicle, path: str) -> str:
@@ -152,7 +167,7 @@ def reference_vehicle(
     fleet: :func:`~evbench.design.mass.model.fit_mass_model`,
     :func:`~evbench.design.packaging.fit_package_factors`). Raises :class:`~evbench.core.errors.InputError` when
     the package geometry does not close.
-    """  # fmt: skip
+    """
     pkg = package(vehicle, options, package_factor=package_factor, factors=factors)
     fit = mass_fit or shipped_mass_model()
     mass = predict_mass(vehicle, pkg.gross_energy_j, fit)
@@ -173,22 +188,39 @@ def reference_vehicle(
     c = pkg.concept
     rows = [
         ComparisonRow("curb mass", "kg", vehicle.mass.curb_mass_kg, m_ref, _real(vehicle, "mass.curb_mass_kg")),
-        ComparisonRow("battery gross energy", "kWh", vehicle.battery.gross_energy_j / J_PER_KWH,
-                      pkg.gross_energy_j / J_PER_KWH, _real(vehicle, "battery.gross_energy_j")),
-        ComparisonRow("battery net energy", "kWh", vehicle.battery.net_energy_j / J_PER_KWH,
-                      pkg.net_energy_j / J_PER_KWH, _real(vehicle, "battery.net_energy_j")),
-        ComparisonRow("trunk volume", "l", vehicle.real.trunk_volume_l, pkg.trunk.volume_m3 * 1e3,
-                      "given (real.trunk_volume_l)" if vehicle.real.trunk_volume_l else "unknown"),
+        ComparisonRow(
+            "battery gross energy",
+            "kWh",
+            vehicle.battery.gross_energy_j / J_PER_KWH,
+            pkg.gross_energy_j / J_PER_KWH,
+            _real(vehicle, "battery.gross_energy_j"),
+        ),
+        ComparisonRow(
+            "battery net energy",
+            "kWh",
+            vehicle.battery.net_energy_j / J_PER_KWH,
+            pkg.net_energy_j / J_PER_KWH,
+            _real(vehicle, "battery.net_energy_j"),
+        ),
+        ComparisonRow(
+            "trunk volume",
+            "l",
+            vehicle.real.trunk_volume_l,
+            pkg.trunk.volume_m3 * 1e3,
+            "given (real.trunk_volume_l)" if vehicle.real.trunk_volume_l else "unknown",
+        ),
         ComparisonRow("H61-1 headroom front", "mm", None, c.h61_1_m * 1e3, "not in the spec sheet"),
         ComparisonRow("H61-2 headroom rear", "mm", None, c.h61_2_m * 1e3, "not in the spec sheet"),
         ComparisonRow("L50-2 couple distance", "mm", None, c.l50_2_m * 1e3, "not in the spec sheet"),
         ComparisonRow("battery length", "mm", None, pkg.limits.length_m * 1e3, "not in the spec sheet"),
         ComparisonRow("battery width", "mm", None, pkg.limits.width_m * 1e3, "not in the spec sheet"),
         ComparisonRow("drive units mass", "kg", None, mass.drive_units_kg, "not in the spec sheet"),
-    ]  # fmt: skip
+    ]
     assumptions = dict(pkg.assumptions)
-    assumptions["mass_model"] = (f"body regression on {', '.join(fit.regressors)} (dropped: "
-                                 f"{', '.join(fit.dropped) or 'none'}), n={fit.n}, R2={fit.r2:.3f}, "
-                                 f"F p={fit.f_p_value:.3g}")  # fmt: skip
+    assumptions["mass_model"] = (
+        f"body regression on {', '.join(fit.regressors)} (dropped: "
+        f"{', '.join(fit.dropped) or 'none'}), n={fit.n}, R2={fit.r2:.3f}, "
+        f"F p={fit.f_p_value:.3g}"
+    )
     report = ReferenceReport(vehicle.id, vehicle.name, pkg, mass, fit, rows, assumptions)
     return ref, report

@@ -1,7 +1,7 @@
 """Vehicle variants derived from a base vehicle: the one in-wheel conversion.
 
 Four direct-drive in-wheel machines replace the central drive unit(s) (the on-board vs in-wheel comparison
-of the Model 3 study, seed 001): the same total power and wheel torque, split equally over the two axles
+of the Model 3 study, the in-wheel motor study): the same total power and wheel torque, split equally over the two axles
 (two machines per axle), gear ratio 1, gearbox efficiency :data:`IN_WHEEL_GEARBOX_EFFICIENCY` (wheel
 bearings only), a maximum wheel speed that reaches the car's top speed. The machines are the scaled in-wheel
 reference (``components/machine/scaled.py``); each adds its mass plus an integration allowance to the

@@ -1,7 +1,7 @@
 """Side and top view of a package (battery areas, cells, axles, drive units, manikins, trunk).
 
-Imported lazily by :meth:`evbench.design.packaging.Package.plot`; Agg backend; PNG or SVG by file suffix.
-Drawn in the vehicle coordinate system of seed 004 §2.1.1 (x rearwards from the front axle), heights
+The plotter of :class:`evbench.design.packaging.Package` and :class:`evbench.design.reference.ReferenceReport`; Agg backend; PNG or SVG by file suffix.
+Drawn in the vehicle coordinate system of Rosenberger et al., §2.1.1 (x rearwards from the front axle), heights
 above ground. The body silhouette is schematic; every other element is drawn to its computed size.
 """
 
@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+
+from ..core.errors import InputError
 
 AREA_COLOURS = {"underbody": "#9ecae1", "second_level": "#6baed6", "tunnel": "#c6dbef"}
 
@@ -20,10 +22,15 @@ def _body_outline(pkg) -> list[tuple[float, float]]:
     tail = {"sedan": 0.70, "coupe": 0.65}.get(pkg.body, 0.88)
     hood_z = 0.55 * h + 0.1 * zb
     return [
-        (x0, zb + 0.1), (x0, 0.5 * h), (0.25 * c.l101_m, hood_z), (c.l113_m - 0.45, h - 0.01),
-        (pkg.rear_row.sgrp_x_m + 0.25, h), (x1 - 0.25 * c.l105_m, tail * h), (x1, tail * h - 0.08),
+        (x0, zb + 0.1),
+        (x0, 0.5 * h),
+        (0.25 * c.l101_m, hood_z),
+        (c.l113_m - 0.45, h - 0.01),
+        (pkg.rear_row.sgrp_x_m + 0.25, h),
+        (x1 - 0.25 * c.l105_m, tail * h),
+        (x1, tail * h - 0.08),
         (x1, zb + 0.1),
-    ]  # fmt: skip
+    ]
 
 
 def _manikin_side(ax, pkg, row) -> None:
@@ -45,8 +52,9 @@ def _manikin_side(ax, pkg, row) -> None:
     ax.plot(*hip, "o", color="#d95f02", ms=4)
     # H61 line: 8 deg rear of vertical from the SgRP to the headliner
     dz = row.headliner_z_m - row.sgrp_z_m
-    ax.plot([hip[0], hip[0] + dz * math.tan(math.radians(8))], [hip[1], row.headliner_z_m], color="0.3", lw=0.8,
-            ls="--")  # fmt: skip
+    ax.plot(
+        [hip[0], hip[0] + dz * math.tan(math.radians(8))], [hip[1], row.headliner_z_m], color="0.3", lw=0.8, ls="--"
+    )
     ax.text(hip[0] + 0.04, hip[1] + 0.45 * dz, f"H61-{row.row}\n{row.h61_m * 1e3:.0f}", fontsize=7, color="0.2")
 
 
@@ -76,38 +84,37 @@ def _cells_top(ax, pkg, area) -> list:
     return patches
 
 
-def plot_package(pkg, path: str | Path | None = None):
-    """Side view (top panel) and top view (bottom panel) of ``pkg``; returns (fig, axes)."""
-    import matplotlib
-
-    matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
-    from matplotlib.collections import PatchCollection
+def _side_view(side, pkg) -> None:
+    """Side view: silhouette, wheels, battery areas, drive units, seat rows with manikins, trunk."""
     from matplotlib.patches import Circle, Polygon, Rectangle
 
     c = pkg.concept
-    fig, axes = plt.subplots(2, 1, figsize=(11, 8.5), sharex=True)
-    side, top = axes
-    m = pkg.metrics
-    fig.suptitle(
-        f"{pkg.vehicle_id}: {pkg.integration}, {pkg.fill.n_cells} {pkg.fill.cell_format} cells "
-        f"{m['battery_gross_kwh']:.1f} kWh gross, trunk {m['trunk_volume_l']:.0f} l, L50-2 {m['l50_2_mm']:.0f} mm",
-        fontsize=10,
-    )
-    x0, x1 = -c.l104_m, c.l101_m + c.l105_m
-    # --- side view ---
     side.add_patch(Polygon(_body_outline(pkg), closed=True, fill=False, color="0.5", lw=1.0))
     side.axhline(0.0, color="k", lw=0.8)
-    for x, r, zc in ((0.0, pkg.tire_radius_m[0], c.front_wheel_centre_height_m),
-                     (c.l101_m, pkg.tire_radius_m[1], pkg.tire_radius_m[1] * 0.97)):  # fmt: skip
+    wheels = (
+        (0.0, pkg.tire_radius_m[0], c.front_wheel_centre_height_m),
+        (c.l101_m, pkg.tire_radius_m[1], pkg.tire_radius_m[1] * 0.97),
+    )
+    for x, r, zc in wheels:
         side.add_patch(Circle((x, zc), r, fill=False, color="k", lw=1.5))
         side.plot(x, zc, "+", color="k")
     for ar in pkg.areas:
-        side.add_patch(Rectangle((ar.x0_m, ar.z0_m), ar.length_m, ar.height_m, alpha=0.8,
-                                 color=AREA_COLOURS.get(ar.name, "#deebf7"), ec="#08519c", lw=0.6))  # fmt: skip
+        colour = AREA_COLOURS.get(ar.name, "#deebf7")
+        side.add_patch(
+            Rectangle((ar.x0_m, ar.z0_m), ar.length_m, ar.height_m, alpha=0.8, color=colour, ec="#08519c", lw=0.6)
+        )
     for du in pkg.drive_units.values():
-        side.add_patch(Rectangle((du.x_min_m, du.z_min_m), du.x_max_m - du.x_min_m, du.z_max_m - du.z_min_m,
-                                 fill=False, ec="#54278f", lw=1.0, ls="--"))  # fmt: skip
+        side.add_patch(
+            Rectangle(
+                (du.x_min_m, du.z_min_m),
+                du.x_max_m - du.x_min_m,
+                du.z_max_m - du.z_min_m,
+                fill=False,
+                ec="#54278f",
+                lw=1.0,
+                ls="--",
+            )
+        )
         side.add_patch(Circle(du.machine_centre_xz_m, du.machine.diameter_m / 2, color="#9e9ac8", alpha=0.8))
     for row in (pkg.front_row, pkg.rear_row):
         side.plot([row.sgrp_x_m - 0.6, row.sgrp_x_m + 0.5], [row.headliner_z_m] * 2, color="0.6", lw=0.8)
@@ -117,27 +124,65 @@ def plot_package(pkg, path: str | Path | None = None):
     side.set_ylabel("height above ground [m]")
     side.set_aspect("equal")
     side.set_title("side view (schematic silhouette)", fontsize=9)
-    # --- top view ---
-    w = c.w103_m
-    top.add_patch(Rectangle((x0, -w / 2), x1 - x0, w, fill=False, color="0.5", lw=1.0))
-    for x, tw, trk, r in ((0.0, pkg.tire_width_m[0], pkg.track_m[0], pkg.tire_radius_m[0]),
-                          (c.l101_m, pkg.tire_width_m[1], pkg.track_m[1], pkg.tire_radius_m[1])):  # fmt: skip
+
+
+def _top_wheels_and_arches(top, pkg) -> None:
+    """Top view: tyres, axles and the wheel-arch envelopes."""
+    from matplotlib.patches import Rectangle
+
+    c, w = pkg.concept, pkg.concept.w103_m
+    axles = (
+        (0.0, pkg.tire_width_m[0], pkg.track_m[0], pkg.tire_radius_m[0]),
+        (c.l101_m, pkg.tire_width_m[1], pkg.track_m[1], pkg.tire_radius_m[1]),
+    )
+    for x, tw, trk, r in axles:
         for s in (-1, 1):
             top.add_patch(Rectangle((x - r, s * trk / 2 - tw / 2), 2 * r, tw, color="k"))
         top.plot([x, x], [-trk / 2, trk / 2], color="k", lw=1.0)
     for arch in pkg.arches:
         for s in (-1, 1):
-            y_in = arch.y_inner_m
-            y_out = w / 2
-            top.add_patch(Rectangle((arch.x_min_m, min(s * y_in, s * y_out)), arch.x_max_m - arch.x_min_m,
-                                    y_out - y_in, fill=False, ec="0.4", ls=":", lw=0.8))  # fmt: skip
+            y_in, y_out = arch.y_inner_m, w / 2
+            top.add_patch(
+                Rectangle(
+                    (arch.x_min_m, min(s * y_in, s * y_out)),
+                    arch.x_max_m - arch.x_min_m,
+                    y_out - y_in,
+                    fill=False,
+                    ec="0.4",
+                    ls=":",
+                    lw=0.8,
+                )
+            )
+
+
+def _top_view(top, pkg) -> None:
+    """Top view: body, wheels, battery areas with their cells, drive units, seats, trunk."""
+    from matplotlib.collections import PatchCollection
+    from matplotlib.patches import Circle, Rectangle
+
+    c, m = pkg.concept, pkg.metrics
+    x0, x1, w = -c.l104_m, c.l101_m + c.l105_m, c.w103_m
+    top.add_patch(Rectangle((x0, -w / 2), x1 - x0, w, fill=False, color="0.5", lw=1.0))
+    _top_wheels_and_arches(top, pkg)
     for ar in pkg.areas:
-        top.add_patch(Rectangle((ar.x0_m, ar.y0_m), ar.length_m, ar.width_m, fill=False, ec="#08519c", lw=1.0,
-                                ls="-" if ar.name != "second_level" else "--"))  # fmt: skip
+        top.add_patch(
+            Rectangle(
+                (ar.x0_m, ar.y0_m),
+                ar.length_m,
+                ar.width_m,
+                fill=False,
+                ec="#08519c",
+                lw=1.0,
+                ls="-" if ar.name != "second_level" else "--",
+            )
+        )
         cells = _cells_top(top, pkg, ar)
         if cells:
-            top.add_collection(PatchCollection(cells, facecolor=AREA_COLOURS.get(ar.name, "#c6dbef"),
-                                               edgecolor="#3182bd", lw=0.2, alpha=0.9))  # fmt: skip
+            top.add_collection(
+                PatchCollection(
+                    cells, facecolor=AREA_COLOURS.get(ar.name, "#c6dbef"), edgecolor="#3182bd", lw=0.2, alpha=0.9
+                )
+            )
     for du in pkg.drive_units.values():
         half = 0.5 * (du.machine.length_m + du.gearbox.width_m)
         top.add_patch(Rectangle((du.x_min_m, -half), du.x_max_m - du.x_min_m, 2 * half, color="#9e9ac8", alpha=0.6))
@@ -145,23 +190,57 @@ def plot_package(pkg, path: str | Path | None = None):
         for s in (-1, 1):
             top.add_patch(Circle((row.sgrp_x_m, s * c.w20_1_m), 0.12, fill=False, color="#d95f02", lw=1.5))
     tr = pkg.trunk
-    x_ff = tr.contour_xz_m[0][0]
-    top.add_patch(Rectangle((x_ff, -tr.w201_m / 2), tr.l209_2_m, tr.w201_m, color="#a1d99b", alpha=0.6))
+    top.add_patch(
+        Rectangle((tr.contour_xz_m[0][0], -tr.w201_m / 2), tr.l209_2_m, tr.w201_m, color="#a1d99b", alpha=0.6)
+    )
     top.set_ylim(-w / 2 - 0.1, w / 2 + 0.1)
     top.set_xlim(x0 - 0.1, x1 + 0.1)
     top.set_aspect("equal")
     top.set_xlabel("x from the front axle, rearwards [m]")
     top.set_ylabel("y [m]")
-    top.set_title(f"top view: battery {m['battery_length_mm']:.0f} x {m['battery_width_mm']:.0f} x "
-                  f"{m['battery_height_mm']:.0f} mm, cells {m['cell_length_mm']:.1f} x {m['cell_width_mm']:.1f} x "
-                  f"{m['cell_height_mm']:.0f} mm", fontsize=9)  # fmt: skip
+    top.set_title(
+        f"top view: battery {m['battery_length_mm']:.0f} x {m['battery_width_mm']:.0f} x "
+        f"{m['battery_height_mm']:.0f} mm, cells {m['cell_length_mm']:.1f} x {m['cell_width_mm']:.1f} x "
+        f"{m['cell_height_mm']:.0f} mm",
+        fontsize=9,
+    )
+
+
+def _save(fig, path: str | Path) -> None:
+    p = Path(path)
+    if p.suffix.lower() not in (".png", ".svg", ".pdf"):
+        raise InputError("plot file must end in .png, .svg or .pdf", source=str(path))
+    p.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(p, dpi=130)
+
+
+def plot_package(pkg, path: str | Path | None = None, close: bool = False):
+    """Side view (top panel) and top view (bottom panel) of ``pkg``; returns (fig, axes).
+
+    ``path``: also write the figure (PNG, SVG or PDF by suffix); ``close``: release the figure afterwards.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 1, figsize=(11, 8.5), sharex=True)
+    m = pkg.metrics
+    fig.suptitle(
+        f"{pkg.vehicle_id}: {pkg.integration}, {pkg.fill.n_cells} {pkg.fill.cell_format} cells "
+        f"{m['battery_gross_kwh']:.1f} kWh gross, trunk {m['trunk_volume_l']:.0f} l, L50-2 {m['l50_2_mm']:.0f} mm",
+        fontsize=10,
+    )
+    _side_view(axes[0], pkg)
+    _top_view(axes[1], pkg)
     fig.tight_layout()
     if path is not None:
-        p = Path(path)
-        if p.suffix.lower() not in (".png", ".svg", ".pdf"):
-            from ..core.errors import InputError
-
-            raise InputError("plot file must end in .png, .svg or .pdf", source=str(path))
-        p.parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(p, dpi=130)
+        _save(fig, path)
+    if close:
+        plt.close(fig)
     return fig, axes
+
+
+def plot_reference(report, path: str | Path | None = None, close: bool = False):
+    """Side and top view of a reference vehicle's package (see :func:`plot_package`)."""
+    return plot_package(report.package, path, close)

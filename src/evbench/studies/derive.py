@@ -111,8 +111,9 @@ def normalise_topology(name: str, source: str | None = None, field: str | None =
     for key in TOPOLOGIES:
         if key.lower() == low.replace("-", "_"):
             return key
-    raise InputError(f"unknown topology {name!r}; accepted: {', '.join(TOPOLOGIES)}, in_wheel",
-                     source=source, field=field)  # fmt: skip
+    raise InputError(
+        f"unknown topology {name!r}; accepted: {', '.join(TOPOLOGIES)}, in_wheel", source=source, field=field
+    )
 
 
 def base_topology(vehicle: Vehicle) -> str:
@@ -202,8 +203,14 @@ def _drive_units(
             notes[f"drive_units.{ax}.max_speed_radps"] = "raised to 1.2 x base speed P/T (study derive rule)"
         if layout == "in_wheel":
             try:
-                du = in_wheel_unit(Axle(ax), MotorType(d["motor_type"]), d["peak_power_w"], d["peak_torque_nm"],
-                                   d["max_speed_radps"], d["inverter_efficiency"])  # fmt: skip
+                du = in_wheel_unit(
+                    Axle(ax),
+                    MotorType(d["motor_type"]),
+                    d["peak_power_w"],
+                    d["peak_torque_nm"],
+                    d["max_speed_radps"],
+                    d["inverter_efficiency"],
+                )
             except (ValidationError, InputError) as exc:
                 raise InputError(f"in-wheel unit of the {ax} axle: {exc}", source=source) from None
             d = _unit_dict(du)
@@ -269,9 +276,16 @@ def _chassis(v: Vehicle, chassis_hook: str) -> Vehicle:
     if chassis_hook == "simple":
         dims = v.dimensions
         chassis, _ = estimate_chassis(
-            v.mass.test_mass_kg, v.mass.front_axle_load_frac, v.mass.cg_height_m, dims.wheelbase_m,
-            dims.track_front_m, dims.track_rear_m, dims.width_m, dims.height_m, dims.length_m,
-        )  # fmt: skip
+            v.mass.test_mass_kg,
+            v.mass.front_axle_load_frac,
+            v.mass.cg_height_m,
+            dims.wheelbase_m,
+            dims.track_front_m,
+            dims.track_rear_m,
+            dims.width_m,
+            dims.height_m,
+            dims.length_m,
+        )
         ch = chassis.model_dump()
         for ax, m_add in unsprung_mass_added_per_wheel(v).items():
             ch[ax]["unsprung_mass_kg"] += m_add

@@ -34,8 +34,11 @@ def design_roll_centres(t: DesignTargets) -> Step:
     step = Step()
     for ax in AXLES:
         step.changes[f"{ax}.roll_center_height_m"] = h_rc
-        step.values.append(DesignedValue(f"chassis.{ax}.roll_center_height_m", h_rc, "m", "roll centre height, m",
-                                         h_rc, h_rc, True, "§3.5"))  # fmt: skip
+        step.values.append(
+            DesignedValue(
+                f"chassis.{ax}.roll_center_height_m", h_rc, "m", "roll centre height, m", h_rc, h_rc, True, "§3.5"
+            )
+        )
     return step
 
 
@@ -97,13 +100,23 @@ def design_anti_roll_bars(
         "roll_gradient_deg_per_g": math.degrees(grad_got) * G_MPS2,
     }
     for ax in AXLES:
-        step.values.append(DesignedValue(f"chassis.{ax}.anti_roll_bar_nm_per_rad",
-                                         step.changes[f"{ax}.anti_roll_bar_nm_per_rad"], "N m/rad",
-                                         "roll gradient, deg s^2/m", t.roll_gradient_deg_s2_per_m,
-                                         math.degrees(grad_got), met, "eqs. 16-27"))  # fmt: skip
+        step.values.append(
+            DesignedValue(
+                f"chassis.{ax}.anti_roll_bar_nm_per_rad",
+                step.changes[f"{ax}.anti_roll_bar_nm_per_rad"],
+                "N m/rad",
+                "roll gradient, deg s^2/m",
+                t.roll_gradient_deg_s2_per_m,
+                math.degrees(grad_got),
+                met,
+                "eqs. 16-27",
+            )
+        )
     return step, ratio
 
 
 def roll_gradient_message(grad_rad_per_mps2: float, t: DesignTargets) -> str:
     """The report message of a missed roll-gradient target."""
-    return f"roll gradient {math.degrees(grad_rad_per_mps2):.3f} deg/(m/s^2) instead of {t.roll_gradient_deg_s2_per_m:.3f}"
+    return (
+        f"roll gradient {math.degrees(grad_rad_per_mps2):.3f} deg/(m/s^2) instead of {t.roll_gradient_deg_s2_per_m:.3f}"
+    )

@@ -94,6 +94,8 @@ def calibrate_on_double_track(
         v = v.with_changes(changes, note=DESIGNED_NOTE.format(target="double-track calibration"))
     if abs(grad_m / grad_t - 1) > 0.03:
         bars = f"{v.chassis.front.anti_roll_bar_nm_per_rad:.0f}/{v.chassis.rear.anti_roll_bar_nm_per_rad:.0f}"
-        msgs.append(f"double track: roll gradient {math.degrees(grad_m):.3f} deg/(m/s^2) with bars at {bars} "
-                    f"N m/rad (target {targets.roll_gradient_deg_s2_per_m})")  # fmt: skip
+        msgs.append(
+            f"double track: roll gradient {math.degrees(grad_m):.3f} deg/(m/s^2) with bars at {bars} "
+            f"N m/rad (target {targets.roll_gradient_deg_s2_per_m})"
+        )
     return v, Calibration(ku_m, grad_m, runs, tuple(msgs))

@@ -18,8 +18,10 @@ def design_dampers(g: MassGeometry, ride: dict[str, float], t: DesignTargets) ->
     corner = {ax: g.sprung_axle_kg(ax) / 2 for ax in AXLES}
     c_total = 2 * (ride["front"] + ride["rear"])
     root = {ax: math.sqrt(2 * ride[ax] * 2 * corner[ax]) for ax in AXLES}
-    d_front = t.damping_ratio * math.sqrt(c_total * g.sprung_mass_kg) / (
-        root["front"] + t.damping_ratio_rear_front * root["rear"]
+    d_front = (
+        t.damping_ratio
+        * math.sqrt(c_total * g.sprung_mass_kg)
+        / (root["front"] + t.damping_ratio_rear_front * root["rear"])
     )
     zeta = {"front": d_front, "rear": t.damping_ratio_rear_front * d_front}
     k = t.rebound_to_compression
@@ -34,11 +36,27 @@ def design_dampers(g: MassGeometry, ride: dict[str, float], t: DesignTargets) ->
         step.changes[f"{ax}.damper_rebound_ns_per_m"] = rebound
         step.intermediate[f"damping_ratio_{ax}"] = zeta[ax]
         step.values += [
-            DesignedValue(f"chassis.{ax}.damper_bump_ns_per_m", bump, "N s/m", f"damping ratio {ax}", zeta[ax],
-                          zeta[ax], True, "eqs. 8-14"),
-            DesignedValue(f"chassis.{ax}.damper_rebound_ns_per_m", rebound, "N s/m", "rebound/compression", k,
-                          rebound / bump, True, "eqs. 12-15"),
-        ]  # fmt: skip
+            DesignedValue(
+                f"chassis.{ax}.damper_bump_ns_per_m",
+                bump,
+                "N s/m",
+                f"damping ratio {ax}",
+                zeta[ax],
+                zeta[ax],
+                True,
+                "eqs. 8-14",
+            ),
+            DesignedValue(
+                f"chassis.{ax}.damper_rebound_ns_per_m",
+                rebound,
+                "N s/m",
+                "rebound/compression",
+                k,
+                rebound / bump,
+                True,
+                "eqs. 12-15",
+            ),
+        ]
     step.intermediate["damping_ratio_total"] = (d_axle["front"] + d_axle["rear"]) / (
         2 * math.sqrt(c_total * g.sprung_mass_kg)
     )  # eq. 8

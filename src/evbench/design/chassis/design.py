@@ -44,9 +44,16 @@ def _calibrated(designed: Vehicle, t: DesignTargets, ratio: float, s_f: float, s
     for i, v in enumerate(step.values):
         if v.path.endswith("anti_roll_bar_nm_per_rad"):
             axle = designed.chassis.front if ".front." in v.path else designed.chassis.rear
-            step.values[i] = DesignedValue(v.path, getattr(axle, v.path.split(".")[-1]), v.unit,
-                                           v.target + " (double track)", v.target_value, math.degrees(grad), met_roll,
-                                           v.equation)  # fmt: skip
+            step.values[i] = DesignedValue(
+                v.path,
+                getattr(axle, v.path.split(".")[-1]),
+                v.unit,
+                v.target + " (double track)",
+                v.target_value,
+                math.degrees(grad),
+                met_roll,
+                v.equation,
+            )
     step.intermediate["roll_gradient_deg_per_g"] = math.degrees(grad) * G_MPS2
     return designed, cal.understeer_gradient_rad_per_mps2, grad, met_roll
 
@@ -63,8 +70,13 @@ def design_chassis(
     t = targets or DesignTargets()
     g = MassGeometry.from_vehicle(vehicle)
     kt = tire_rates_n_per_m(vehicle)
-    step = Step(intermediate={"sprung_mass_kg": g.sprung_mass_kg, "sprung_front_frac": g.sprung_front_frac,
-                              "sprung_cg_height_m": g.sprung_cg_height_m})  # fmt: skip
+    step = Step(
+        intermediate={
+            "sprung_mass_kg": g.sprung_mass_kg,
+            "sprung_front_frac": g.sprung_front_frac,
+            "sprung_cg_height_m": g.sprung_cg_height_m,
+        }
+    )
     springs, ride = design_springs(g, kt, t)
     step.add(springs).add(design_dampers(g, ride, t)).add(design_roll_centres(t))
     arm = roll_arm_m(g, t, vehicle.id)
@@ -89,11 +101,20 @@ def design_chassis(
     step.intermediate["understeer_gradient_s2_per_m"] = ku_got
     step.intermediate["understeer_gradient_deg_per_g"] = math.degrees(ku_got) * G_MPS2
     step.values += [
-        DesignedValue("chassis.front.toe_per_travel_rad_per_m", p1, "rad/m", f"ku1 ({t.understeer_model.value}), s^2/m",
-                      ku1, ku_got, abs(ku_got - ku1) <= 0.03 * abs(ku1) + 1e-7, "eqs. 29-34"),
-        DesignedValue("chassis.rear.toe_per_travel_rad_per_m", 0.0, "rad/m", "no rear roll steer", 0.0, 0.0, True,
-                      "§3.6"),
-    ]  # fmt: skip
+        DesignedValue(
+            "chassis.front.toe_per_travel_rad_per_m",
+            p1,
+            "rad/m",
+            f"ku1 ({t.understeer_model.value}), s^2/m",
+            ku1,
+            ku_got,
+            abs(ku_got - ku1) <= 0.03 * abs(ku1) + 1e-7,
+            "eqs. 29-34",
+        ),
+        DesignedValue(
+            "chassis.rear.toe_per_travel_rad_per_m", 0.0, "rad/m", "no rear roll steer", 0.0, 0.0, True, "§3.6"
+        ),
+    ]
     if abs(p1) > LARGE_ROLL_STEER_RAD_PER_M:
         step.messages.append(
             f"large front roll steer {p1:+.3f} rad/m needed for ku1 (beyond {LARGE_ROLL_STEER_RAD_PER_M} rad/m)"

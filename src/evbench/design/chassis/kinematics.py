@@ -30,9 +30,18 @@ def design_camber(track_m: dict[str, float], t: DesignTargets) -> Step:
         step.changes[f"{ax}.camber_per_travel_rad_per_m"] = math.radians(gain_deg)
         per_roll = gain_deg * track_m[ax] / 2  # camber change per unit body roll (deg/rad): track-independent
         ref = getattr(t, f"camber_gain_{ax}_deg_per_m") * t.reference_track_m / 2
-        step.values.append(DesignedValue(f"chassis.{ax}.camber_per_travel_rad_per_m", math.radians(gain_deg),
-                                         "rad/m", "camber per roll (Table 2 at 1.7 m), deg/rad", ref, per_roll,
-                                         abs(per_roll - ref) < 1e-9, "§3.6 Table 2"))  # fmt: skip
+        step.values.append(
+            DesignedValue(
+                f"chassis.{ax}.camber_per_travel_rad_per_m",
+                math.radians(gain_deg),
+                "rad/m",
+                "camber per roll (Table 2 at 1.7 m), deg/rad",
+                ref,
+                per_roll,
+                abs(per_roll - ref) < 1e-9,
+                "§3.6 Table 2",
+            )
+        )
     step.intermediate["camber_static_front_deg"] = t.camber_static_front_deg
     step.intermediate["camber_static_rear_deg"] = t.camber_static_rear_deg
     return step

@@ -75,10 +75,19 @@ def design_springs(g: MassGeometry, tire_rate: dict[str, float], t: DesignTarget
         step.intermediate[f"body_frequency_{ax}_hz"] = got
         met = abs(got / f_ax[ax] - 1) < 1e-6
         step.values.append(
-            DesignedValue(f"chassis.{ax}.spring_rate_n_per_m", kw, "N/m", f"body frequency {ax}, Hz", f_ax[ax], got,
-                          met, "eqs. 1-7")  # fmt: skip
+            DesignedValue(
+                f"chassis.{ax}.spring_rate_n_per_m",
+                kw,
+                "N/m",
+                f"body frequency {ax}, Hz",
+                f_ax[ax],
+                got,
+                met,
+                "eqs. 1-7",
+            )
         )
-    f_tot = total_frequency_hz(step.intermediate["body_frequency_front_hz"], step.intermediate["body_frequency_rear_hz"],
-                               lam_s)  # fmt: skip
+    f_tot = total_frequency_hz(
+        step.intermediate["body_frequency_front_hz"], step.intermediate["body_frequency_rear_hz"], lam_s
+    )
     step.intermediate["body_frequency_total_hz"] = f_tot
     return step, ride

@@ -7,13 +7,26 @@ from __future__ import annotations
 from importlib import import_module
 
 _EXPORTS = {
-    "CELL_TO_PACK_MASS_RATIO": "rules", "INVERTER_MASS_PER_KW_KG": "rules", "battery_pack_mass_kg": "rules",
-    "drive_unit_mass_kg": "rules", "drive_units_mass_kg": "rules", "gearbox_mass_kg": "rules",
-    "inverter_mass_kg": "rules", "machines_mass_kg": "rules", "vehicle_battery_mass_kg": "rules",
-    "MassBreakdown": "model", "MassModelFit": "model", "fit_mass_model": "model", "predict_mass": "model",
+    "CELL_TO_PACK_MASS_RATIO": "rules",
+    "INVERTER_MASS_PER_KW_KG": "rules",
+    "battery_pack_mass_kg": "rules",
+    "drive_unit_mass_kg": "rules",
+    "drive_units_mass_kg": "rules",
+    "gearbox_mass_kg": "rules",
+    "inverter_mass_kg": "rules",
+    "machines_mass_kg": "rules",
+    "vehicle_battery_mass_kg": "rules",
+    "MassBreakdown": "model",
+    "MassModelFit": "model",
+    "fit_mass_model": "model",
+    "predict_mass": "model",
     "shipped_mass_model": "model",
-    "Component": "rollup", "MassRollup": "rollup", "apply_rollup": "rollup", "inertia_changes": "rollup",
-    "mass_rollup": "rollup", "position_battery": "rollup",
+    "Component": "rollup",
+    "MassRollup": "rollup",
+    "apply_rollup": "rollup",
+    "inertia_changes": "rollup",
+    "mass_rollup": "rollup",
+    "position_battery": "rollup",
 }
 __all__ = sorted(_EXPORTS)
 

@@ -75,8 +75,15 @@ class MassModelFit(Result):
     @property
     def metrics(self) -> dict[str, float]:
         """Fit statistics: R², adjusted R², F and its p value, number of vehicles."""
-        return finite_metrics({"r2": self.r2, "r2_adjusted": self.r2_adjusted, "f_value": self.f_value,
-                               "f_p_value": self.f_p_value, "n": self.n})
+        return finite_metrics(
+            {
+                "r2": self.r2,
+                "r2_adjusted": self.r2_adjusted,
+                "f_value": self.f_value,
+                "f_p_value": self.f_p_value,
+                "n": self.n,
+            }
+        )
 
     def to_dataframe(self):
         """One row per coefficient (term, value, std error, t, p)."""
@@ -86,9 +93,17 @@ class MassModelFit(Result):
 
     def to_json(self) -> dict:
         """Coefficients, statistics, dropped regressors and notes."""
-        return clean_json({"status": str(self.status), "metrics": self.metrics, "regressors": list(self.regressors),
-                           "coefficients": self.coefficient_rows(), "dropped": list(self.dropped),
-                           "vehicles": list(self.vehicle_ids), "notes": list(self.notes)})
+        return clean_json(
+            {
+                "status": str(self.status),
+                "metrics": self.metrics,
+                "regressors": list(self.regressors),
+                "coefficients": self.coefficient_rows(),
+                "dropped": list(self.dropped),
+                "vehicles": list(self.vehicle_ids),
+                "notes": list(self.notes),
+            }
+        )
 
 
 @dataclass(frozen=True)
@@ -109,8 +124,13 @@ class MassBreakdown(Result):
     @property
     def metrics(self) -> dict[str, float]:
         """Components and total, kg."""
-        return {"battery_kg": self.battery_kg, "drive_units_kg": self.drive_units_kg,
-                "secondary_kg": self.secondary_kg, "body_kg": self.body_kg, "curb_mass_kg": self.curb_mass_kg}
+        return {
+            "battery_kg": self.battery_kg,
+            "drive_units_kg": self.drive_units_kg,
+            "secondary_kg": self.secondary_kg,
+            "body_kg": self.body_kg,
+            "curb_mass_kg": self.curb_mass_kg,
+        }
 
     def as_dict(self) -> dict[str, float]:
         """Deprecated alias of :attr:`metrics`."""
@@ -149,12 +169,14 @@ def fit_mass_model(
             notes.append(f"{v.id}: {', '.join(est)} estimated")
     n = len(ys)
     if n < MIN_FIT_VEHICLES:
-        raise InputError(f"mass model needs >= {MIN_FIT_VEHICLES} vehicles with a given curb mass, got {n}",
-                         field="curb_mass_kg")  # fmt: skip
+        raise InputError(
+            f"mass model needs >= {MIN_FIT_VEHICLES} vehicles with a given curb mass, got {n}", field="curb_mass_kg"
+        )
     unknown = [r for r in regressors if r not in CANDIDATE_REGRESSORS]
     if unknown or not regressors:
-        raise InputError(f"unknown regressor(s) {unknown}; accepted: {', '.join(CANDIDATE_REGRESSORS)}",
-                         field="regressors")  # fmt: skip
+        raise InputError(
+            f"unknown regressor(s) {unknown}; accepted: {', '.join(CANDIDATE_REGRESSORS)}", field="regressors"
+        )
     kept = list(regressors)
     dropped: list[str] = []
     while True:
@@ -187,9 +209,22 @@ def _ols(kept, rows, ys, ids, notes, dropped) -> MassModelFit:
     r2a = 1 - (1 - r2) * (n - 1) / dof if dof > 0 else r2
     f = (r2 / k) / ((1 - r2) / dof) if dof > 0 and r2 < 1 else math.inf
     fp = float(stats.f.sf(f, k, dof)) if math.isfinite(f) else 0.0
-    return MassModelFit(tuple(kept), tuple(map(float, coef)), tuple(map(float, se)), tuple(map(float, t)),
-                        tuple(map(float, p)), float(r2), float(r2a), float(f) if math.isfinite(f) else 1e12, fp, n,
-                        tuple(ids), tuple(map(float, resid)), tuple(dropped), list(notes))  # fmt: skip
+    return MassModelFit(
+        tuple(kept),
+        tuple(map(float, coef)),
+        tuple(map(float, se)),
+        tuple(map(float, t)),
+        tuple(map(float, p)),
+        float(r2),
+        float(r2a),
+        float(f) if math.isfinite(f) else 1e12,
+        fp,
+        n,
+        tuple(ids),
+        tuple(map(float, resid)),
+        tuple(dropped),
+        list(notes),
+    )
 
 
 @cache
@@ -207,7 +242,7 @@ def predict_mass(
     tol_kg: float = 0.01,
     max_iter: int = 200,
 ) -> MassBreakdown:
-    """Curb mass of ``vehicle`` with battery ``gross_energy_j`` (default: the vehicle's), iterated, kg."""  # fmt: skip
+    """Curb mass of ``vehicle`` with battery ``gross_energy_j`` (default: the vehicle's), iterated, kg."""
     fit = fit or shipped_mass_model()
     energy = vehicle.battery.gross_energy_j if gross_energy_j is None else gross_energy_j
     m_b = battery_pack_mass_kg(energy, vehicle.battery.cell_format.value)
@@ -225,6 +260,9 @@ def predict_mass(
         if iterations >= max_iter:  # pragma: no cover - converges geometrically with rate SECONDARY_MASS_SHARE
             raise InputError("mass iteration did not converge", field="mass.curb_mass_kg")
     if not (300.0 <= m <= 6000.0) or body <= 0:
-        raise InputError(f"reference mass {m:.0f} kg (body {body:.0f} kg) outside 300-6000 kg: the mass regression "
-                         "does not apply to this vehicle's size", field="dimensions")  # fmt: skip
+        raise InputError(
+            f"reference mass {m:.0f} kg (body {body:.0f} kg) outside 300-6000 kg: the mass regression "
+            "does not apply to this vehicle's size",
+            field="dimensions",
+        )
     return MassBreakdown(m_b, m_du, SECONDARY_MASS_SHARE * m, body, iterations)

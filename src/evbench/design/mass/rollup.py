@@ -17,7 +17,7 @@ axles), the roll-up reproduces the vehicle's test mass, front axle load fraction
 battery is then moved longitudinally between the axles (within the package bounds) to reach a target load
 distribution (default 50/50, Angerer et al. (2019) §3.3); CG and inertias follow from the component positions.
 
-Validity check of the yaw inertia (assumption, the seed's reference [27] is not available): the *dynamic
+Validity check of the yaw inertia (assumption, the paper's reference [27] is not available): the *dynamic
 index* k_z^2 / (a b) of passenger cars lies between 0.8 and 1.2 (Milliken & Milliken, RCVD ch. 5; the
 spec-sheet estimate uses 0.95).
 """
@@ -235,8 +235,9 @@ def mass_rollup(vehicle: Vehicle) -> MassRollup:
         raise InputError(
             f"battery cell stacks {lb:.2f} m long do not fit the wheelbase {l:.2f} m "
             f"({BATTERY_VOLUMETRIC_WH_PER_L} Wh/l, {BATTERY_STACK_HEIGHT_M} m high)",
-            source=vehicle.id, field="battery.gross_energy_j",
-        )  # fmt: skip
+            source=vehicle.id,
+            field="battery.gross_energy_j",
+        )
     bounds = (lb / 2 + margin, l - lb / 2 - margin)
     z_bat = d.ground_clearance_m + BATTERY_UNDERBODY_GAP_M + hb / 2
     comps: list[Component] = [
@@ -249,8 +250,11 @@ def mass_rollup(vehicle: Vehicle) -> MassRollup:
         track = getattr(d, f"track_{axle}_m")
         r = tire.unloaded_radius_m
         for side, y in (("left", track / 2), ("right", -track / 2)):
-            comps.append(Component(f"wheel_{axle}_{side}", ax.unsprung_mass_kg, x, r, 2 * r, tire.width_m,
-                                   2 * r, sprung=False, y_m=y))  # fmt: skip
+            comps.append(
+                Component(
+                    f"wheel_{axle}_{side}", ax.unsprung_mass_kg, x, r, 2 * r, tire.width_m, 2 * r, sprung=False, y_m=y
+                )
+            )
         mdu, _ = du_mass.get(axle, (0.0, False))
         if mdu > 0:
             size = (mdu / 1500.0) ** (1 / 3)  # box of density ~1.5 t/m^3 (assumption)
@@ -260,8 +264,10 @@ def mass_rollup(vehicle: Vehicle) -> MassRollup:
     if m_glider <= 0.2 * total:
         raise InputError(
             f"glider mass {m_glider:.0f} kg left after battery/drive units/wheels ({known:.0f} kg) of "
-            f"{total:.0f} kg; accepted: > 20 % of the test mass", source=vehicle.id, field="mass.test_mass_kg",
-        )  # fmt: skip
+            f"{total:.0f} kg; accepted: > 20 % of the test mass",
+            source=vehicle.id,
+            field="mass.test_mass_kg",
+        )
     xg = (total * x_cg - sum(c.mass_kg * c.x_m for c in comps)) / m_glider
     zg = (total * m.cg_height_m - sum(c.mass_kg * c.z_m for c in comps)) / m_glider
     hbox = d.height_m - d.ground_clearance_m
@@ -273,8 +279,9 @@ def position_battery(rollup: MassRollup, target_front_frac: float = 0.5) -> Mass
     """Move the battery between the axles to reach ``target_front_frac`` (closed form: the CG is linear in
     the battery position); clipped to the package bounds, so check ``front_axle_load_frac`` of the result."""
     if not 0.2 <= target_front_frac <= 0.8:
-        raise InputError(f"target front load fraction {target_front_frac}; accepted: 0.2-0.8",
-                         field="target_front_frac")  # fmt: skip
+        raise InputError(
+            f"target front load fraction {target_front_frac}; accepted: 0.2-0.8", field="target_front_frac"
+        )
     bat = rollup.component("battery")
     x_target = (1.0 - target_front_frac) * rollup.wheelbase_m
     total = rollup.total_mass_kg
@@ -295,7 +302,9 @@ def inertia_changes(rollup: MassRollup) -> dict[str, float]:
 
 def apply_rollup(vehicle: Vehicle, rollup: MassRollup) -> Vehicle:
     """Vehicle with the roll-up's load split, CG height and inertias (marked in ``estimated``)."""
-    return vehicle.with_changes(inertia_changes(rollup), note="design.mass: component roll-up (Angerer et al. 2019, §3.3)")
+    return vehicle.with_changes(
+        inertia_changes(rollup), note="design.mass: component roll-up (Angerer et al. 2019, §3.3)"
+    )
 
 
 def point_mass_yaw_inertia_kgm2(mass_kg: float, a_m: float, b_m: float) -> float:

@@ -9,11 +9,21 @@ from __future__ import annotations
 from importlib import import_module
 
 _EXPORTS = {
-    "PackageFactorFit": "calibration", "fit_package_factors": "calibration", "shipped_package_factors": "calibration",
-    "CellFill": "cells", "cell_database": "cells", "fill_cells": "cells", "format_statistics": "cells",
-    "BatterySpace": "space", "MachineOrientation": "drive_unit",
-    "Package": "layout", "PackagingOptions": "layout", "package": "layout",
-    "SAE_CODES": "sae", "DimensionalConcept": "sae", "Manikin95": "sae",
+    "PackageFactorFit": "calibration",
+    "fit_package_factors": "calibration",
+    "shipped_package_factors": "calibration",
+    "CellFill": "cells",
+    "cell_database": "cells",
+    "fill_cells": "cells",
+    "format_statistics": "cells",
+    "BatterySpace": "space",
+    "MachineOrientation": "drive_unit",
+    "Package": "layout",
+    "PackagingOptions": "layout",
+    "package": "layout",
+    "SAE_CODES": "sae",
+    "DimensionalConcept": "sae",
+    "Manikin95": "sae",
 }
 __all__ = sorted(_EXPORTS)
 

@@ -1,4 +1,4 @@
-"""Battery installation space (seed 004 §3.1): length, width, height and the areas of Fig. 4.
+"""Battery installation space (Rosenberger et al., §3.1): length, width, height and the areas of Fig. 4.
 
 Positions: x rearwards from the front axle, y right from the centreline, z height above ground (m).
 """
@@ -73,18 +73,20 @@ class BatteryLimits:
 
 
 def pack_height_m(cell_height_m: float) -> float:
-    """Pack height = cell height + module allowance + housing base + lid + cooling (seed 004 §3.1.1), m."""
+    """Pack height = cell height + module allowance + housing base + lid + cooling (Rosenberger et al., §3.1.1), m."""
     return cell_height_m + d.MODULE_ALLOWANCE_M + d.HOUSING_BASE_M + d.HOUSING_LID_M + d.COOLING_PLATE_M
 
 
 def steering_angles_rad(
     wheelbase_m: float, track_front_m: float, tire_width_m: float, turning_circle_m: float
 ) -> tuple[float, float]:
-    """(outer, inner) front steering angle at full lock from the kerb-to-kerb turning circle (Ackermann), rad."""  # fmt: skip
+    """(outer, inner) front steering angle at full lock from the kerb-to-kerb turning circle (Ackermann), rad."""
     r_outer = turning_circle_m / 2 - tire_width_m / 2
     if r_outer <= wheelbase_m:
-        raise InputError(f"turning circle {turning_circle_m:.2f} m is too small for wheelbase {wheelbase_m:.3f} m",
-                         field="turning_circle_m")  # fmt: skip
+        raise InputError(
+            f"turning circle {turning_circle_m:.2f} m is too small for wheelbase {wheelbase_m:.3f} m",
+            field="turning_circle_m",
+        )
     outer = math.asin(wheelbase_m / r_outer)
     inner = math.atan(wheelbase_m / max(wheelbase_m / math.tan(outer) - track_front_m, 1e-3))
     return outer, min(inner, math.radians(50.0))
@@ -93,7 +95,7 @@ def steering_angles_rad(
 def wheel_arch(
     axle: str, axle_x_m: float, track_m: float, tire_radius_m: float, tire_width_m: float, steer_rad: float = 0.0
 ) -> WheelArch:
-    """Envelope of a tyre (rectangle 2r x w in plan view) swept over 0..steer_rad plus the arch clearance."""  # fmt: skip
+    """Envelope of a tyre (rectangle 2r x w in plan view) swept over 0..steer_rad plus the arch clearance."""
     r, hw = tire_radius_m, tire_width_m / 2
     crit = math.atan2(hw, r)  # angle of the farthest corner
     half_x = math.hypot(r, hw) if steer_rad >= crit else r * math.cos(steer_rad) + hw * math.sin(steer_rad)
@@ -104,14 +106,16 @@ def wheel_arch(
 
 
 def battery_width_m(variant: str, width_m: float, track_rear_m: float, tire_rear_width_m: float) -> float:
-    """W_batt for the three variants of seed 004 Fig. 5, capped by the side sills, m."""
+    """W_batt for the three variants of Rosenberger et al., Fig. 5, capped by the side sills, m."""
     if variant == "flush":
         w = track_rear_m - tire_rear_width_m
     elif variant in d.BATTERY_WIDTH_FACTOR:
         w = d.BATTERY_WIDTH_FACTOR[variant] * width_m
     else:
-        raise InputError(f"unknown battery width variant {variant!r}; accepted: {', '.join(WIDTH_VARIANTS)}",
-                         field="battery_width_variant")  # fmt: skip
+        raise InputError(
+            f"unknown battery width variant {variant!r}; accepted: {', '.join(WIDTH_VARIANTS)}",
+            field="battery_width_variant",
+        )
     return min(w, width_m - 2 * d.SIDE_SILL_M)
 
 
@@ -126,36 +130,54 @@ def battery_limits(
     height_m: float,
     battery_length_m: float | None = None,
 ) -> BatteryLimits:
-    """Front and rear bounds of the battery (seed 004 §3.1.2): drive units, axle parts and wheel arches."""  # fmt: skip
+    """Front and rear bounds of the battery (Rosenberger et al., §3.1.2): drive units, axle parts and wheel arches."""
     gap = d.BATTERY_SAFETY_GAP_M
     axle_f = d.DRIVEN_AXLE_EXTENT_M if front_driven else d.NONDRIVEN_AXLE_EXTENT_M
     cands_f = [(axle_f + gap, f"front axle parts {axle_f * 1e3:.0f} mm + gap {gap * 1e3:.0f} mm")]
     if front_unit is not None:
-        cands_f.append((front_unit.x_max_m + gap, f"front drive unit ({front_unit.orientation} of axle) ends at "
-                        f"x={front_unit.x_max_m * 1e3:.0f} mm + gap {gap * 1e3:.0f} mm"))  # fmt: skip
+        cands_f.append(
+            (
+                front_unit.x_max_m + gap,
+                f"front drive unit ({front_unit.orientation} of axle) ends at "
+                f"x={front_unit.x_max_m * 1e3:.0f} mm + gap {gap * 1e3:.0f} mm",
+            )
+        )
     axle_r = d.DRIVEN_AXLE_EXTENT_M if rear_driven else d.NONDRIVEN_AXLE_EXTENT_M
     cands_r = [(wheelbase_m - axle_r - gap, f"rear axle parts {axle_r * 1e3:.0f} mm + gap {gap * 1e3:.0f} mm")]
     if rear_unit is not None:
-        cands_r.append((rear_unit.x_min_m - gap, f"rear drive unit ({rear_unit.orientation} of axle) starts at "
-                        f"x={rear_unit.x_min_m * 1e3:.0f} mm - gap {gap * 1e3:.0f} mm"))  # fmt: skip
+        cands_r.append(
+            (
+                rear_unit.x_min_m - gap,
+                f"rear drive unit ({rear_unit.orientation} of axle) starts at "
+                f"x={rear_unit.x_min_m * 1e3:.0f} mm - gap {gap * 1e3:.0f} mm",
+            )
+        )
     af, ar = arches
     if width_m / 2 > af.y_inner_m:
-        cands_f.append((af.x_max_m, f"front wheel arch (steer {math.degrees(af.steer_angle_rad):.0f} deg) ends at "
-                        f"x={af.x_max_m * 1e3:.0f} mm"))  # fmt: skip
+        cands_f.append(
+            (
+                af.x_max_m,
+                f"front wheel arch (steer {math.degrees(af.steer_angle_rad):.0f} deg) ends at "
+                f"x={af.x_max_m * 1e3:.0f} mm",
+            )
+        )
     if width_m / 2 > ar.y_inner_m:
         cands_r.append((ar.x_min_m, f"rear wheel arch starts at x={ar.x_min_m * 1e3:.0f} mm"))
     x_f, why_f = max(cands_f)
     x_r, why_r = min(cands_r)
     avail = x_r - x_f
-    chain = (f"L101 {wheelbase_m * 1e3:.0f} mm: front bound {why_f}, rear bound {why_r} -> "
-             f"L_batt {avail * 1e3:.0f} mm")  # fmt: skip
+    chain = f"L101 {wheelbase_m * 1e3:.0f} mm: front bound {why_f}, rear bound {why_r} -> L_batt {avail * 1e3:.0f} mm"
     if avail < 0.3:
-        raise InputError(f"battery installation space does not close: {chain}; accepted: L_batt >= 300 mm",
-                         field="dimensions.wheelbase_m")  # fmt: skip
+        raise InputError(
+            f"battery installation space does not close: {chain}; accepted: L_batt >= 300 mm",
+            field="dimensions.wheelbase_m",
+        )
     if battery_length_m is not None:
         if battery_length_m > avail + 1e-9:
-            raise InputError(f"battery length {battery_length_m * 1e3:.0f} mm is longer than the space: {chain}",
-                             field="battery_length_m")  # fmt: skip
+            raise InputError(
+                f"battery length {battery_length_m * 1e3:.0f} mm is longer than the space: {chain}",
+                field="battery_length_m",
+            )
         mid = 0.5 * (x_f + x_r)
         x_f, x_r = mid - battery_length_m / 2, mid + battery_length_m / 2
         why_f = why_r = "given battery length, centred in the space"
@@ -172,10 +194,11 @@ def battery_areas(
     second_level: bool,
     tunnel: bool,
 ) -> list[BatteryArea]:
-    """The areas of seed 004 Fig. 4 for one integration principle (one cell high each)."""  # fmt: skip
+    """The areas of Rosenberger et al., Fig. 4 for one integration principle (one cell high each)."""
     if integration not in INTEGRATIONS:
-        raise InputError(f"unknown integration {integration!r}; accepted: {', '.join(INTEGRATIONS)}",
-                         field="integration")  # fmt: skip
+        raise InputError(
+            f"unknown integration {integration!r}; accepted: {', '.join(INTEGRATIONS)}", field="integration"
+        )
     h, hw = limits.height_m, limits.width_m / 2
     z0 = ground_clearance_m
     xf, xr = limits.x_front_m, limits.x_rear_m

@@ -76,8 +76,7 @@ def fit_package_factors(vehicles: Iterable[Vehicle]) -> PackageFactorFit:
     for fmt, f in per.values():
         by_fmt.setdefault(fmt, []).append(f)
     overall = statistics.fmean([f for _, f in per.values()]) if per else d.PACKAGE_FACTOR_FALLBACK
-    return PackageFactorFit({k: statistics.fmean(v) for k, v in by_fmt.items() if len(v) >= 2}, per, overall,
-                            skipped)  # fmt: skip
+    return PackageFactorFit({k: statistics.fmean(v) for k, v in by_fmt.items() if len(v) >= 2}, per, overall, skipped)
 
 
 @cache

@@ -1,4 +1,4 @@
-"""Cell database and the filling of the battery installation space with cells (seed 004 §3.1.5).
+"""Cell database and the filling of the battery installation space with cells (Rosenberger et al., §3.1.5).
 
 The real series × parallel configuration is kept: exactly ``cells_series * cells_parallel`` cells are
 placed, one cell high, in the plan-view areas of the installation space. The cell height is an input;
@@ -77,18 +77,24 @@ def cell_database() -> tuple[CellSpec, ...]:
                 length = width = c["diameter_mm"] * 1e-3
             else:
                 length, width = c["length_mm"] * 1e-3, c["width_mm"] * 1e-3
-            out.append(CellSpec(c["name"], fmt, c["chemistry"], length, width, c["height_mm"] * 1e-3, energy,
-                                c["mass_g"] * 1e-3))  # fmt: skip
+            out.append(
+                CellSpec(
+                    c["name"], fmt, c["chemistry"], length, width, c["height_mm"] * 1e-3, energy, c["mass_g"] * 1e-3
+                )
+            )
     return tuple(out)
 
 
 @cache
 def format_statistics(cell_format: str) -> FormatStatistics:
-    """Mean densities and the width interval of one format (seed 004: "average energy density per type")."""
+    """Mean densities and the width interval of one format (Rosenberger et al.: "average energy density per type")."""
     cells = [c for c in cell_database() if c.cell_format == cell_format]
     if not cells:
-        raise InputError(f"no cells of format {cell_format!r} in cells.yaml; accepted: cylindrical, pouch, prismatic",
-                         source="data/cells.yaml", field="cell_format")  # fmt: skip
+        raise InputError(
+            f"no cells of format {cell_format!r} in cells.yaml; accepted: cylindrical, pouch, prismatic",
+            source="data/cells.yaml",
+            field="cell_format",
+        )
     heights = sorted(c.height_m for c in cells)
     return FormatStatistics(
         cell_format,
@@ -195,10 +201,10 @@ def fill_cells(
     package_factor: float,
     chain: str = "",
 ) -> CellFill:
-    """Fill ``areas`` with exactly ``n_cells`` cells of maximum size (seed 004 §3.1.5).
+    """Fill ``areas`` with exactly ``n_cells`` cells of maximum size (Rosenberger et al., §3.1.5).
 
     Raises :class:`InputError` naming the chain when not even the smallest database cell fits.
-    """  # fmt: skip
+    """
     if n_cells <= 0:
         raise InputError("cells_series x cells_parallel must be > 0", field="battery.cells_series")
     stats = format_statistics(cell_format)
@@ -240,8 +246,19 @@ def fill_cells(
         k = min(left, g[0] * g[1])
         placed[ar.name] = k
         left -= k
-    return CellFill(cell_format, length, width, cell_height_m, f, n_cells, placed, grids,
-                    stats.volumetric_density_j_per_m3, stats.gravimetric_density_j_per_kg, capacity)  # fmt: skip
+    return CellFill(
+        cell_format,
+        length,
+        width,
+        cell_height_m,
+        f,
+        n_cells,
+        placed,
+        grids,
+        stats.volumetric_density_j_per_m3,
+        stats.gravimetric_density_j_per_kg,
+        capacity,
+    )
 
 
 def _max_diameter(areas: Sequence[FillArea], n: int, f: float, lo: float, hi: float) -> float | None:
@@ -256,7 +273,7 @@ def package_factor_for_energy(
     cell_height_m: float,
     gross_energy_j: float,
 ) -> float | None:
-    """Package factor at which the filling reproduces ``gross_energy_j`` (None outside 1.0-3.0)."""  # fmt: skip
+    """Package factor at which the filling reproduces ``gross_energy_j`` (None outside 1.0-3.0)."""
 
     def energy(fac: float) -> float:
         return fill_cells(areas, n_cells, cell_format, cell_height_m, fac).gross_energy_j

@@ -1,4 +1,4 @@
-"""Fixed parameters of the packaging simulation (seed 004 §2.2.2 "fixed parameters").
+"""Fixed parameters of the packaging simulation (Rosenberger et al., §2.2.2 "fixed parameters").
 
 Every constant carries its source or says that it is an assumption. The spec sheet has no interior SAE
 dimensions, trunk heights, battery areas or machine orientation; the values here fill them and each use
@@ -12,7 +12,7 @@ import math
 # --- SAE J1100 / J826 / J1052 --------------------------------------------------------------------
 H61_ANGLE_RAD = math.radians(8.0)  # J1100 H61: effective headroom measured 8 deg rear of vertical
 H61_ADDER_M = 0.102  # J1100 H61: distance SgRP -> headlining along the 8 deg line plus 102 mm
-SEAT_BACK_ANGLE_RAD = math.radians(25.0)  # seed 004 §3.3.2 / SAE J4002 design torso angle
+SEAT_BACK_ANGLE_RAD = math.radians(25.0)  # Rosenberger et al., §3.3.2 / SAE J4002 design torso angle
 
 # 95th-percentile manikin (SAE J826 H-point machine leg segments, J1052 head/shoulder). Values rounded.
 MANIKIN95_THIGH_M = 0.456  # J826 thigh segment (H-point -> knee), 95th percentile
@@ -23,7 +23,7 @@ MANIKIN95_SHOULDER_HEIGHT_M = 0.600  # SgRP -> shoulder along the torso line, 95
 MANIKIN95_HEAD_TOP_M = 0.900  # SgRP -> top of head along the torso line (J1052 95th contour), assumption
 MANIKIN95_ELBOW_HALF_WIDTH_M = 0.26  # body centre -> elbow, 95th male, assumption
 
-# --- seats and floor (seed 004 §3.1.4, §3.3; "mean values taken from the database": assumptions) ----
+# --- seats and floor (Rosenberger et al., §3.1.4, §3.3; "mean values taken from the database": assumptions) ----
 H30_1_DEFAULT_M = {"suv": 0.330, "van": 0.360, "pickup": 0.360, "hatchback": 0.290}
 H30_1_OTHER_M = 0.260  # sedan/coupe/wagon/convertible
 H30_2_DEFAULT_M = {"suv": 0.330, "van": 0.340, "pickup": 0.340, "hatchback": 0.300}
@@ -38,7 +38,7 @@ SEAT_WIDTH_M = 0.520  # front seat width (tunnel = space between the seats)
 FLOOR_GAP_M = 0.015  # battery lid -> floor panel + carpet (heel point on top)
 FLOOR_STRUCTURE_M = 0.030  # floor panel + carpet when no battery is under the floor
 
-# --- roof (seed 004 §3.3.1: average roof thickness, glass-roof option) -----------------------------
+# --- roof (Rosenberger et al., §3.3.1: average roof thickness, glass-roof option) -----------------------------
 ROOF_THICKNESS_M = 0.055  # outer skin + bow + headliner at the front head position, assumption
 GLASS_ROOF_THICKNESS_M = 0.035
 ROOF_DROP_FRONT_M = 0.010  # H100 (highest point) -> roof skin above the driver's head
@@ -49,12 +49,12 @@ ROOF_DROP_REAR_OTHER_M = 0.045
 # L104 share of the total overhang L103 - L101, assumption by body style (no overhang data shipped)
 FRONT_OVERHANG_SHARE = {"sedan": 0.46, "coupe": 0.48, "hatchback": 0.54, "suv": 0.49, "wagon": 0.47}
 FRONT_OVERHANG_SHARE_OTHER = 0.50
-# L115-2 (rear axle -> SgRP-2) = c0 + c1 L101 + c2 L113 (seed 004 §3.3.2 regression). No interior SAE data
+# L115-2 (rear axle -> SgRP-2) = c0 + c1 L101 + c2 L113 (Rosenberger et al., §3.3.2 regression). No interior SAE data
 # is shipped, so these coefficients are an ASSUMPTION chosen to give L50-2 ~ 0.30 L101 for L113 ~ 0.45 L101
 # (typical 2020 BEVs); refit with :func:`evbench.design.packaging.interior.fit_l115_2` when data exists.
 L115_2_COEFFICIENTS = (0.0, 0.36, -0.25)
 
-# --- battery installation space (seed 004 §3.1) ----------------------------------------------------
+# --- battery installation space (Rosenberger et al., §3.1) ----------------------------------------------------
 # pack height = cell height + module allowance + housing base + lid + cooling (§3.1.1), assumptions
 MODULE_ALLOWANCE_M = 0.012
 HOUSING_BASE_M = 0.008
@@ -71,7 +71,7 @@ DRIVEN_AXLE_EXTENT_M = 0.22  # chassis parts of a driven axle on the battery sid
 BATTERY_SAFETY_GAP_M = 0.040  # battery <-> drive unit / axle ("real safety distance", assumption)
 # turning circle (kerb to kerb) D = c0 + c1 L101 when not given, assumption (M3 11.6 m, ID.3 10.2 m)
 TURNING_CIRCLE_COEFFICIENTS = (1.0, 3.6)
-SECOND_LEVEL_LENGTH_M = 0.55  # second level under the rear seat (full W_batt, seed 004 §3.1)
+SECOND_LEVEL_LENGTH_M = 0.55  # second level under the rear seat (full W_batt, Rosenberger et al., §3.1)
 
 # --- cell filling (§3.1.5) -------------------------------------------------------------------------
 # package factors (cell pitch / cell dimension, both in-plane directions) are fitted on the shipped fleet

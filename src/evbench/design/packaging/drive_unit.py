@@ -26,6 +26,7 @@ class MachineOrientation(StrEnum):
     COAXIAL = "coaxial"
     REAR = "rear"
 
+
 GEAR_CENTRE_K_M = 0.0115  # a = K (T_out [N m])^(1/3), m: ~0.18 m final stage at 4 kN m output, assumption
 GEAR_FACE_K_M = 0.0022  # gear face width b = K (T_out)^(1/3): 25-35 mm per stage, assumption
 GEARBOX_MASS_K_KG = 0.12  # m = K T_out^(2/3) incl. differential and housing (~23 kg at 2.7 kN m)
@@ -108,8 +109,12 @@ class DriveUnitPackage:
 def machine_geometry(motor_type: str, peak_torque_nm: float, layout: str = "central") -> MachineGeometry:
     """Scaled machine size and mass for one machine of ``peak_torque_nm`` (Rosenberger et al., eq. 1)."""
     m = scale_reference(motor_type, peak_torque_nm, layout=layout)
-    return MachineGeometry(m.scale_factor, m.outer_diameter_m, m.outer_length_m, m.mass_kg,
-                           f"Rosenberger et al. eq. 1, {m.reference.name} (components.machine.scaled)",
+    return MachineGeometry(
+        m.scale_factor,
+        m.outer_diameter_m,
+        m.outer_length_m,
+        m.mass_kg,
+        f"Rosenberger et al. eq. 1, {m.reference.name} (components.machine.scaled)",
     )
 
 

@@ -1,4 +1,4 @@
-"""Interior (seed 004 §3.3): vertical chain to H61-1/H61-2, horizontal chain to L50-2, lateral space, trunk.
+"""Interior (Rosenberger et al., §3.3): vertical chain to H61-1/H61-2, horizontal chain to L50-2, lateral space, trunk.
 
 Heights are above ground, x rearwards from the front axle (m).
 """
@@ -52,23 +52,34 @@ def effective_headroom_m(headliner_z_m: float, sgrp_z_m: float) -> float:
 def seat_row(
     row: int, sgrp_x_m: float, floor_z_m: float, h30_m: float, headliner_z_m: float, manikin: Manikin95, chain: str
 ) -> SeatRow:
-    """Place a 95th-percentile manikin at ``sgrp_x_m`` with heel on ``floor_z_m`` (seed 004 §3.3.1-3.3.2)."""  # fmt: skip
+    """Place a 95th-percentile manikin at ``sgrp_x_m`` with heel on ``floor_z_m`` (Rosenberger et al., §3.3.1-3.3.2)."""
     sgrp_z = floor_z_m + h30_m
     clear = headliner_z_m - sgrp_z
     if clear <= 0:
-        raise InputError(f"negative headroom in row {row}: {chain} -> headliner {headliner_z_m * 1e3:.0f} mm is "
-                         f"{-clear * 1e3:.0f} mm below SgRP-{row} {sgrp_z * 1e3:.0f} mm; accepted: headliner above SgRP",
-                         field="dimensions.height_m")  # fmt: skip
+        raise InputError(
+            f"negative headroom in row {row}: {chain} -> headliner {headliner_z_m * 1e3:.0f} mm is "
+            f"{-clear * 1e3:.0f} mm below SgRP-{row} {sgrp_z * 1e3:.0f} mm; accepted: headliner above SgRP",
+            field="dimensions.height_m",
+        )
     try:
         l53 = manikin.legroom_l53_m(h30_m)
     except ValueError as exc:
         raise InputError(str(exc), field=f"h30_{row}_m") from None
-    return SeatRow(row, sgrp_x_m, sgrp_z, sgrp_x_m - l53, floor_z_m, h30_m, headliner_z_m,
-                   effective_headroom_m(headliner_z_m, sgrp_z), l53)  # fmt: skip
+    return SeatRow(
+        row,
+        sgrp_x_m,
+        sgrp_z,
+        sgrp_x_m - l53,
+        floor_z_m,
+        h30_m,
+        headliner_z_m,
+        effective_headroom_m(headliner_z_m, sgrp_z),
+        l53,
+    )
 
 
 def l115_2_m(wheelbase_m: float, l113_m: float, coefficients: Sequence[float] = d.L115_2_COEFFICIENTS) -> float:
-    """Rear axle -> SgRP-2 from the regression on L101 and L113 (seed 004 §3.3.2), m."""
+    """Rear axle -> SgRP-2 from the regression on L101 and L113 (Rosenberger et al., §3.3.2), m."""
     c0, c1, c2 = coefficients
     return c0 + c1 * wheelbase_m + c2 * l113_m
 
@@ -100,21 +111,23 @@ def trunk(
     floor_reason: str,
     contour_shares: tuple[float, float] | None = None,
 ) -> Trunk:
-    """Trunk per seed 004 §3.3.1-3.3.3 with the simple contour of ``defaults`` (Fig. 7 when none is given).
+    """Trunk per Rosenberger et al., §3.3.1-3.3.3 with the simple contour of ``defaults`` (Fig. 7 when none is given).
 
     Front boundary: rear face of the second-row seat back (SgRP-2 + hip-to-back + back thickness, 25 deg);
     top: shoulder height of the second-row manikin; rear: vehicle end - rear wall allowance; width between
     the rear dampers. ``contour_shares`` = (rear wall height share, top setback share of the floor length).
-    """  # fmt: skip
+    """
     ang = d.SEAT_BACK_ANGLE_RAD
     off = (d.HIP_TO_BACK_SURFACE_M + d.SEAT_BACK_THICKNESS_M) / math.cos(ang)
     z_top = rear_row.sgrp_z_m + manikin.shoulder_height_m * math.cos(ang)
     h297 = z_top - h252_m
-    chain_v = (f"H252 {h252_m * 1e3:.0f} mm ({floor_reason}) vs shoulder height of the second-row manikin "
-               f"{z_top * 1e3:.0f} mm")  # fmt: skip
+    chain_v = (
+        f"H252 {h252_m * 1e3:.0f} mm ({floor_reason}) vs shoulder height of the second-row manikin {z_top * 1e3:.0f} mm"
+    )
     if h297 <= 0.05:
-        raise InputError(f"trunk height does not close: {chain_v} -> H297-2 {h297 * 1e3:.0f} mm; accepted: > 50 mm",
-                         field="h252_m")  # fmt: skip
+        raise InputError(
+            f"trunk height does not close: {chain_v} -> H297-2 {h297 * 1e3:.0f} mm; accepted: > 50 mm", field="h252_m"
+        )
 
     def back_x(z: float) -> float:
         return rear_row.sgrp_x_m + off + (z - rear_row.sgrp_z_m) * math.tan(ang)
@@ -127,11 +140,16 @@ def trunk(
         raise InputError(
             f"trunk length does not close: seat back at floor x={x_ff * 1e3:.0f} mm, vehicle end L101+L105 "
             f"{(wheelbase_m + rear_overhang_m) * 1e3:.0f} mm - rear wall {wall_m * 1e3:.0f} mm -> "
-            f"L209-2 {l209 * 1e3:.0f} mm; accepted: > 50 mm", field="dimensions.length_m")  # fmt: skip
+            f"L209-2 {l209 * 1e3:.0f} mm; accepted: > 50 mm",
+            field="dimensions.length_m",
+        )
     w201 = track_rear_m - tire_rear_width_m - 2 * (d.DAMPER_INBOARD_M + d.DAMPER_TRUNK_GAP_M)
     if w201 <= 0.1:
-        raise InputError(f"trunk width does not close: rear track {track_rear_m * 1e3:.0f} mm - tyre - dampers -> "
-                         f"W201 {w201 * 1e3:.0f} mm", field="dimensions.track_rear_m")  # fmt: skip
+        raise InputError(
+            f"trunk width does not close: rear track {track_rear_m * 1e3:.0f} mm - tyre - dampers -> "
+            f"W201 {w201 * 1e3:.0f} mm",
+            field="dimensions.track_rear_m",
+        )
     if contour_shares is None:
         wall = d.TRUNK_REAR_WALL_SHARE.get(body, d.TRUNK_REAR_WALL_SHARE_OTHER)
         setback = d.TRUNK_TOP_SETBACK_SHARE.get(body, d.TRUNK_TOP_SETBACK_SHARE_OTHER)

@@ -19,7 +19,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, ClassVar
 
-from ...core.result import Result
+from ...core.result import Result, clean_json
 from ...core.units import J_PER_KWH
 from ...params.vehicle import Vehicle
 from .battery_space import BatteryArea, BatteryLimits, WheelArch
@@ -109,11 +109,34 @@ class Package(Result):
         rows = []
         for a in self.areas:
             nx, ny, along_x = self.fill.grid_per_area.get(a.name, (0, 0, True))
-            rows.append({"area": a.name, "x0_mm": a.x0_m * 1e3, "x1_mm": a.x1_m * 1e3, "y0_mm": a.y0_m * 1e3,
-                         "y1_mm": a.y1_m * 1e3, "z0_mm": a.z0_m * 1e3, "height_mm": a.height_m * 1e3,
-                         "grid_x": nx, "grid_y": ny, "cell_length_along_x": along_x,
-                         "cells": self.fill.cells_per_area.get(a.name, 0)})  # fmt: skip
+            rows.append(
+                {
+                    "area": a.name,
+                    "x0_mm": a.x0_m * 1e3,
+                    "x1_mm": a.x1_m * 1e3,
+                    "y0_mm": a.y0_m * 1e3,
+                    "y1_mm": a.y1_m * 1e3,
+                    "z0_mm": a.z0_m * 1e3,
+                    "height_mm": a.height_m * 1e3,
+                    "grid_x": nx,
+                    "grid_y": ny,
+                    "cell_length_along_x": along_x,
+                    "cells": self.fill.cells_per_area.get(a.name, 0),
+                }
+            )
         return pd.DataFrame(rows)
+
+    def to_json(self) -> dict:
+        """JSON form of ``evbench package --json``: id, metrics, SAE dimensions (mm), battery areas, assumptions."""
+        return clean_json(
+            {
+                "id": self.vehicle_id,
+                "metrics": self.metrics,
+                "sae_mm": self.concept.as_mm(),
+                "battery_areas": self.to_dataframe().to_dict(orient="records"),
+                "assumptions": self.assumptions,
+            }
+        )
 
     def plot(self, path: str | None = None, **kwargs):
         """Side and top view of the package; returns (fig, axes); saves PNG/SVG/PDF when ``path`` is given."""
@@ -132,7 +155,7 @@ def package(
     ``package_factor`` (cell pitch / cell size) and ``net_over_gross`` default to the shipped-fleet fits;
     ``factors`` replaces the shipped package-factor fit (e.g. one refitted on a user's fleet).
     Geometry that does not close raises :class:`~evbench.core.errors.InputError` naming the chain.
-    """  # fmt: skip
+    """
     space = battery_space(vehicle, options)
     a = space.assumptions
     fmt = vehicle.battery.cell_format.value

@@ -1,6 +1,6 @@
 """SAE J1100 dimensional concept, the vehicle coordinate system and the 95th-percentile manikin.
 
-Coordinate system (seed 004 §2.1.1, ISO 4130): origin in the centre of the front axle, x positive
+Coordinate system (Rosenberger et al., §2.1.1, ISO 4130): origin in the centre of the front axle, x positive
 rearwards, y positive to the right, z positive up. evbench stores vertical positions as heights above the
 ground plane (the SAE H-codes are ground-referenced); the ISO 4130 z of a point is
 ``z_iso = height_above_ground - front_wheel_centre_height`` (:meth:`DimensionalConcept.z_iso_m`).

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 from ...core.errors import InputError
 from ...params.vehicle import Axle, DriveLayout, Vehicle
+from ..mass.rules import inverter_mass_kg
 from . import defaults as d
 from .battery_space import (
     BatteryArea,
@@ -26,7 +27,6 @@ from .battery_space import (
     wheel_arch,
 )
 from .cells import format_statistics
-from ..mass.rules import inverter_mass_kg
 from .drive_unit import DriveUnitPackage, MachineOrientation, gearbox_geometry, machine_geometry, place_drive_unit
 from .interior import SeatRow, Trunk, l115_2_m, seat_row, trunk
 from .options import PackagingOptions, resolve_option, vehicle_package_data
@@ -143,8 +143,9 @@ def _drive_units(b: _Build) -> dict[str, DriveUnitPackage]:
             continue
         key = f"machine_orientation_{ax}"
         default = MachineOrientation.FRONT if front else MachineOrientation.REAR
-        orient = b.option(key, getattr(b.opts, key), key, default.value,
-                          "default: machine away from the cabin, battery-maximising")  # fmt: skip
+        orient = b.option(
+            key, getattr(b.opts, key), key, default.value, "default: machine away from the cabin, battery-maximising"
+        )
         machine = machine_geometry(du.motor_type.value, du.peak_torque_nm)
         gearbox = gearbox_geometry(du.peak_torque_nm, du.gear_ratio)
         units[ax] = place_drive_unit(ax, orient, axle_x, axle_z, machine, gearbox, inverter_mass_kg(du.peak_power_w))
@@ -186,8 +187,13 @@ def _battery(b: _Build, units: dict[str, DriveUnitPackage], seats: _Seats) -> _B
     """Battery limits (§3.1.2-3.1.3) and areas (Fig. 4) for the integration principle."""
     v, dim = b.v, b.v.dimensions
     arches = _wheel_arches(b)
-    variant = b.option("battery_width_variant", b.opts.battery_width_variant, "battery_width_variant", "wide",
-                       "default Fig. 5 variant for a dedicated BEV floor pack")  # fmt: skip
+    variant = b.option(
+        "battery_width_variant",
+        b.opts.battery_width_variant,
+        "battery_width_variant",
+        "wide",
+        "default Fig. 5 variant for a dedicated BEV floor pack",
+    )
     w_batt = battery_width_m(variant, dim.width_m, dim.track_rear_m, v.tires.rear.width_m)
     cell_h = _cell_height(b)
     h_pack = pack_height_m(cell_h)
@@ -196,17 +202,20 @@ def _battery(b: _Build, units: dict[str, DriveUnitPackage], seats: _Seats) -> _B
         f"lid {d.HOUSING_LID_M * 1e3:.0f} + cooling {d.COOLING_PLATE_M * 1e3:.0f} mm (defaults)"
     )
     driven = (v.drive_unit(Axle.FRONT) is not None, v.drive_unit(Axle.REAR) is not None)
-    limits = battery_limits(dim.wheelbase_m, w_batt, arches, units.get("front"), units.get("rear"), *driven, h_pack,
-                            b.opts.battery_length_m)  # fmt: skip
-    integration = b.option("integration", b.opts.integration, "integration", "highfloor",
-                           "default integration principle")  # fmt: skip
+    limits = battery_limits(
+        dim.wheelbase_m, w_batt, arches, units.get("front"), units.get("rear"), *driven, h_pack, b.opts.battery_length_m
+    )
+    integration = b.option(
+        "integration", b.opts.integration, "integration", "highfloor", "default integration principle"
+    )
     second = bool(b.option("second_level", b.opts.second_level, "second_level", False, "default: none"))
     tunnel_on = bool(b.option("tunnel", b.opts.tunnel, "tunnel", False, "default: no raised tunnel (highfloor)"))
     w20 = v.chassis.seat_y_m
     b.a["W20-1"] = f"{abs(w20) * 1e3:.0f} mm = |chassis.seat_y_m| ({v.estimated.get('chassis.seat_y_m', 'given')})"
     tunnel_w = max(2 * abs(w20) - d.SEAT_WIDTH_M, 0.0)
-    areas = battery_areas(integration, limits, dim.ground_clearance_m, seats.x_sgrp1_m, seats.x_sgrp2_m, tunnel_w,
-                          second, tunnel_on)  # fmt: skip
+    areas = battery_areas(
+        integration, limits, dim.ground_clearance_m, seats.x_sgrp1_m, seats.x_sgrp2_m, tunnel_w, second, tunnel_on
+    )
     src = v.estimated.get("dimensions.ground_clearance_m", "given")
     b.a["H156"] = f"{dim.ground_clearance_m * 1e3:.0f} mm battery underside = ground clearance ({src})"
     return _Battery(arches, limits, cell_h, h_pack, integration, tuple(areas), tunnel_w)
@@ -307,8 +316,9 @@ def _trunk(b: _Build, units: dict[str, DriveUnitPackage], rear: SeatRow, man: Ma
     b.a["H252"] = f"{h252 * 1e3:.0f} mm ({why})"
     if b.opts.trunk_contour is None:
         b.a["trunk_contour"] = f"simple contour of defaults for {body} (rear wall share, top setback share)"
-    return trunk(body, rear, man, dim.wheelbase_m, l105, dim.track_rear_m, v.tires.rear.width_m, h252, why,
-                 b.opts.trunk_contour)  # fmt: skip
+    return trunk(
+        body, rear, man, dim.wheelbase_m, l105, dim.track_rear_m, v.tires.rear.width_m, h252, why, b.opts.trunk_contour
+    )
 
 
 def battery_space(v: Vehicle, opts: PackagingOptions | None = None) -> BatterySpace:
@@ -324,19 +334,52 @@ def battery_space(v: Vehicle, opts: PackagingOptions | None = None) -> BatterySp
     elbow = _elbow_room_m(b, man)
     tr_ = _trunk(b, units, rear, man, l105)
     concept = DimensionalConcept(
-        l101_m=dim.wheelbase_m, l103_m=dim.length_m, l104_m=l104, l105_m=l105, l113_m=seats.l113_m,
-        l53_1_m=front.l53_m, l99_1_m=front.heel_x_m, l50_2_m=seats.x_sgrp2_m - seats.x_sgrp1_m, l53_2_m=rear.l53_m,
-        l115_2_m=seats.l115_2_m, l209_2_m=tr_.l209_2_m, h100_m=dim.height_m, h156_m=dim.ground_clearance_m,
-        h5_1_m=front.sgrp_z_m, h5_2_m=rear.sgrp_z_m, h30_1_m=front.h30_m,
-        h30_2_m=rear.h30_m, h61_1_m=front.h61_m, h61_2_m=rear.h61_m, h252_m=tr_.h252_m,
-        h297_2_m=tr_.h297_2_m, w103_m=dim.width_m, w20_1_m=abs(v.chassis.seat_y_m), w201_m=tr_.w201_m,
+        l101_m=dim.wheelbase_m,
+        l103_m=dim.length_m,
+        l104_m=l104,
+        l105_m=l105,
+        l113_m=seats.l113_m,
+        l53_1_m=front.l53_m,
+        l99_1_m=front.heel_x_m,
+        l50_2_m=seats.x_sgrp2_m - seats.x_sgrp1_m,
+        l53_2_m=rear.l53_m,
+        l115_2_m=seats.l115_2_m,
+        l209_2_m=tr_.l209_2_m,
+        h100_m=dim.height_m,
+        h156_m=dim.ground_clearance_m,
+        h5_1_m=front.sgrp_z_m,
+        h5_2_m=rear.sgrp_z_m,
+        h30_1_m=front.h30_m,
+        h30_2_m=rear.h30_m,
+        h61_1_m=front.h61_m,
+        h61_2_m=rear.h61_m,
+        h252_m=tr_.h252_m,
+        h297_2_m=tr_.h297_2_m,
+        w103_m=dim.width_m,
+        w20_1_m=abs(v.chassis.seat_y_m),
+        w201_m=tr_.w201_m,
         front_wheel_centre_height_m=tf.dynamic_radius_m,
-    )  # fmt: skip
+    )
     chain = f"L_batt {bat.limits.length_m * 1e3:.0f} mm x W_batt {bat.limits.width_m * 1e3:.0f} mm ({bat.integration})"
     return BatterySpace(
-        vehicle_id=v.id, body=v.body_type.value, integration=bat.integration, concept=concept, manikin=man,
-        front_row=front, rear_row=rear, drive_units=units, arches=bat.arches, limits=bat.limits, areas=bat.areas,
-        trunk=tr_, tire_radius_m=(tf.unloaded_radius_m, tr.unloaded_radius_m), tire_width_m=(tf.width_m, tr.width_m),
-        track_m=(dim.track_front_m, dim.track_rear_m), elbow_room_m=elbow, tunnel_width_m=bat.tunnel_width_m,
-        cell_height_m=bat.cell_height_m, chain=chain, assumptions=b.a,
-    )  # fmt: skip
+        vehicle_id=v.id,
+        body=v.body_type.value,
+        integration=bat.integration,
+        concept=concept,
+        manikin=man,
+        front_row=front,
+        rear_row=rear,
+        drive_units=units,
+        arches=bat.arches,
+        limits=bat.limits,
+        areas=bat.areas,
+        trunk=tr_,
+        tire_radius_m=(tf.unloaded_radius_m, tr.unloaded_radius_m),
+        tire_width_m=(tf.width_m, tr.width_m),
+        track_m=(dim.track_front_m, dim.track_rear_m),
+        elbow_room_m=elbow,
+        tunnel_width_m=bat.tunnel_width_m,
+        cell_height_m=bat.cell_height_m,
+        chain=chain,
+        assumptions=b.a,
+    )

@@ -1,1 +1,1 @@
-"""Concept studies (seeds 000-003): parameter adaption, in-wheel vs on-board, battery placement, EV conversion."""
+"""Quasi-static cornering check model of the design layer."""

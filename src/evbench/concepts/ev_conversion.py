@@ -1,5 +1,5 @@
-"""Seed 002 (Abu Bakar et al.): EV conversion moves the weight distribution from 60:40 to 40:60 — ride with
-the original passive chassis, with the chassis re-designed for the converted car (seed 000 adaption), and
+"""Abu Bakar et al. (2014): EV conversion moves the weight distribution from 60:40 to 40:60 — ride with
+the original passive chassis, with the chassis re-designed for the converted car (Angerer et al. 2019, adaption), and
 with the SAS-controlled active suspension (ride layer) on the original chassis.
 
 Cases, all on the same ISO 8608 road (ride layer ``maneuvers.ride``, 7-DOF full car):
@@ -9,45 +9,55 @@ Cases, all on the same ISO 8608 road (ride layer ``maneuvers.ride``, 7-DOF full 
 * ``adapted_40_60``: after conversion, chassis re-designed for 40:60 (``design_chassis``);
 * ``active_40_60``: after conversion, original chassis plus the SAS active suspension.
 
-The seed's own parameter set and its Table 4 comparison live in the ride layer (``evbench ride``); this
+The paper's own parameter set and its Table 4 comparison live in the ride layer (``evbench ride``); this
 study applies the same question to any vehicle and adds the design answer (re-tuned passive chassis).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import ClassVar
 
-from ...params.vehicle import Vehicle
-from ..chassis_adaption import DesignTargets, design_chassis
+from ..core.result import Result
+from ..design.chassis_adaption import DesignTargets, design_chassis
+from ..params.vehicle import Vehicle
 from ._common import finite, vary_mass_and_split, with_chassis_of
 
 DEFAULT_VEHICLE = "peugeot_e208_2020"
 BEFORE_FRONT_FRAC = 0.6
 AFTER_FRONT_FRAC = 0.4
 ROAD = "iso8608:C"
-SPEED_MPS = 20.0  # 72 km/h (assumption; seed 002 uses its own road/speed set in the ride layer)
+SPEED_MPS = 20.0  # 72 km/h (assumption; Abu Bakar et al. (2014) uses its own road/speed set in the ride layer)
 DURATION_S = 20.0
 KEYS = (
-    "ride_weighted_accel_rms_mps2", "body_vertical_accel_rms_mps2", "jerk_rms_mps3", "body_vertical_displacement_rms_m",
-    "roll_rate_rms_radps", "roll_angle_rms_rad", "pitch_rate_rms_radps", "pitch_angle_rms_rad",
+    "ride_weighted_accel_rms_mps2",
+    "body_vertical_accel_rms_mps2",
+    "jerk_rms_mps3",
+    "body_vertical_displacement_rms_m",
+    "roll_rate_rms_radps",
+    "roll_angle_rms_rad",
+    "pitch_rate_rms_radps",
+    "pitch_angle_rms_rad",
     "dynamic_tire_load_ratio",
-)  # fmt: skip
+)
 CASES = ("passive_60_40", "passive_40_60", "adapted_40_60", "active_40_60")
 
 
 @dataclass(frozen=True)
-class EvConversionResult:
+class EvConversionResult(Result):
+    plotter: ClassVar[str] = "evbench.report.concepts:plot_ev_conversion"
+
     """Ride metrics per case, improvements over the converted passive car, plots and verdict."""
 
     vehicle_id: str
     results: dict  # case -> maneuvers.ride.RideResult
-    title: str = "EV conversion 60:40 -> 40:60 (seed 002)"
+    title: str = "EV conversion 60:40 -> 40:60 (Abu Bakar et al. (2014))"
 
     def metrics_of(self, case: str) -> dict[str, float]:
         """Ride metrics of one case ({} if it failed)."""
         return finite(self.results[case].metrics)
 
-    def table(self):
+    def to_dataframe(self):
         """One row per response: value per case and the change of adapted/active vs passive 40:60 (%)."""
         import pandas as pd
 
@@ -62,20 +72,22 @@ class EvConversionResult:
             rows.append(row)
         return pd.DataFrame(rows)
 
-    def to_dataframe(self):
-        """Same as :meth:`table`."""
-        return self.table()
-
     @property
     def metrics(self) -> dict[str, float]:
         """Mean improvements (%) of the adapted and active chassis over the converted passive car."""
-        t = self.table()
-        return finite({
-            "adapted_mean_improvement_pct": float(t["adapted_40_60_improvement_pct"].mean()),
-            "active_mean_improvement_pct": float(t["active_40_60_improvement_pct"].mean()),
-            **{f"{c}_ride_weighted_accel_rms_mps2": self.metrics_of(c).get("ride_weighted_accel_rms_mps2",
-                                                                          float("nan")) for c in CASES},
-        })  # fmt: skip
+        t = self.to_dataframe()
+        return finite(
+            {
+                "adapted_mean_improvement_pct": float(t["adapted_40_60_improvement_pct"].mean()),
+                "active_mean_improvement_pct": float(t["active_40_60_improvement_pct"].mean()),
+                **{
+                    f"{c}_ride_weighted_accel_rms_mps2": self.metrics_of(c).get(
+                        "ride_weighted_accel_rms_mps2", float("nan")
+                    )
+                    for c in CASES
+                },
+            }
+        )
 
     @property
     def failed(self) -> dict[str, str]:
@@ -86,7 +98,7 @@ class EvConversionResult:
     def verdict(self) -> str:
         """Short verdict."""
         m = self.metrics
-        t = self.table().set_index("response")
+        t = self.to_dataframe().set_index("response")
         w = t.loc["ride_weighted_accel_rms_mps2"]
         txt = (
             f"Conversion to 40:60 changes the weighted seat acceleration from {w['passive_60_40']:.3f} to "
@@ -108,31 +120,11 @@ class EvConversionResult:
             "verdict": self.verdict,
         }
 
-    def plot(self):
-        """Bars of each response normalised by passive 40:60; returns (fig, axes)."""
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        import numpy as np
-
-        t = self.table()
-        fig, ax = plt.subplots(figsize=(10, 4.5))
-        x = np.arange(len(t))
-        for k, c in enumerate(CASES):
-            ax.bar(x + (k - 1.5) * 0.2, t[c] / t["passive_40_60"], 0.2, label=c)
-        ax.set_xticks(x, [k.replace("_rms", "").replace("_", " ") for k in t["response"]], rotation=25, fontsize=7)
-        ax.set_ylabel("r.m.s. / passive 40:60")
-        ax.legend(fontsize=8)
-        ax.set_title(f"{self.title}: {self.vehicle_id}")
-        fig.tight_layout()
-        return fig, ax
-
 
 def run_ev_conversion(vehicle: Vehicle | None = None, targets: DesignTargets | None = None) -> EvConversionResult:
-    """Run the conversion study on ``vehicle`` (default: built-in Peugeot e-208, a small car like the seed's conversion)."""
-    from ...maneuvers.ride import RideScenario, ride
-    from ...params import load_vehicle
+    """Run the conversion study on ``vehicle`` (default: built-in Peugeot e-208, a small car like the paper's conversion)."""
+    from ..maneuvers.ride import RideScenario, ride
+    from ..params import load_vehicle
 
     base = vehicle if vehicle is not None else load_vehicle(DEFAULT_VEHICLE)
     t = targets or DesignTargets()

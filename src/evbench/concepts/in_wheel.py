@@ -1,10 +1,10 @@
-"""Seed 001: on-board RWD (one central machine + differential) vs four in-wheel machines (Model 3 SR+).
+"""the in-wheel motor study: on-board RWD (one central machine + differential) vs four in-wheel machines (Model 3 SR+).
 
 The in-wheel concept is derived from the on-board car by the design layer: the central drive unit leaves the
 body (its roll-up mass), four direct-drive in-wheel machines of the same total power and wheel torque are
 added to the wheels (scaled in-wheel reference, ``components/machine/scaled.py``: machine mass plus
 integration allowance = added unsprung mass per wheel); CG and inertias follow from the component roll-up
-and both concepts get a chassis designed for them (seed 000 adaption). Also shown: the in-wheel car on the
+and both concepts get a chassis designed for them (Angerer et al. 2019, adaption). Also shown: the in-wheel car on the
 on-board car's chassis (``in_wheel_fixed``).
 
 Evaluations (labelled models):
@@ -14,10 +14,10 @@ Evaluations (labelled models):
   double-track loads incl. longitudinal load transfer; RWD with an open differential: equal rear torques;
   in-wheel: drive force shared in proportion to the wheel loads, which independent machines allow), within
   the machines' wheel torque;
-* **double-track manoeuvres** of the handling layer when available: seed-001 constant-radius cornering while
+* **double-track manoeuvres** of the handling layer when available: the in-wheel motor study constant-radius cornering while
   accelerating (``accel-cornering``: slips, steering) and the NHTSA fishhook (peak roll, wheel lift, status);
   quasi-static rollover indicators (roll gradient, inner-wheel lift a_y, limit a_y) always;
-* **sine-wave road** (seed 001: body acceleration up to +56 % with in-wheel machines): r.m.s. body
+* **sine-wave road** (the in-wheel motor study: body acceleration up to +56 % with in-wheel machines): r.m.s. body
   acceleration and dynamic tyre load vs speed from the 7-DOF ride model (``maneuvers.ride``).
 """
 
@@ -25,16 +25,18 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 import numpy as np
 
-from ...core.units import KMH_PER_MPS
-from ...params.vehicle import DriveLayout, Vehicle
-from ..chassis_adaption import DesignTargets, design_chassis
-from ..variants import in_wheel_conversion
+from ..core.result import Result
+from ..core.units import KMH_PER_MPS
+from ..design.chassis_adaption import DesignTargets, design_chassis
+from ..design.studies.quasi_static import steady_state_cornering
+from ..design.variants import in_wheel_conversion
+from ..params.vehicle import DriveLayout, Vehicle
 from ._common import default_targets as _default_targets
 from ._common import finite, with_chassis_of
-from .quasi_static import steady_state_cornering
 
 DEFAULT_VEHICLE = "tesla_m3_srp_2021"
 RADIUS_M = 50.0  # constant radius of the cornering-while-accelerating test (assumption)
@@ -50,7 +52,7 @@ def _wheel_mu(tire, fz: np.ndarray) -> np.ndarray:
 def accel_while_cornering(vehicle: Vehicle, lateral_accels_mps2=LATERAL_ACCELS_MPS2, radius_m: float = RADIUS_M):
     """Largest longitudinal acceleration (m/s^2) at each lateral acceleration before a tyre saturates or the
     machines run out of wheel torque/power (friction ellipse on the quasi-static loads)."""
-    from ...components.tire import tires_for_vehicle
+    from ..components.tire import tires_for_vehicle
 
     tf, tr = (t.symmetric() for t in tires_for_vehicle(vehicle))
     ay = np.asarray(lateral_accels_mps2, float)
@@ -110,7 +112,9 @@ def wheel_lift_lateral_accel_mps2(curve) -> float:
 
 
 @dataclass(frozen=True)
-class InWheelResult:
+class InWheelResult(Result):
+    plotter: ClassVar[str] = "evbench.report.concepts:plot_in_wheel"
+
     """Per case: vehicle, cornering-while-accelerating curve, steady-state curve, sine-road responses."""
 
     vehicles: dict
@@ -118,7 +122,7 @@ class InWheelResult:
     curves: dict
     sine: dict  # case -> dict of arrays vs speed
     handling: dict = field(default_factory=dict)  # case -> {"accel_cornering": HandlingResult, "fishhook": ...}
-    title: str = "In-wheel vs on-board machines (seed 001)"
+    title: str = "In-wheel vs on-board machines (in-wheel motor study)"
 
     def case_metrics(self, case: str) -> dict[str, float]:
         """Metrics of one case."""
@@ -126,18 +130,22 @@ class InWheelResult:
         ay, ax = self.accel[case]
         c = self.curves[case]
         s = self.sine[case]
-        return finite({
-            "test_mass_kg": v.mass.test_mass_kg,
-            "unsprung_mass_front_kg": v.chassis.front.unsprung_mass_kg,
-            "unsprung_mass_rear_kg": v.chassis.rear.unsprung_mass_kg,
-            "front_axle_load_frac": v.mass.front_axle_load_frac,
-            **{f"accel_at_{a:g}_mps2_lateral_mps2": float(x) for a, x in zip(ay, ax, strict=True)},
-            **c.metrics,
-            "wheel_lift_lateral_accel_mps2": wheel_lift_lateral_accel_mps2(c),
-            "sine_body_accel_rms_peak_mps2": float(s["body_accel_rms_mps2"].max()),
-            "sine_tire_load_ratio_peak": float(max(s["tire_load_ratio_front"].max(), s["tire_load_ratio_rear"].max())),
-            **self._handling_metrics(case),
-        })  # fmt: skip
+        return finite(
+            {
+                "test_mass_kg": v.mass.test_mass_kg,
+                "unsprung_mass_front_kg": v.chassis.front.unsprung_mass_kg,
+                "unsprung_mass_rear_kg": v.chassis.rear.unsprung_mass_kg,
+                "front_axle_load_frac": v.mass.front_axle_load_frac,
+                **{f"accel_at_{a:g}_mps2_lateral_mps2": float(x) for a, x in zip(ay, ax, strict=True)},
+                **c.metrics,
+                "wheel_lift_lateral_accel_mps2": wheel_lift_lateral_accel_mps2(c),
+                "sine_body_accel_rms_peak_mps2": float(s["body_accel_rms_mps2"].max()),
+                "sine_tire_load_ratio_peak": float(
+                    max(s["tire_load_ratio_front"].max(), s["tire_load_ratio_rear"].max())
+                ),
+                **self._handling_metrics(case),
+            }
+        )
 
     def _handling_metrics(self, case: str) -> dict[str, float]:
         out: dict[str, float] = {}
@@ -151,15 +159,11 @@ class InWheelResult:
         """Status of each double-track run ('ok' or why it ended)."""
         return {f"{c}/{k}": r.status for c, d in self.handling.items() for k, r in d.items()}
 
-    def table(self):
+    def to_dataframe(self):
         """One row per case."""
         import pandas as pd
 
         return pd.DataFrame([{"case": c, **self.case_metrics(c)} for c in CASES])
-
-    def to_dataframe(self):
-        """Same as :meth:`table`."""
-        return self.table()
 
     @property
     def metrics(self) -> dict[str, float]:
@@ -167,18 +171,27 @@ class InWheelResult:
         ob, iw = self.case_metrics("on_board"), self.case_metrics("in_wheel")
         ax_ob, ax_iw = self.accel["on_board"][1], self.accel["in_wheel"][1]
         k = int(np.argmin(np.abs(self.accel["on_board"][0] - 5.0)))
-        return finite({
-            "sine_body_accel_peak_increase_pct": 100 * (iw["sine_body_accel_rms_peak_mps2"] /
-                                                       ob["sine_body_accel_rms_peak_mps2"] - 1),
-            "sine_body_accel_max_increase_pct": float(np.max(100 * (self.sine["in_wheel"]["body_accel_rms_mps2"] /
-                                                                  self.sine["on_board"]["body_accel_rms_mps2"] - 1))),
-            "sine_tire_load_peak_increase_pct": 100 * (iw["sine_tire_load_ratio_peak"] /
-                                                      ob["sine_tire_load_ratio_peak"] - 1),
-            "accel_at_5_mps2_lateral_on_board_mps2": float(ax_ob[k]),
-            "accel_at_5_mps2_lateral_in_wheel_mps2": float(ax_iw[k]),
-            "max_lateral_accel_on_board_mps2": ob["max_lateral_accel_mps2"],
-            "max_lateral_accel_in_wheel_mps2": iw["max_lateral_accel_mps2"],
-        })  # fmt: skip
+        return finite(
+            {
+                "sine_body_accel_peak_increase_pct": 100
+                * (iw["sine_body_accel_rms_peak_mps2"] / ob["sine_body_accel_rms_peak_mps2"] - 1),
+                "sine_body_accel_max_increase_pct": float(
+                    np.max(
+                        100
+                        * (
+                            self.sine["in_wheel"]["body_accel_rms_mps2"] / self.sine["on_board"]["body_accel_rms_mps2"]
+                            - 1
+                        )
+                    )
+                ),
+                "sine_tire_load_peak_increase_pct": 100
+                * (iw["sine_tire_load_ratio_peak"] / ob["sine_tire_load_ratio_peak"] - 1),
+                "accel_at_5_mps2_lateral_on_board_mps2": float(ax_ob[k]),
+                "accel_at_5_mps2_lateral_in_wheel_mps2": float(ax_iw[k]),
+                "max_lateral_accel_on_board_mps2": ob["max_lateral_accel_mps2"],
+                "max_lateral_accel_in_wheel_mps2": iw["max_lateral_accel_mps2"],
+            }
+        )
 
     @property
     def verdict(self) -> str:
@@ -189,7 +202,7 @@ class InWheelResult:
             f"{self.case_metrics('in_wheel')['unsprung_mass_rear_kg'] - self.case_metrics('on_board')['unsprung_mass_rear_kg']:.1f} kg "
             f"per wheel: on the sine road the peak body acceleration changes by "
             f"{m['sine_body_accel_peak_increase_pct']:+.0f} % (up to {m['sine_body_accel_max_increase_pct']:+.0f} % at "
-            f"one speed; seed 001: up to +56 %) and the peak dynamic tyre load by "
+            f"one speed; the in-wheel motor study: up to +56 %) and the peak dynamic tyre load by "
             f"{m['sine_tire_load_peak_increase_pct']:+.0f} %. Accelerating in a {RADIUS_M:g} m bend at 5 m/s^2 "
             f"lateral, the in-wheel AWD reaches {m['accel_at_5_mps2_lateral_in_wheel_mps2']:.2f} m/s^2 vs "
             f"{m['accel_at_5_mps2_lateral_on_board_mps2']:.2f} m/s^2 for the RWD on-board car (traction spread over "
@@ -201,47 +214,22 @@ class InWheelResult:
                 else "; fishhook replaced by quasi-static rollover indicators (handling layer not available)"
             )
             + "."
-        )  # fmt: skip
+        )
 
     def to_json(self) -> dict:
         """JSON-ready dict."""
-        return {"cases": [{"name": c, **self.case_metrics(c)} for c in CASES], "metrics": self.metrics,
-                "verdict": self.verdict}  # fmt: skip
-
-    def plot(self):
-        """Accel-while-cornering, steering vs a_y, sine-road body accel and tyre load; returns (fig, axes)."""
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        fig, axes = plt.subplots(2, 2, figsize=(12, 8))
-        for c in CASES:
-            ay, ax = self.accel[c]
-            axes[0, 0].plot(ay, ax, "o-", label=c)
-            cv = self.curves[c]
-            axes[0, 1].plot(cv.lateral_accel_mps2, np.degrees(cv.steering_wheel_angle_rad), label=c)
-            s = self.sine[c]
-            axes[1, 0].plot(SPEEDS_KMH, s["body_accel_rms_mps2"], label=c)
-            axes[1, 1].plot(SPEEDS_KMH, np.maximum(s["tire_load_ratio_front"], s["tire_load_ratio_rear"]), label=c)
-        axes[0, 0].set(xlabel="lateral acceleration (m/s^2)", ylabel="max longitudinal acceleration (m/s^2)",
-                       title=f"accelerating on R = {RADIUS_M:g} m")  # fmt: skip
-        axes[0, 1].set(xlabel="lateral acceleration (m/s^2)", ylabel="steering-wheel angle (deg)",
-                       title="steady-state cornering (quasi-static, R = 100 m)")  # fmt: skip
-        axes[1, 0].set(xlabel="speed (km/h)", ylabel="body vertical accel r.m.s. (m/s^2)", title="sine road")
-        axes[1, 1].set(xlabel="speed (km/h)", ylabel="dynamic tyre load r.m.s. / static", title="sine road")
-        for a in axes.ravel():
-            a.grid(alpha=0.3)
-            a.legend(fontsize=8)
-        fig.suptitle(self.title)
-        fig.tight_layout()
-        return fig, axes
+        return {
+            "cases": [{"name": c, **self.case_metrics(c)} for c in CASES],
+            "metrics": self.metrics,
+            "verdict": self.verdict,
+        }
 
 
 def run_in_wheel(vehicle: Vehicle | None = None, targets: DesignTargets | None = None) -> InWheelResult:
-    """Run the seed-001 comparison on ``vehicle`` (default: built-in Tesla Model 3 SR+ RWD)."""
-    from ...maneuvers.ride import SINE_AMPLITUDE_M, SINE_WAVELENGTH_M, full_car_from_vehicle, sine_road_response
-    from ...params import load_vehicle
+    """Run the the in-wheel motor study comparison on ``vehicle`` (default: built-in Tesla Model 3 SR+ RWD)."""
+    from ..maneuvers.handling import AcceleratingCornering, Fishhook
+    from ..maneuvers.ride import SINE_AMPLITUDE_M, SINE_WAVELENGTH_M, full_car_from_vehicle, sine_road_response
+    from ..params import load_vehicle
 
     base = vehicle if vehicle is not None else load_vehicle(DEFAULT_VEHICLE)
     t = targets or _default_targets()
@@ -257,14 +245,10 @@ def run_in_wheel(vehicle: Vehicle | None = None, targets: DesignTargets | None =
         accel[name] = (ay, ax)
         curves[name] = steady_state_cornering(v, np.arange(0.25, 12.01, 0.25))
         sine[name] = sine_road_response(full_car_from_vehicle(v), speeds, SINE_AMPLITUDE_M, SINE_WAVELENGTH_M)
-    handling = {}
-    try:
-        from ...maneuvers.handling import AcceleratingCornering, Fishhook
-    except ImportError:  # handling layer not available: quasi-static indicators only
-        AcceleratingCornering = Fishhook = None  # noqa: N806
-    if Fishhook is not None:
-        for name, v in vehicles.items():
-            handling[name] = {"accel_cornering": AcceleratingCornering().run(v), "fishhook": Fishhook().run(v)}
+    handling = {
+        name: {"accel_cornering": AcceleratingCornering().run(v), "fishhook": Fishhook().run(v)}
+        for name, v in vehicles.items()
+    }
     return InWheelResult(vehicles, accel, curves, sine, handling)
 
 

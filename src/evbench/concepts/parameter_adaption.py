@@ -1,4 +1,4 @@
-"""Seed 000 §4: parameter-adaption study (Angerer et al. 2019, Figs. 3-4).
+"""Angerer et al. (2019), §4: parameter-adaption study (Angerer et al. 2019, Figs. 3-4).
 
 Base glider (default the built-in Tesla Model S 85D) against 60/40 and 40/60 load splits (total mass kept)
 and -10 % / +10 % mass (split kept); each with the chassis designed for it (*adaptive*,
@@ -22,14 +22,16 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from enum import StrEnum
+from typing import ClassVar
 
 import numpy as np
 
-from ...core.units import G_MPS2, KMH_PER_MPS
-from ...params.vehicle import Vehicle
-from ..chassis_adaption import DesignTargets, UndersteerModel, design_chassis
+from ..core.result import Result
+from ..core.units import G_MPS2, KMH_PER_MPS
+from ..design.chassis_adaption import DesignTargets, UndersteerModel, design_chassis
+from ..design.studies.quasi_static import SteadyStateCurve, equivalent_single_track, steady_state_cornering
+from ..params.vehicle import Vehicle
 from ._common import finite, vary_mass_and_split, with_chassis_of
-from .quasi_static import SteadyStateCurve, equivalent_single_track, steady_state_cornering
 
 DEFAULT_VEHICLE = "tesla_ms_85d_2015"
 VARIATIONS = (  # name, mass factor, front load fraction (None: base)
@@ -39,9 +41,9 @@ VARIATIONS = (  # name, mass factor, front load fraction (None: base)
     ("mass_minus_10pct", 0.9, None),
     ("mass_plus_10pct", 1.1, None),
 )
-SWEEP_SPEED_MPS = 80.0 / KMH_PER_MPS  # ISO 7401 test speed (assumption: the seed does not state it)
+SWEEP_SPEED_MPS = 80.0 / KMH_PER_MPS  # ISO 7401 test speed (assumption: the paper does not state it)
 SWEEP_FREQUENCIES_HZ = np.geomspace(0.1, 3.0, 60)
-LINEAR_LIMIT_MPS2 = 5.0  # seed 000: curves coincide in the linear range up to 5 m/s^2
+LINEAR_LIMIT_MPS2 = 5.0  # Angerer et al. (2019): curves coincide in the linear range up to 5 m/s^2
 TOLERANCE_PCT = 5.0  # done criterion: adaptive understeer gradients within +-5 % of the base
 
 
@@ -55,16 +57,7 @@ class StudyModel(StrEnum):
 MODEL_LABELS = {
     StudyModel.DOUBLE_TRACK: "double-track model (handling layer): ISO 4138 ramp steer at 100 km/h, ISO 7401 sine sweep",
     StudyModel.QUASI_STATIC: "quasi-static double-track steady state (R = 100 m); linear single-track frequency response",
-}  # fmt: skip
-
-
-def handling_available() -> bool:
-    """True when the handling layer's manoeuvre runners can be imported."""
-    try:
-        from ...maneuvers.handling import RampSteer, SineSweep  # noqa: F401
-    except ImportError:
-        return False
-    return True
+}
 
 
 @dataclass(frozen=True)
@@ -91,14 +84,16 @@ class Configuration:
 
 
 @dataclass(frozen=True)
-class ParameterAdaptionResult:
+class ParameterAdaptionResult(Result):
+    plotter: ClassVar[str] = "evbench.report.concepts:plot_parameter_adaption"
+
     """All configurations, a table, plots and the verdict."""
 
     base_vehicle_id: str
     configurations: tuple[Configuration, ...]
     targets: DesignTargets
     model: StudyModel = StudyModel.QUASI_STATIC
-    title: str = "Parameter adaption (seed 000 §4)"
+    title: str = "Parameter adaption (Angerer et al. 2019, §4)"
 
     def config(self, name: str, adaptive: bool) -> Configuration:
         """The configuration called ``name`` with or without adaption."""
@@ -107,7 +102,7 @@ class ParameterAdaptionResult:
                 return c
         raise KeyError((name, adaptive))
 
-    def table(self):
+    def to_dataframe(self):
         """One row per configuration: name, adaptive, gradients, deviation from the base."""
         import pandas as pd
 
@@ -116,40 +111,44 @@ class ParameterAdaptionResult:
         for c in self.configurations:
             m = c.metrics
             ku = m["understeer_gradient_deg_per_g"]
-            rows.append({"name": c.name, "adaptive": c.adaptive, **m,
-                         "understeer_deviation_from_base_pct": 100.0 * (ku - base) / abs(base) if base else 0.0,
-                         "front_axle_load_frac": c.vehicle.mass.front_axle_load_frac,
-                         "test_mass_kg": c.vehicle.mass.test_mass_kg})  # fmt: skip
+            rows.append(
+                {
+                    "name": c.name,
+                    "adaptive": c.adaptive,
+                    **m,
+                    "understeer_deviation_from_base_pct": 100.0 * (ku - base) / abs(base) if base else 0.0,
+                    "front_axle_load_frac": c.vehicle.mass.front_axle_load_frac,
+                    "test_mass_kg": c.vehicle.mass.test_mass_kg,
+                }
+            )
         return pd.DataFrame(rows)
-
-    def to_dataframe(self):
-        """Same as :meth:`table`."""
-        return self.table()
 
     @property
     def max_adaptive_deviation_pct(self) -> float:
         """Largest |understeer gradient - base| / |base| of the adaptive configurations, %."""
-        t = self.table()
+        t = self.to_dataframe()
         return float(t.loc[t["adaptive"], "understeer_deviation_from_base_pct"].abs().max())
 
     @property
     def max_non_adaptive_deviation_pct(self) -> float:
         """Same for the non-adaptive configurations, %."""
-        t = self.table()
+        t = self.to_dataframe()
         return float(t.loc[~t["adaptive"], "understeer_deviation_from_base_pct"].abs().max())
 
     @property
     def metrics(self) -> dict[str, float]:
         """Study-level numbers."""
         base = self.config("base", True).metrics
-        return finite({
-            "base_understeer_gradient_deg_per_g": base["understeer_gradient_deg_per_g"],
-            "base_roll_gradient_deg_per_g": base["roll_gradient_deg_per_g"],
-            "max_adaptive_understeer_deviation_pct": self.max_adaptive_deviation_pct,
-            "max_non_adaptive_understeer_deviation_pct": self.max_non_adaptive_deviation_pct,
-            "max_adaptive_steer_spread_deg_linear": self._linear_spread_deg(True),
-            "max_non_adaptive_steer_spread_deg_linear": self._linear_spread_deg(False),
-        })  # fmt: skip
+        return finite(
+            {
+                "base_understeer_gradient_deg_per_g": base["understeer_gradient_deg_per_g"],
+                "base_roll_gradient_deg_per_g": base["roll_gradient_deg_per_g"],
+                "max_adaptive_understeer_deviation_pct": self.max_adaptive_deviation_pct,
+                "max_non_adaptive_understeer_deviation_pct": self.max_non_adaptive_deviation_pct,
+                "max_adaptive_steer_spread_deg_linear": self._linear_spread_deg(True),
+                "max_non_adaptive_steer_spread_deg_linear": self._linear_spread_deg(False),
+            }
+        )
 
     def _linear_spread_deg(self, adaptive: bool) -> float:
         """Largest spread of steering-wheel angle between configurations for a_y <= 5 m/s^2, deg."""
@@ -172,7 +171,7 @@ class ParameterAdaptionResult:
     def verdict(self) -> str:
         """Short verdict in words."""
         m = self.metrics
-        t = self.table()
+        t = self.to_dataframe()
         nad = t[~t["adaptive"]].set_index("name")["understeer_gradient_deg_per_g"]
         return (
             f"With adaption the understeer gradients of all five configurations lie within "
@@ -199,52 +198,11 @@ class ParameterAdaptionResult:
             ]
         }
 
-    def plot(self):
-        """Steering-wheel angle vs a_y and yaw-rate Bode (solid adaptive, dashed non-adaptive); (fig, axes)."""
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
-        colours = dict(zip([v[0] for v in VARIATIONS], plt.rcParams["axes.prop_cycle"].by_key()["color"],
-                           strict=False))  # fmt: skip
-        for c in self.configurations:
-            ls = "-" if c.adaptive else "--"
-            lbl = f"{c.name} ({'adaptive' if c.adaptive else 'non-adaptive'})"
-            col = colours.get(c.name)
-            axes[0].plot(c.curve.lateral_accel_mps2, np.degrees(c.curve.steering_wheel_angle_rad), ls, color=col,
-                         label=lbl, lw=1.2)  # fmt: skip
-            axes[1].semilogx(c.frequency_hz, np.abs(c.yaw_rate_response), ls, color=col, lw=1.2)
-            axes[2].semilogx(c.frequency_hz, np.degrees(np.unwrap(np.angle(c.yaw_rate_response))), ls, color=col,
-                             lw=1.2)  # fmt: skip
-        axes[0].axvline(LINEAR_LIMIT_MPS2, color="grey", lw=0.6)
-        axes[0].set_xlabel("lateral acceleration (m/s^2)")
-        axes[0].set_ylabel("steering-wheel angle (deg)")
-        axes[0].legend(fontsize=7)
-        axes[1].set_xlabel("frequency (Hz)")
-        axes[1].set_ylabel("yaw rate / steering-wheel angle (1/s)")
-        axes[2].set_xlabel("frequency (Hz)")
-        axes[2].set_ylabel("phase (deg)")
-        from matplotlib.ticker import NullFormatter, ScalarFormatter
-
-        for ax in axes[1:]:
-            ax.set_xticks([0.2, 0.5, 1.0, 2.0, 3.0])
-            ax.xaxis.set_major_formatter(ScalarFormatter())
-            ax.xaxis.set_minor_formatter(NullFormatter())
-        for ax in axes:
-            ax.grid(alpha=0.3)
-        fig.suptitle(
-            f"{self.title}: {self.base_vehicle_id} (solid: adaptive, dashed: non-adaptive; {self.model.value})"
-        )
-        fig.tight_layout()
-        return fig, axes
-
 
 def _configuration(name: str, adaptive: bool, vehicle: Vehicle, tires, model: StudyModel) -> Configuration:
     label = f"{name}/{'adaptive' if adaptive else 'fixed'}"
     if model == StudyModel.DOUBLE_TRACK:
-        from ...maneuvers.handling import RampSteer, SineSweep
+        from ..maneuvers.handling import RampSteer, SineSweep
 
         ramp = RampSteer().run(vehicle)
         cv = ramp.extra.get("curves", {})
@@ -253,16 +211,27 @@ def _configuration(name: str, adaptive: bool, vehicle: Vehicle, tires, model: St
         zeros = np.zeros(int(keep.sum()))
         delta = np.asarray(cv.get("road_wheel_rad", zeros))[keep] if keep.any() else zeros
         curve = SteadyStateCurve(
-            label, math.inf, ay[keep], delta, vehicle.chassis.steering_ratio * delta,
-            np.asarray(cv.get("roll_rad", zeros))[keep] if keep.any() else zeros, zeros, zeros,
-            np.zeros((zeros.size, 4)), float(ramp.metrics.get("max_lateral_accel_mps2", 0.0)),
-            ramp.status, "; ".join(ramp.notes),
-        )  # fmt: skip
+            label,
+            math.inf,
+            ay[keep],
+            delta,
+            vehicle.chassis.steering_ratio * delta,
+            np.asarray(cv.get("roll_rad", zeros))[keep] if keep.any() else zeros,
+            zeros,
+            zeros,
+            np.zeros((zeros.size, 4)),
+            float(ramp.metrics.get("max_lateral_accel_mps2", 0.0)),
+            ramp.status,
+            "; ".join(ramp.notes),
+        )
         sweep = SineSweep(speed_kmh=SWEEP_SPEED_MPS * KMH_PER_MPS).run(vehicle)
         f = np.asarray(sweep.extra.get("frequency_hz", SWEEP_FREQUENCIES_HZ[:1]))
         h = np.asarray(sweep.extra.get("yaw_rate", np.zeros(f.size, complex)))
-        measured = {k: ramp.metrics[k] for k in ("understeer_gradient_deg_per_g", "roll_gradient_deg_per_g",
-                                                  "max_lateral_accel_mps2") if k in ramp.metrics}  # fmt: skip
+        measured = {
+            k: ramp.metrics[k]
+            for k in ("understeer_gradient_deg_per_g", "roll_gradient_deg_per_g", "max_lateral_accel_mps2")
+            if k in ramp.metrics
+        }
         return Configuration(name, adaptive, vehicle, curve, f, h, measured)
     curve = steady_state_cornering(vehicle, tires=tires, name=label)
     lst = equivalent_single_track(vehicle, curve, tires)
@@ -277,20 +246,20 @@ def run_parameter_adaption(
     model: StudyModel | str | None = None,
     tires=None,
 ) -> ParameterAdaptionResult:
-    """Run the seed-000 §4 study on ``vehicle`` (default: built-in Tesla Model S 85D).
+    """Run the Angerer et al. (2019), §4 study on ``vehicle`` (default: built-in Tesla Model S 85D).
 
     ``model``: ``double_track`` (default when the handling layer is available) or ``quasi_static``; with
     ``double_track`` the adaptive chassis is calibrated on the double track (``UndersteerModel.DOUBLE_TRACK``).
     """
-    from ...params import load_vehicle
+    from ..params import load_vehicle
 
     if model is None:
-        model = StudyModel.DOUBLE_TRACK if handling_available() else StudyModel.QUASI_STATIC
+        model = StudyModel.DOUBLE_TRACK
     model = StudyModel(model)
     base_in = vehicle if vehicle is not None else load_vehicle(DEFAULT_VEHICLE)
     t = targets or DesignTargets()
     if model == StudyModel.DOUBLE_TRACK and tires is not None:
-        from ...core.errors import InputError
+        from ..core.errors import InputError
 
         raise InputError("custom tyres are supported with model='quasi_static' only", field="tires")
     if model == StudyModel.DOUBLE_TRACK:

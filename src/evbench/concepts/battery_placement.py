@@ -1,9 +1,9 @@
-"""Seed 003 (Torres et al.): one central battery vs four packs near the wheels — lane change at 10 m/s.
+"""Torres et al. (Torres et al.): one central battery vs four packs near the wheels — lane change at 10 m/s.
 
 The design layer builds both concepts from the same car: the battery component of the mass roll-up is kept
 as one central box or split into four equal packs placed next to the wheels at the sill line (same height, so the CG is
-unchanged and, as in the seed, the difference is the mass distribution: larger roll, pitch and yaw
-inertia). Both get the chassis designed by the seed-000 adaption (it depends on mass and CG only, so the
+unchanged and, as in the paper, the difference is the mass distribution: larger roll, pitch and yaw
+inertia). Both get the chassis designed by the Angerer et al. (2019) adaption (it depends on mass and CG only, so the
 same chassis). The same open-loop steering signal (one sine period, amplitude chosen for a 3.5 m offset of
 the central-battery car) is applied to both.
 
@@ -19,18 +19,21 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 import numpy as np
 
-from ...models.roll import roll_stiffness_budget
-from ...params.vehicle import Vehicle
-from ..chassis_adaption import DesignTargets, design_chassis
-from ..mass.rollup import Component, MassRollup, apply_rollup, mass_rollup
+from ..core.result import Result
+from ..core.units import KMH_PER_MPS
+from ..design.chassis_adaption import DesignTargets, design_chassis
+from ..design.mass.rollup import Component, MassRollup, apply_rollup, mass_rollup
+from ..models.roll import roll_stiffness_budget
+from ..params.vehicle import Vehicle
 from ._common import default_targets as _default_targets
 from ._common import finite
 
 DEFAULT_VEHICLE = "renault_zoe_r135_ze50_2019"
-SPEED_MPS = 10.0  # seed 003 §3.2
+SPEED_MPS = 10.0  # Torres et al. §3.2
 LANE_OFFSET_M = 3.5
 STEER_PERIOD_S = 3.0  # one sine period of steering (assumption)
 STEER_START_S = 1.0
@@ -46,7 +49,7 @@ def four_pack_rollup(rollup: MassRollup, vehicle: Vehicle) -> MassRollup:
     side = math.sqrt(bat.length_m * bat.width_m / 4.0)  # square footprint, same stack height
     comps = [c for c in rollup.components if c.name != "battery"]
     l = rollup.wheelbase_m  # noqa: E741
-    from ..mass.rollup import BATTERY_SIDE_CLEARANCE_M
+    from ..design.mass.rollup import BATTERY_SIDE_CLEARANCE_M
 
     half_width = vehicle.dimensions.width_m / 2
     for axle in ("front", "rear"):
@@ -55,8 +58,9 @@ def four_pack_rollup(rollup: MassRollup, vehicle: Vehicle) -> MassRollup:
         x = off if axle == "front" else l - off
         y = max(half_width - BATTERY_SIDE_CLEARANCE_M - side / 2, side / 2)  # outboard, at the sill line
         for sgn, s in ((1, "left"), (-1, "right")):
-            comps.append(Component(f"battery_{axle}_{s}", bat.mass_kg / 4, x, bat.z_m, side, side, bat.height_m,
-                                   y_m=sgn * y))  # fmt: skip
+            comps.append(
+                Component(f"battery_{axle}_{s}", bat.mass_kg / 4, x, bat.z_m, side, side, bat.height_m, y_m=sgn * y)
+            )
     # keep a zero-mass 'battery' placeholder so MassRollup.metrics works
     comps.append(Component("battery", 1e-9, bat.x_m, bat.z_m, bat.length_m, bat.width_m, bat.height_m))
     return MassRollup(tuple(comps), l, rollup.battery_x_bounds_m)
@@ -78,27 +82,40 @@ class LaneChange:
     def metrics(self) -> dict[str, float]:
         """Peaks of roll angle, roll rate, yaw rate, lateral acceleration and the final lateral offset."""
         roll_rate = np.gradient(self.roll_angle_rad, self.time_s)
-        return finite({
-            "peak_roll_angle_deg": float(np.degrees(np.abs(self.roll_angle_rad).max())),
-            "peak_roll_rate_degps": float(np.degrees(np.abs(roll_rate).max())),
-            "peak_yaw_rate_degps": float(np.degrees(np.abs(self.yaw_rate_radps).max())),
-            "peak_lateral_accel_mps2": float(np.abs(self.lateral_accel_mps2).max()),
-            "final_lateral_offset_m": float(self.y_m[-1]),
-        })  # fmt: skip
+        return finite(
+            {
+                "peak_roll_angle_deg": float(np.degrees(np.abs(self.roll_angle_rad).max())),
+                "peak_roll_rate_degps": float(np.degrees(np.abs(roll_rate).max())),
+                "peak_yaw_rate_degps": float(np.degrees(np.abs(self.yaw_rate_radps).max())),
+                "peak_lateral_accel_mps2": float(np.abs(self.lateral_accel_mps2).max()),
+                "final_lateral_offset_m": float(self.y_m[-1]),
+            }
+        )
 
     def to_dataframe(self):
         """One row per time step."""
         import pandas as pd
 
-        return pd.DataFrame({k: getattr(self, k) for k in ("time_s", "steering_wheel_angle_rad", "x_m", "y_m",
-                                                              "yaw_rate_radps", "lateral_accel_mps2",
-                                                              "roll_angle_rad")})  # fmt: skip
+        return pd.DataFrame(
+            {
+                k: getattr(self, k)
+                for k in (
+                    "time_s",
+                    "steering_wheel_angle_rad",
+                    "x_m",
+                    "y_m",
+                    "yaw_rate_radps",
+                    "lateral_accel_mps2",
+                    "roll_angle_rad",
+                )
+            }
+        )
 
 
 def lane_change(vehicle: Vehicle, steering_amplitude_rad: float, speed_mps: float = SPEED_MPS) -> LaneChange:
     """Open-loop single-sine lane change of the linear single-track + roll model (see module docstring)."""
-    from ...core.units import G_MPS2
-    from ...models.single_track import linear_single_track
+    from ..core.units import G_MPS2
+    from ..models.single_track import linear_single_track
 
     lst = linear_single_track(vehicle)
     A2, B2, _, _ = lst.state_space(speed_mps)
@@ -109,8 +126,10 @@ def lane_change(vehicle: Vehicle, steering_amplitude_rad: float, speed_mps: floa
     arm = budget["roll_arm_m"]
     i_ra = ch.roll_inertia_kgm2 + m_s * arm**2  # about the roll axis
     k_eff = budget["total"] - m_s * G_MPS2 * arm
-    d_roll = sum(getattr(ch, ax).damper_mean_ns_per_m * getattr(vehicle.dimensions, f"track_{ax}_m") ** 2 / 2
-                 for ax in ("front", "rear"))  # fmt: skip
+    d_roll = sum(
+        getattr(ch, ax).damper_mean_ns_per_m * getattr(vehicle.dimensions, f"track_{ax}_m") ** 2 / 2
+        for ax in ("front", "rear")
+    )
     # states: v_y, r, phi, phi_dot; a_y = v_y' + v r
     A = np.zeros((4, 4))
     B = np.zeros(4)
@@ -124,8 +143,9 @@ def lane_change(vehicle: Vehicle, steering_amplitude_rad: float, speed_mps: floa
     B[3] = m_s * arm * B2[0, 0] / i_ra
     t = np.arange(0.0, DURATION_S + 1e-9, DT_S)
     tau = t - STEER_START_S
-    sw = np.where((tau >= 0) & (tau <= STEER_PERIOD_S), steering_amplitude_rad * np.sin(2 * np.pi * tau / STEER_PERIOD_S),
-                  0.0)  # fmt: skip
+    sw = np.where(
+        (tau >= 0) & (tau <= STEER_PERIOD_S), steering_amplitude_rad * np.sin(2 * np.pi * tau / STEER_PERIOD_S), 0.0
+    )
     delta = sw / lst.steering_ratio
     # exact discretisation (zero-order hold) of the linear system
     from scipy.linalg import expm
@@ -150,7 +170,9 @@ def lane_change(vehicle: Vehicle, steering_amplitude_rad: float, speed_mps: floa
 
 
 @dataclass(frozen=True)
-class BatteryPlacementResult:
+class BatteryPlacementResult(Result):
+    plotter: ClassVar[str] = "evbench.report.concepts:plot_battery_placement"
+
     """Both concepts: vehicles, roll-ups, lane changes; table, plots, verdict."""
 
     vehicles: dict
@@ -158,14 +180,21 @@ class BatteryPlacementResult:
     runs: dict
     steering_amplitude_rad: float
     double_track: dict = field(default_factory=dict)  # case -> HandlingResult of the ISO 3888-2 lane change
-    title: str = "Battery placement: one central pack vs four packs near the wheels (seed 003)"
+    title: str = "Battery placement: one central pack vs four packs near the wheels (Torres et al.)"
 
     def case_metrics(self, case: str) -> dict[str, float]:
         """Inertias, CG and lane-change peaks of one case."""
         r = self.rollups[case]
-        return finite({"roll_inertia_kgm2": r.roll_inertia_kgm2, "pitch_inertia_kgm2": r.pitch_inertia_kgm2,
-                       "yaw_inertia_kgm2": r.yaw_inertia_kgm2, "cg_height_m": r.cg_height_m,
-                       **self.runs[case].metrics, **self._dt_metrics(case)})  # fmt: skip
+        return finite(
+            {
+                "roll_inertia_kgm2": r.roll_inertia_kgm2,
+                "pitch_inertia_kgm2": r.pitch_inertia_kgm2,
+                "yaw_inertia_kgm2": r.yaw_inertia_kgm2,
+                "cg_height_m": r.cg_height_m,
+                **self.runs[case].metrics,
+                **self._dt_metrics(case),
+            }
+        )
 
     def _dt_metrics(self, case: str) -> dict[str, float]:
         res = self.double_track.get(case)
@@ -177,24 +206,32 @@ class BatteryPlacementResult:
         out["dlc_peak_roll_rate_degps"] = math.degrees(float(np.max(np.abs(ch["roll_rate_radps"]))))
         return out
 
-    def table(self):
+    def to_dataframe(self):
         """One row per case."""
         import pandas as pd
 
         return pd.DataFrame([{"case": c, **self.case_metrics(c)} for c in CASES])
 
-    def to_dataframe(self):
-        """Same as :meth:`table`."""
-        return self.table()
-
     @property
     def metrics(self) -> dict[str, float]:
         """Changes of four packs vs central, %."""
         a, b = self.case_metrics("central"), self.case_metrics("four_packs")
-        return finite({f"{k}_change_pct": 100 * (b[k] / a[k] - 1) for k in
-                       ("roll_inertia_kgm2", "yaw_inertia_kgm2", "peak_roll_angle_deg", "peak_roll_rate_degps",
-                        "peak_yaw_rate_degps", "peak_lateral_accel_mps2", "dlc_peak_roll_angle_deg",
-                        "dlc_peak_roll_rate_degps") if a.get(k) and k in b})  # fmt: skip
+        return finite(
+            {
+                f"{k}_change_pct": 100 * (b[k] / a[k] - 1)
+                for k in (
+                    "roll_inertia_kgm2",
+                    "yaw_inertia_kgm2",
+                    "peak_roll_angle_deg",
+                    "peak_roll_rate_degps",
+                    "peak_yaw_rate_degps",
+                    "peak_lateral_accel_mps2",
+                    "dlc_peak_roll_angle_deg",
+                    "dlc_peak_roll_rate_degps",
+                )
+                if a.get(k) and k in b
+            }
+        )
 
     @property
     def verdict(self) -> str:
@@ -205,51 +242,34 @@ class BatteryPlacementResult:
             f"yaw inertia by {m['yaw_inertia_kgm2_change_pct']:+.0f} % at an unchanged CG. In the 10 m/s lane change "
             f"with the same steering signal the peak roll angle changes by {m['peak_roll_angle_deg_change_pct']:+.1f} %, "
             f"the peak roll rate by {m['peak_roll_rate_degps_change_pct']:+.1f} % and the peak yaw rate by "
-            f"{m['peak_yaw_rate_degps_change_pct']:+.1f} %. Seed 003 reports less roll with four packs; here the "
+            f"{m['peak_yaw_rate_degps_change_pct']:+.1f} %. Torres et al. reports less roll with four packs; here the "
             f"steady-state roll is set by roll stiffness and CG height (unchanged), so only the transient differs. "
             f"Model: linear single-track + roll DOF"
-            + (f"; double-track ISO 3888-2 lane change at 36 km/h (handling layer): peak roll "
-               f"{m.get('dlc_peak_roll_angle_deg_change_pct', float('nan')):+.1f} %" if self.double_track else "")
+            + (
+                f"; double-track ISO 3888-2 lane change at 36 km/h (handling layer): peak roll "
+                f"{m.get('dlc_peak_roll_angle_deg_change_pct', float('nan')):+.1f} %"
+                if self.double_track
+                else ""
+            )
             + "."
-        )  # fmt: skip
+        )
 
     def to_json(self) -> dict:
         """JSON-ready dict."""
-        return {"cases": [{"name": c, **self.case_metrics(c)} for c in CASES], "metrics": self.metrics,
-                "steering_amplitude_deg": math.degrees(self.steering_amplitude_rad), "verdict": self.verdict}  # fmt: skip
-
-    def plot(self):
-        """Path and roll angle of both concepts; returns (fig, axes)."""
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        fig, axes = plt.subplots(1, 2, figsize=(12, 4))
-        for c in CASES:
-            run = self.runs[c]
-            axes[0].plot(run.x_m, run.y_m, label=c)
-            axes[1].plot(run.time_s, np.degrees(run.roll_angle_rad), label=f"{c} (linear)")
-            dt = self.double_track.get(c)
-            if dt is not None:
-                ch = dt.channels
-                axes[0].plot(ch["x_m"], ch["y_m"], ":", label=f"{c} (double track, ISO 3888-2)")
-                axes[1].plot(ch["time_s"], np.degrees(ch["roll_rad"]), ":", label=f"{c} (double track)")
-        axes[0].set(xlabel="x (m)", ylabel="y (m)", title="path")
-        axes[1].set(xlabel="time (s)", ylabel="roll angle (deg)", title="sprung-mass roll angle")
-        for a in axes:
-            a.grid(alpha=0.3)
-            a.legend()
-        fig.suptitle(self.title, fontsize=10)
-        fig.tight_layout()
-        return fig, axes
+        return {
+            "cases": [{"name": c, **self.case_metrics(c)} for c in CASES],
+            "metrics": self.metrics,
+            "steering_amplitude_deg": math.degrees(self.steering_amplitude_rad),
+            "verdict": self.verdict,
+        }
 
 
 def run_battery_placement(
     vehicle: Vehicle | None = None, targets: DesignTargets | None = None
 ) -> BatteryPlacementResult:
-    """Run the seed-003 comparison on ``vehicle`` (default: built-in Renault Zoe, a small EV)."""
-    from ...params import load_vehicle
+    """Run the Torres et al. comparison on ``vehicle`` (default: built-in Renault Zoe, a small EV)."""
+    from ..maneuvers.handling import DoubleLaneChange
+    from ..params import load_vehicle
 
     base = vehicle if vehicle is not None else load_vehicle(DEFAULT_VEHICLE)
     t = targets or _default_targets()
@@ -263,12 +283,5 @@ def run_battery_placement(
     amp = LANE_OFFSET_M / max(abs(unit.y_m[-1]), 1e-6)
     for case in CASES:
         runs[case] = lane_change(vehicles[case], amp)
-    dt = {}
-    try:
-        from ...maneuvers.handling import DoubleLaneChange
-    except ImportError:  # handling layer not available: linear model only
-        DoubleLaneChange = None  # noqa: N806
-    if DoubleLaneChange is not None:
-        for case in CASES:
-            dt[case] = DoubleLaneChange(speed_kmh=SPEED_MPS * 3.6).run(vehicles[case])
+    dt = {case: DoubleLaneChange(speed_kmh=SPEED_MPS * KMH_PER_MPS).run(vehicles[case]) for case in CASES}
     return BatteryPlacementResult(vehicles, {"central": central_r, "four_packs": four_r}, runs, amp, dt)

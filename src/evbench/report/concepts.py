@@ -1,0 +1,176 @@
+"""Figures and report files of the concept studies (parameter adaption after Angerer et al. 2019, in-wheel vs
+on-board machines, battery placement after Torres et al., EV conversion after Abu Bakar et al. 2014).
+
+Each ``plot_*`` function takes the study's result and returns ``(fig, axes)``; :func:`write_report` writes a
+study's figure, table, JSON and verdict into a directory.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from ..concepts import battery_placement as bp
+from ..concepts import ev_conversion as ev
+from ..concepts import in_wheel as iw
+from ..concepts import parameter_adaption as pa
+from ..concepts.battery_placement import BatteryPlacementResult
+from ..concepts.ev_conversion import EvConversionResult
+from ..concepts.in_wheel import InWheelResult
+from ..concepts.parameter_adaption import ParameterAdaptionResult
+
+
+def _pyplot():
+    """matplotlib.pyplot on the non-interactive Agg backend."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def plot_parameter_adaption(result: ParameterAdaptionResult):
+    """Steering-wheel angle vs a_y and yaw-rate Bode (solid adaptive, dashed non-adaptive); (fig, axes)."""
+    plt = _pyplot()
+
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
+    colours = dict(zip([v[0] for v in pa.VARIATIONS], plt.rcParams["axes.prop_cycle"].by_key()["color"], strict=False))
+    for c in result.configurations:
+        ls = "-" if c.adaptive else "--"
+        lbl = f"{c.name} ({'adaptive' if c.adaptive else 'non-adaptive'})"
+        col = colours.get(c.name)
+        axes[0].plot(
+            c.curve.lateral_accel_mps2, np.degrees(c.curve.steering_wheel_angle_rad), ls, color=col, label=lbl, lw=1.2
+        )
+        axes[1].semilogx(c.frequency_hz, np.abs(c.yaw_rate_response), ls, color=col, lw=1.2)
+        axes[2].semilogx(c.frequency_hz, np.degrees(np.unwrap(np.angle(c.yaw_rate_response))), ls, color=col, lw=1.2)
+    axes[0].axvline(pa.LINEAR_LIMIT_MPS2, color="grey", lw=0.6)
+    axes[0].set_xlabel("lateral acceleration (m/s^2)")
+    axes[0].set_ylabel("steering-wheel angle (deg)")
+    axes[0].legend(fontsize=7)
+    axes[1].set_xlabel("frequency (Hz)")
+    axes[1].set_ylabel("yaw rate / steering-wheel angle (1/s)")
+    axes[2].set_xlabel("frequency (Hz)")
+    axes[2].set_ylabel("phase (deg)")
+    for ax in axes[1:]:
+        _log_frequency_axis(ax)
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    fig.suptitle(
+        f"{result.title}: {result.base_vehicle_id} (solid: adaptive, dashed: non-adaptive; {result.model.value})"
+    )
+    fig.tight_layout()
+    return fig, axes
+
+
+def plot_in_wheel(result: InWheelResult):
+    """Accel-while-cornering, steering vs a_y, sine-road body accel and tyre load; returns (fig, axes)."""
+    plt = _pyplot()
+
+    fig, axes = plt.subplots(2, 2, figsize=(12, 8))
+    for c in iw.CASES:
+        ay, ax = result.accel[c]
+        axes[0, 0].plot(ay, ax, "o-", label=c)
+        cv = result.curves[c]
+        axes[0, 1].plot(cv.lateral_accel_mps2, np.degrees(cv.steering_wheel_angle_rad), label=c)
+        s = result.sine[c]
+        axes[1, 0].plot(iw.SPEEDS_KMH, s["body_accel_rms_mps2"], label=c)
+        axes[1, 1].plot(iw.SPEEDS_KMH, np.maximum(s["tire_load_ratio_front"], s["tire_load_ratio_rear"]), label=c)
+    axes[0, 0].set(
+        xlabel="lateral acceleration (m/s^2)",
+        ylabel="max longitudinal acceleration (m/s^2)",
+        title=f"accelerating on R = {iw.RADIUS_M:g} m",
+    )
+    axes[0, 1].set(
+        xlabel="lateral acceleration (m/s^2)",
+        ylabel="steering-wheel angle (deg)",
+        title="steady-state cornering (quasi-static, R = 100 m)",
+    )
+    axes[1, 0].set(xlabel="speed (km/h)", ylabel="body vertical accel r.m.s. (m/s^2)", title="sine road")
+    axes[1, 1].set(xlabel="speed (km/h)", ylabel="dynamic tyre load r.m.s. / static", title="sine road")
+    for a in axes.ravel():
+        a.grid(alpha=0.3)
+        a.legend(fontsize=8)
+    fig.suptitle(result.title)
+    fig.tight_layout()
+    return fig, axes
+
+
+def plot_battery_placement(result: BatteryPlacementResult):
+    """Path and roll angle of both concepts; returns (fig, axes)."""
+    plt = _pyplot()
+
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4))
+    for c in bp.CASES:
+        run = result.runs[c]
+        axes[0].plot(run.x_m, run.y_m, label=c)
+        axes[1].plot(run.time_s, np.degrees(run.roll_angle_rad), label=f"{c} (linear)")
+        dt = result.double_track.get(c)
+        if dt is not None:
+            ch = dt.channels
+            axes[0].plot(ch["x_m"], ch["y_m"], ":", label=f"{c} (double track, ISO 3888-2)")
+            axes[1].plot(ch["time_s"], np.degrees(ch["roll_rad"]), ":", label=f"{c} (double track)")
+    axes[0].set(xlabel="x (m)", ylabel="y (m)", title="path")
+    axes[1].set(xlabel="time (s)", ylabel="roll angle (deg)", title="sprung-mass roll angle")
+    for a in axes:
+        a.grid(alpha=0.3)
+        a.legend()
+    fig.suptitle(result.title, fontsize=10)
+    fig.tight_layout()
+    return fig, axes
+
+
+def plot_ev_conversion(result: EvConversionResult):
+    """Bars of each response normalised by passive 40:60; returns (fig, axes)."""
+    plt = _pyplot()
+    t = result.to_dataframe()
+    fig, ax = plt.subplots(figsize=(10, 4.5))
+    x = np.arange(len(t))
+    for k, c in enumerate(ev.CASES):
+        ax.bar(x + (k - 1.5) * 0.2, t[c] / t["passive_40_60"], 0.2, label=c)
+    ax.set_xticks(x, [k.replace("_rms", "").replace("_", " ") for k in t["response"]], rotation=25, fontsize=7)
+    ax.set_ylabel("r.m.s. / passive 40:60")
+    ax.legend(fontsize=8)
+    ax.set_title(f"{result.title}: {result.vehicle_id}")
+    fig.tight_layout()
+    return fig, ax
+
+
+def _log_frequency_axis(ax) -> None:
+    """Plain tick labels on a logarithmic frequency axis (0.2-3 Hz)."""
+    from matplotlib.ticker import NullFormatter, ScalarFormatter
+
+    ax.set_xticks([0.2, 0.5, 1.0, 2.0, 3.0])
+    ax.xaxis.set_major_formatter(ScalarFormatter())
+    ax.xaxis.set_minor_formatter(NullFormatter())
+
+
+def _table_text(table) -> str:
+    """The table as markdown (when ``tabulate`` is installed) or plain text."""
+    try:
+        return table.to_markdown(index=False)
+    except ImportError:
+        return table.to_string(index=False)
+
+
+def write_report(directory: str | Path, name: str, result) -> list[Path]:
+    """Write ``<name>.png`` (the result's figure), ``<name>.csv`` (its table), ``<name>.json`` and ``<name>.md``
+    (verdict + table) into ``directory``; returns the written paths."""
+    plt = _pyplot()
+    out = Path(directory)
+    out.mkdir(parents=True, exist_ok=True)
+    fig, _ = result.plot()
+    png = out / f"{name}.png"
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+    table = result.to_dataframe()
+    csv = out / f"{name}.csv"
+    table.to_csv(csv, index=False)
+    js = out / f"{name}.json"
+    js.write_text(json.dumps(result.to_json(), indent=2, allow_nan=False))
+    md = out / f"{name}.md"
+    md.write_text(f"# {result.title}\n\n{result.verdict}\n\n{_table_text(table)}\n\n![plot]({name}.png)\n")
+    return [png, csv, js, md]
