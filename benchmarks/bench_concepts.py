@@ -24,7 +24,9 @@ def cases() -> list[Case]:
             lambda: position_battery(mass_rollup(ms), 0.5),
             target_s=0.005,
         ),
-        Case("design_chassis, single-track toe (Angerer et al. 2019) (Model S)", lambda: design_chassis(ms, single), target_s=0.05),
+        Case(
+            "design_chassis, single-track toe of the paper (Model S)", lambda: design_chassis(ms, single), target_s=0.05
+        ),
         Case("design_chassis, quasi-static toe (default)", lambda: design_chassis(ms), target_s=0.2),
         Case("design_chassis, double-track calibrated", lambda: design_chassis(ms, dt), target_s=5.0, repeats=3),
         Case(

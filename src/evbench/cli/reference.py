@@ -8,6 +8,12 @@ import typer
 
 from .common import console, fmt, print_json, select_vehicles
 
+IntegrationOpt = Annotated[str | None, typer.Option(help="highfloor | lowfloor | mixedfloor (default: per vehicle)")]
+BatteryWidthOpt = Annotated[str | None, typer.Option(help="Fig. 5 variant: inside | flush | wide")]
+SecondLevelOpt = Annotated[
+    bool | None,
+    typer.Option("--second-level/--no-second-level", help="cells above the underbody under the rear seat"),
+]
 WIDE_TABLE_CHARS = 130  # the comparison tables need more than 80 columns to stay readable
 
 
@@ -33,14 +39,9 @@ def reference_cmd(
     specs: Annotated[str | None, typer.Option(help="spec sheet (CSV/xlsx) the ids refer to")] = None,
     json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
     plot: Annotated[str | None, typer.Option(help="write <DIR>/<id>_package.png for every vehicle")] = None,
-    integration: Annotated[
-        str | None, typer.Option(help="highfloor | lowfloor | mixedfloor (default: per vehicle)")
-    ] = None,
-    battery_width: Annotated[str | None, typer.Option(help="Fig. 5 variant: inside | flush | wide")] = None,
-    second_level: Annotated[
-        bool | None,
-        typer.Option("--second-level/--no-second-level", help="cells above the underbody under the rear seat"),
-    ] = None,
+    integration: IntegrationOpt = None,
+    battery_width: BatteryWidthOpt = None,
+    second_level: SecondLevelOpt = None,
     refit: Annotated[
         bool, typer.Option("--refit", help="refit mass model and package factors on the selected vehicles")
     ] = False,
@@ -92,14 +93,9 @@ def package_cmd(
     specs: Annotated[str | None, typer.Option(help="spec sheet (CSV/xlsx) the id refers to")] = None,
     plot: Annotated[str | None, typer.Option(help="write the side/top view to this PNG/SVG file")] = None,
     json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
-    integration: Annotated[
-        str | None, typer.Option(help="highfloor | lowfloor | mixedfloor (default: per vehicle)")
-    ] = None,
-    battery_width: Annotated[str | None, typer.Option(help="Fig. 5 variant: inside | flush | wide")] = None,
-    second_level: Annotated[
-        bool | None,
-        typer.Option("--second-level/--no-second-level", help="cells above the underbody under the rear seat"),
-    ] = None,
+    integration: IntegrationOpt = None,
+    battery_width: BatteryWidthOpt = None,
+    second_level: SecondLevelOpt = None,
 ) -> None:
     """Packaging of one vehicle: SAE dimensions, battery areas and cells, drive units, trunk, assumptions."""
     from rich.table import Table

@@ -67,7 +67,7 @@ def four_pack_rollup(rollup: MassRollup, vehicle: Vehicle) -> MassRollup:
 
 
 @dataclass(frozen=True)
-class LaneChange:
+class LaneChange(Result):
     """Time histories of one lane change (named channels, SI)."""
 
     time_s: np.ndarray
@@ -242,7 +242,7 @@ class BatteryPlacementResult(Result):
             f"yaw inertia by {m['yaw_inertia_kgm2_change_pct']:+.0f} % at an unchanged CG. In the 10 m/s lane change "
             f"with the same steering signal the peak roll angle changes by {m['peak_roll_angle_deg_change_pct']:+.1f} %, "
             f"the peak roll rate by {m['peak_roll_rate_degps_change_pct']:+.1f} % and the peak yaw rate by "
-            f"{m['peak_yaw_rate_degps_change_pct']:+.1f} %. Torres et al. reports less roll with four packs; here the "
+            f"{m['peak_yaw_rate_degps_change_pct']:+.1f} %. Torres et al. report less roll with four packs; here the "
             f"steady-state roll is set by roll stiffness and CG height (unchanged), so only the transient differs. "
             f"Model: linear single-track + roll DOF"
             + (

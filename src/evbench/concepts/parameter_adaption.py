@@ -61,7 +61,7 @@ MODEL_LABELS = {
 
 
 @dataclass(frozen=True)
-class Configuration:
+class Configuration(Result):
     """One configuration of the study with its vehicle, steady-state curve and yaw-rate response."""
 
     name: str

@@ -44,6 +44,17 @@ class ComparisonRow:
             return None
         return 100.0 * (self.reference - self.real) / self.real
 
+    def as_row(self) -> dict:
+        """quantity, unit, real, reference, deviation_pct, real_note."""
+        return {
+            "quantity": self.quantity,
+            "unit": self.unit,
+            "real": self.real,
+            "reference": self.reference,
+            "deviation_pct": self.deviation_pct,
+            "real_note": self.real_note,
+        }
+
 
 @dataclass
 class ReferenceReport(Result):
@@ -86,36 +97,14 @@ class ReferenceReport(Result):
         """The comparison table (quantity, unit, real, reference, deviation_pct, real_note)."""
         import pandas as pd
 
-        return pd.DataFrame(
-            [
-                {
-                    "quantity": r.quantity,
-                    "unit": r.unit,
-                    "real": r.real,
-                    "reference": r.reference,
-                    "deviation_pct": r.deviation_pct,
-                    "real_note": r.real_note,
-                }
-                for r in self.rows
-            ]
-        )
+        return pd.DataFrame([r.as_row() for r in self.rows])
 
     def to_json(self) -> dict:
         """JSON form used by ``evbench reference --json`` (no NaN: unknown values are null)."""
         return {
             "id": self.vehicle_id,
             "name": self.name,
-            "comparison": [
-                {
-                    "quantity": r.quantity,
-                    "unit": r.unit,
-                    "real": r.real,
-                    "reference": r.reference,
-                    "deviation_pct": r.deviation_pct,
-                    "real_note": r.real_note,
-                }
-                for r in self.rows
-            ],
+            "comparison": [r.as_row() for r in self.rows],
             "metrics": self.metrics,
             "sae_mm": self.package.concept.as_mm(),
             "battery_areas": self.package.to_dataframe().to_dict(orient="records"),

@@ -16,50 +16,29 @@ Every value that is not in the vehicle is a documented default and is listed in
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, fields
 from typing import TYPE_CHECKING, ClassVar
 
 from ...core.result import Result, clean_json
 from ...core.units import J_PER_KWH
 from ...params.vehicle import Vehicle
-from .battery_space import BatteryArea, BatteryLimits, WheelArch
 from .cells import CellFill, FillArea, fill_cells
-from .drive_unit import DriveUnitPackage
-from .interior import SeatRow, Trunk
 from .options import PackagingOptions, options_fields
-from .sae import DimensionalConcept, Manikin95
 from .space import BatterySpace, battery_space
 
 if TYPE_CHECKING:
     from .calibration import PackageFactorFit
 
 
-@dataclass(frozen=True)
-class Package(Result):
-    """Result of the packaging simulation of one vehicle (SI; x rearwards from the front axle, z above ground)."""
+@dataclass(frozen=True, kw_only=True)
+class Package(BatterySpace, Result):
+    """Result of the packaging simulation of one vehicle: the :class:`BatterySpace` filled with cells (SI;
+    x rearwards from the front axle, z above ground)."""
 
     plotter: ClassVar[str] = "evbench.report.package_plot:plot_package"
 
-    vehicle_id: str
-    body: str
-    integration: str
-    concept: DimensionalConcept
-    manikin: Manikin95
-    front_row: SeatRow
-    rear_row: SeatRow
-    drive_units: dict[str, DriveUnitPackage]
-    arches: tuple[WheelArch, WheelArch]
-    limits: BatteryLimits
-    areas: tuple[BatteryArea, ...]
     fill: CellFill
-    trunk: Trunk
     net_over_gross: float
-    tire_radius_m: tuple[float, float]
-    tire_width_m: tuple[float, float]
-    track_m: tuple[float, float]
-    elbow_room_m: float
-    tunnel_width_m: float
-    assumptions: dict[str, str] = field(default_factory=dict)
 
     @property
     def gross_energy_j(self) -> float:
@@ -181,8 +160,7 @@ def package(
 
 def _package_of(space: BatterySpace, fill: CellFill, net_over_gross: float) -> Package:
     """The package: the battery space with its cell filling."""
-    keep = {f: getattr(space, f) for f in Package.__dataclass_fields__ if hasattr(space, f)}
-    return Package(fill=fill, net_over_gross=net_over_gross, **keep)
+    return Package(fill=fill, net_over_gross=net_over_gross, **{f.name: getattr(space, f.name) for f in fields(space)})
 
 
 __all__ = ["Package", "PackagingOptions", "options_fields", "package"]
