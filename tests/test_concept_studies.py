@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import json
 import math
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -74,8 +76,15 @@ def test_cli_parameter_adaption_json_exact(tmp_path):
 
 
 def test_cli_rejects_unknown_model():
-    res = runner.invoke(app, ["study", "parameter-adaption", "--model", "nope"])
-    assert res.exit_code == 2  # the CLI contract for bad input
+    """Bad input: one line on stderr and exit code 2 (the CLI contract, through the real entry point)."""
+    res = subprocess.run(
+        [sys.executable, "-m", "evbench", "study", "parameter-adaption", "--model", "nope"],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert res.returncode == 2, res.stderr
+    assert res.stderr.strip().count("\n") == 0 and "nope" in res.stderr
 
 
 def test_cli_design_and_bad_input():
@@ -146,7 +155,9 @@ def test_ev_conversion_study(monkeypatch):
     # the 60:40 chassis on the 40:60 car no longer has the designed pitch/bounce split: much more pitch ...
     assert pitch["passive_40_60"] > 1.3 * pitch["passive_60_40"]
     # ... which the chassis re-designed for 40:60 (same targets) brings back close to the original car
-    assert abs(pitch["adapted_40_60"] - pitch["passive_60_40"]) < abs(pitch["passive_40_60"] - pitch["passive_60_40"]) / 3
+    assert (
+        abs(pitch["adapted_40_60"] - pitch["passive_60_40"]) < abs(pitch["passive_40_60"] - pitch["passive_60_40"]) / 3
+    )
     # active suspension improves the body responses of the converted car
     assert t.loc["body_vertical_accel_rms_mps2", "active_40_60_improvement_pct"] > 10
     assert all(math.isfinite(x) for x in r.metrics.values())

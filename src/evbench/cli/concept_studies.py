@@ -7,7 +7,6 @@ from typing import Annotated
 
 import typer
 
-from ..concepts.parameter_adaption import StudyModel
 from ..core.errors import InputError
 from .common import console, fmt, print_json
 from .study import study_app
@@ -150,13 +149,15 @@ def parameter_adaption_cmd(
     report: ReportOpt = None,
     target: TargetOpt = None,
     model: Annotated[
-        StudyModel | None,
+        str | None,
         typer.Option("--model", help="double_track (default; handling layer) | quasi_static (fast)"),
     ] = None,
 ) -> None:
     """Angerer et al. (2019), §4: base vs 60/40, 40/60, -10 %, +10 % mass, adaptive vs non-adaptive chassis."""
-    from ..concepts.parameter_adaption import run_parameter_adaption
+    from ..concepts.parameter_adaption import StudyModel, run_parameter_adaption
 
+    if model is not None and model not in {m.value for m in StudyModel}:
+        raise InputError(f"model {model!r}; accepted: {', '.join(m.value for m in StudyModel)}", field="--model")
     result = run_parameter_adaption(_vehicle(vehicle), _targets(target), model=model)
     _finish(result, "parameter_adaption", json_, report)
 
