@@ -15,9 +15,9 @@ import evbench
 from evbench.components.tire import tires_for_vehicle
 from evbench.components.tire.kernel import tyre_pack
 from evbench.components.tire.magic_formula import mf_forces, mf_forces_fast
+from evbench.evaluate.providers.handling import handling_metrics
 from evbench.maneuvers.handling import Slalom, setup_for
 from evbench.maneuvers.handling.common import run, speed_constant, steer_table
-from evbench.evaluate.providers.handling import handling_metrics
 from evbench.models.double_track import DoubleTrackParams, U, initial_state, simulate_open_loop
 from harness import Case
 

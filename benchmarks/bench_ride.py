@@ -15,8 +15,8 @@ from harness import Case
 def cases() -> list[Case]:
     import evbench
     from evbench.concepts.in_wheel_ride import compare_in_wheel
-    from evbench.maneuvers import ride as R
     from evbench.evaluate.providers.ride import ride_metrics
+    from evbench.maneuvers import ride as R
 
     v = evbench.load_vehicle("tesla_m3_srp_2021")
     p = R.FullCarParams.from_vehicle(v)

@@ -11,8 +11,8 @@ import evbench
 from evbench.components.battery import battery_pack, cell_ecm
 from evbench.components.charging import cccv_charge, generic_curves, seed_charge_time_s, select_curve
 from evbench.core.errors import InputError
-from evbench.maneuvers.charging import charge, charge_ecm, charge_fleet, charge_seed
 from evbench.evaluate.providers.powertrain import powertrain_metrics
+from evbench.maneuvers.charging import charge, charge_ecm, charge_fleet, charge_seed
 
 
 def test_four_generic_curves_with_their_factors():

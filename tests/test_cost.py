@@ -6,8 +6,8 @@ import evbench
 from evbench.core.errors import InputError
 from evbench.core.units import J_PER_KWH
 from evbench.design.cost import COS_PHI, DEFAULT_COST_MODEL, CostModel, powertrain_cost
-from evbench.evaluate.providers.cost import cost_metrics
 from evbench.evaluate.evaluation import EvaluationSettings, evaluate
+from evbench.evaluate.providers.cost import cost_metrics
 from evbench.studies.derive import derive_vehicle
 
 

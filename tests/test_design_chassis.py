@@ -21,9 +21,9 @@ from evbench.design.chassis_adaption import (
     wheel_rate_for_body_mode,
 )
 from evbench.design.mass.rollup import apply_rollup, mass_rollup, position_battery
-from evbench.models.quasi_static import steady_state_cornering
-from evbench.maneuvers.ride import full_car_from_vehicle
 from evbench.models import ride as rm
+from evbench.models.full_car import FullCarParams
+from evbench.models.quasi_static import steady_state_cornering
 from evbench.models.roll import roll_stiffness_budget
 
 IDS = ("tesla_ms_85d_2015", "tesla_m3_srp_2021", "peugeot_e208_2020")
@@ -124,7 +124,7 @@ def test_arb_ratio_rule_eq25():
 @pytest.mark.parametrize("vid", IDS)
 def test_body_frequencies_on_ride_model(designed, vid):
     v, rep = designed[vid]
-    p = full_car_from_vehicle(v)
+    p = FullCarParams.from_vehicle(v)
     lam = rep.intermediate["sprung_front_frac"]
     f_f, f_r = axle_frequencies_hz(1.4, lam, 1.15)
     got_f, _ = rm.quarter_car_natural_frequencies_hz(p.quarter_car(0))
@@ -144,7 +144,7 @@ def test_damping_targets(designed, vid):
     assert rep.intermediate["damping_ratio_total"] == pytest.approx(0.3, rel=1e-9)
     assert rep.intermediate["damping_ratio_rear"] / rep.intermediate["damping_ratio_front"] == pytest.approx(1.6)
     # per-axle damping ratio measured on the ride model's quarter car: c / (2 sqrt(k_ride m))
-    p = full_car_from_vehicle(v).quarter_car(0)
+    p = FullCarParams.from_vehicle(v).quarter_car(0)
     k_ride = susp.ride_rate(p.spring_n_per_m, p.tire_stiffness_n_per_m)
     zeta = p.damper_ns_per_m / (2 * math.sqrt(k_ride * p.sprung_mass_kg))
     assert zeta == pytest.approx(rep.intermediate["damping_ratio_front"], rel=1e-6)

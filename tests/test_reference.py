@@ -14,8 +14,8 @@ import evbench
 from evbench.cli import app
 from evbench.core.errors import InputError
 from evbench.design.reference import METRIC_KEYS, reference_vehicle
-from evbench.evaluate.providers.reference import reference_metrics
 from evbench.evaluate.evaluation import PROVIDERS, EvaluationSettings, evaluate
+from evbench.evaluate.providers.reference import reference_metrics
 
 FLEET = evbench.builtin_vehicles()
 

@@ -16,8 +16,8 @@ from evbench.concepts.ride_conversion import compare_conversion
 from evbench.control import active_suspension as act
 from evbench.core.errors import InputError
 from evbench.core.result import Status
-from evbench.maneuvers import ride as R
 from evbench.evaluate.providers.ride import ride_metrics
+from evbench.maneuvers import ride as R
 from evbench.models import ride as rm
 
 METRIC_KEYS = {

@@ -32,8 +32,8 @@ import numpy as np
 from ..core.result import Result
 from ..core.units import KMH_PER_MPS
 from ..design.chassis_adaption import DesignTargets, design_chassis
-from ..models.quasi_static import steady_state_cornering
 from ..design.variants import in_wheel_conversion
+from ..models.quasi_static import steady_state_cornering
 from ..params.vehicle import DriveLayout, Vehicle
 from ._common import default_targets as _default_targets
 from ._common import finite, with_chassis_of
@@ -157,7 +157,9 @@ class InWheelResult(Result):
 
     def handling_status(self) -> dict[str, str]:
         """Status of each double-track run ('ok' or why it ended)."""
-        return {f"{c}/{k}": str(r.status) if r.ok else r.message for c, d in self.handling.items() for k, r in d.items()}
+        return {
+            f"{c}/{k}": str(r.status) if r.ok else r.message for c, d in self.handling.items() for k, r in d.items()
+        }
 
     def to_dataframe(self):
         """One row per case."""
@@ -228,7 +230,8 @@ class InWheelResult(Result):
 def run_in_wheel(vehicle: Vehicle | None = None, targets: DesignTargets | None = None) -> InWheelResult:
     """Run the the in-wheel motor study comparison on ``vehicle`` (default: built-in Tesla Model 3 SR+ RWD)."""
     from ..maneuvers.handling import AcceleratingCornering, Fishhook
-    from ..maneuvers.ride import SINE_AMPLITUDE_M, SINE_WAVELENGTH_M, full_car_from_vehicle, sine_road_response
+    from ..maneuvers.ride import SINE_AMPLITUDE_M, SINE_WAVELENGTH_M, sine_road_response
+    from ..models.full_car import FullCarParams
     from ..params import load_vehicle
 
     base = vehicle if vehicle is not None else load_vehicle(DEFAULT_VEHICLE)
@@ -244,7 +247,7 @@ def run_in_wheel(vehicle: Vehicle | None = None, targets: DesignTargets | None =
         ay, ax, _ = accel_while_cornering(v)
         accel[name] = (ay, ax)
         curves[name] = steady_state_cornering(v, np.arange(0.25, 12.01, 0.25))
-        sine[name] = sine_road_response(full_car_from_vehicle(v), speeds, SINE_AMPLITUDE_M, SINE_WAVELENGTH_M)
+        sine[name] = sine_road_response(FullCarParams.from_vehicle(v), speeds, SINE_AMPLITUDE_M, SINE_WAVELENGTH_M)
     handling = {
         name: {"accel_cornering": AcceleratingCornering().run(v), "fishhook": Fishhook().run(v)}
         for name, v in vehicles.items()

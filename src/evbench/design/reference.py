@@ -16,8 +16,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import ClassVar
 
-from ..core.stats import deviation_pct
 from ..core.result import Result
+from ..core.stats import deviation_pct
 from ..core.units import J_PER_KWH
 from ..params.vehicle import Vehicle
 from .mass.model import MassBreakdown, MassModelFit, predict_mass, shipped_mass_model

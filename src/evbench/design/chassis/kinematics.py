@@ -14,9 +14,9 @@ from __future__ import annotations
 
 import math
 
+from ...models.quasi_static import steady_state_cornering
 from ...models.roll import front_roll_travel_per_accel
 from ...params.vehicle import Vehicle
-from ...models.quasi_static import steady_state_cornering
 from .targets import AXLES, DesignedValue, DesignTargets, Step, UndersteerModel
 
 QUASI_STATIC_ACCELS = tuple(0.5 + 0.25 * i for i in range(15))  # 0.5..4 m/s^2: the linear range

@@ -37,12 +37,6 @@ from .runner import RoadInput, controller, ride, ride_batch, road_input, simulat
 from .scenario import ACTUATORS, ROAD_FADE_IN_M, SETTLE_S, SUSPENSIONS, RideScenario, Solver
 from .tuning import sas_outer_grid, tune_sas
 
-
-def full_car_from_vehicle(vehicle) -> FullCarParams:
-    """7-DOF parameters of a vehicle; the same as :meth:`FullCarParams.from_vehicle` (kept for callers)."""
-    return FullCarParams.from_vehicle(vehicle)
-
-
 __all__ = [
     "ACTUATORS",
     "CHANNELS",
@@ -76,7 +70,6 @@ __all__ = [
     "conversion_scenario",
     "evaluation_key",
     "frequency_response",
-    "full_car_from_vehicle",
     "parameter_set",
     "ride",
     "ride_batch",
