@@ -1,4 +1,4 @@
-"""Chassis adaption and concept-study benchmarks (issue 7 names no timing target; targets are evbench's own:
+"""Chassis adaption and concept-study benchmarks (no published timing target; the targets are evbench's own:
 a design must be cheap enough to sit inside an optimisation objective, a study must be interactive)."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Packaging and reference-model benchmarks (issue 6 names no timing target; targets here are evbench's own)."""
+"""Packaging and reference-model benchmarks (no published timing target; the targets here are evbench's own)."""
 
 from __future__ import annotations
 

@@ -1,11 +1,11 @@
-# Cell database for the packaging simulation (seed 004 section 3.1.5), grouped by format.
+# Cell database for the packaging simulation (Rosenberger et al., section 3.1.5), grouped by format.
 # Dimensions in mm as installed: height = vertical (the one free dimension the pack height is built on),
 # length = long footprint dimension, width = short footprint dimension (thickness of a standing
 # pouch/prismatic cell). Cylindrical cells: diameter_mm and height_mm.
 # Values are approximate public datasheet / teardown figures (rounded); they are ASSUMPTIONS good to a
 # few per cent, not vendor-certified data. Energy = capacity x nominal voltage; volumetric and
 # gravimetric densities are computed from these numbers by evbench (outer cell volume).
-# Cross-check: seed 004 section 3.1.5 uses a mean of 521.2 Wh/L for pouch cells and quotes 644.9 Wh/L
+# Cross-check: Rosenberger et al. (section 3.1.5) use a mean of 521.2 Wh/L for pouch cells and quotes 644.9 Wh/L
 # for the Ioniq 5 cells.
 cylindrical:
   - {name: "18650 NCA (Panasonic NCR18650B class)", chemistry: NCA, diameter_mm: 18.5, height_mm: 65.3, capacity_ah: 3.35, voltage_v: 3.6, mass_g: 48.5}

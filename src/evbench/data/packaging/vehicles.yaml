@@ -1,4 +1,4 @@
-# Package facts of the built-in vehicles that the spec sheet does not carry (seed 004 §2.2.1 takes them
+# Package facts of the built-in vehicles that the spec sheet does not carry (Rosenberger et al. §2.2.1 takes them
 # from the real vehicle). Only what is publicly described is given here; everything else falls back to
 # the documented defaults of evbench.design.packaging.defaults and is recorded as an assumption.
 # integration: highfloor | lowfloor | mixedfloor; second_level: cells above the underbody under the rear
