@@ -7,7 +7,7 @@
 * :func:`tune_sas`: the staged SAS gain search of Abu Bakar et al. (2014) scored by ride runs.
 * :func:`parameter_set` & co.: the shipped ride parameter sets (``data/ride/*.yaml``).
 
-The seed studies built on these runners live in :mod:`evbench.concepts`: ``ride_conversion``
+The paper studies built on these runners live in :mod:`evbench.concepts`: ``ride_conversion``
 (``compare_conversion``, the paper's Table 4) and ``in_wheel_ride`` (``compare_in_wheel``).
 """
 
