@@ -12,8 +12,8 @@ import evbench
 from evbench.core.units import G_MPS2
 from evbench.maneuvers.cycles import Cycle
 from evbench.maneuvers.drive import accel_batch, accelerate, drive, drive_batch
-from evbench.models.longitudinal import LongitudinalSettings
-from evbench.models.longitudinal_params import equivalent_mass_kg
+from evbench.models.longitudinal import LongitudinalSettings, f
+from evbench.models.longitudinal_params import LongitudinalParams, equivalent_mass_kg
 
 RHO = LongitudinalSettings().air_density_kgpm3
 
@@ -66,8 +66,10 @@ def test_energy_conservation_and_regen_bounds(fleet, cycle):
         b = r.energy_breakdown_kwh
         # battery internal energy = wheel work + every loss + auxiliaries - recovered braking work
         lhs = b["battery_net"]
-        rhs = (b["wheel_traction"] - b["regen_wheel"] + b["gearbox_loss"] + b["machine_loss"] + b["inverter_loss"]
-               + b["battery_loss"] + b["auxiliaries"])  # fmt: skip
+        rhs = (
+            b["wheel_traction"] - b["regen_wheel"] + b["gearbox_loss"] + b["machine_loss"] + b["inverter_loss"]
+            + b["battery_loss"] + b["auxiliaries"]
+        )
         assert lhs == pytest.approx(rhs, rel=1e-6, abs=1e-9), v.id
         assert 0.0 <= b["regen_wheel"] <= b["wheel_braking"] + 1e-12
         assert b["regen_wheel"] + b["friction_brake"] == pytest.approx(b["wheel_braking"], rel=1e-9, abs=1e-12)
@@ -81,7 +83,8 @@ def test_weak_car_misses_us06(m3):
     weak = m3.with_changes({"drive_units.0.peak_power_w": 30e3, "drive_units.0.peak_torque_nm": 120.0})
     r = drive(weak, "us06")
     assert r.trace_missed and r.max_speed_shortfall_kmh > 5.0
-    assert r.notes and "trace missed" in r.notes[0]
+    assert r.status == "limited" and "trace missed" in r.message and r.notes[0] == r.message
+    assert r.to_json()["status"] == "limited" and r.to_json()["message"] == r.message
     assert not drive(m3, "us06").trace_missed
 
 
@@ -114,8 +117,13 @@ def test_batch_equals_single(fleet):
 
 def test_traction_limited_launch_matches_ode(m3):
     """Huge torque on both axles -> mu-limited launch; compare with the ODE of the same physics."""
-    strong = m3.with_changes({"drive_units.0.peak_torque_nm": 20000.0, "drive_units.0.peak_power_w": 1.4e6,
-                              "drive_units.0.max_speed_radps": 3000.0})  # fmt: skip
+    strong = m3.with_changes(
+        {
+            "drive_units.0.peak_torque_nm": 20000.0,
+            "drive_units.0.peak_power_w": 1.4e6,
+            "drive_units.0.max_speed_radps": 3000.0,
+        }
+    )
     mu = 1.0
     r = accelerate(strong, LongitudinalSettings(road_friction=mu, accel_dt_s=0.001))
     m, me, h, L = (
@@ -166,14 +174,64 @@ def test_ecm_mode_runs_and_low_soc_slows(m3):
     assert low > high >= fast - 1e-9
 
 
-def test_every_vehicle_every_cycle_runs(fleet):
+def _wheel_traction_closed_form_j(vehicle, cycle) -> float:
+    """Positive wheel work of a vehicle that follows ``cycle`` exactly: per step, the equivalent-mass
+    inertia force plus aero, rolling (when moving) and grade force at the mean step speed, times distance."""
+    t, v, g = cycle.time_s, cycle.speed_mps, cycle.grade_frac
+    dt = np.diff(t)
+    vm = 0.5 * (v[1:] + v[:-1])
+    a = np.diff(v) / dt
+    cos_g, sin_g = 1.0 / np.sqrt(1.0 + g[1:] ** 2), g[1:] / np.sqrt(1.0 + g[1:] ** 2)
+    m, crr = vehicle.mass.test_mass_kg, vehicle.tires.rolling_resistance_coefficient
+    f_res = 0.5 * RHO * vehicle.aero.cda_m2 * vm**2 + np.where(vm > 1e-6, m * G_MPS2 * crr * cos_g, 0.0)
+    f_res = f_res + m * G_MPS2 * sin_g
+    f_x = equivalent_mass_kg(vehicle) * a + f_res
+    return float(np.sum(np.maximum(f_x, 0.0) * vm * dt))
+
+
+def _chain_efficiency_bound(vehicle) -> float:
+    """Upper bound of the mean drivetrain efficiency from the design: the best axle's gearbox x inverter
+    x peak machine efficiency."""
+    from evbench.models.longitudinal_params import drive_unit_map
+
+    return max(
+        du.gearbox_efficiency * du.inverter_efficiency * drive_unit_map(du).peak_efficiency()
+        for du in vehicle.drive_units
+    )
+
+
+def test_every_vehicle_every_cycle_closed_form(fleet):
     for v in fleet.values():
-        for c in ["wltc_class3b", "wltc_class3a", "udds", "hwfet", "us06", "ecotest"]:
-            r = drive(v, c)
-            assert r.distance_km > 0 and math.isfinite(r.consumption_grid_kwh_100km)
-            assert 8.0 < r.consumption_battery_kwh_100km < 40.0, (v.id, c)
+        for name in ["wltc_class3b", "wltc_class3a", "udds", "hwfet", "us06", "ecotest"]:
+            cyc = evbench.load_cycle(name)
+            r = drive(v, cyc)
+            assert not r.trace_missed, (v.id, name)
+            b = r.energy_breakdown_kwh
+            e_trac = _wheel_traction_closed_form_j(v, cyc)
+            assert b["wheel_traction"] * 3.6e6 == pytest.approx(e_trac, rel=1e-9), (v.id, name)
+            # the DC energy for driving is at least the wheel work over the best possible chain
+            assert b["dc_out"] - b["auxiliaries"] >= e_trac / 3.6e6 / _chain_efficiency_bound(v) * (1 - 1e-9)
         a = accelerate(v)
-        assert 2.0 < a.accel_0_100_s < 15.0 and 120 <= a.top_speed_kmh <= 260
+        # 0-100 km/h: never faster than all drive power going into kinetic energy of the equivalent mass
+        p_max = sum(du.peak_power_w for du in v.drive_units)
+        assert a.accel_0_100_s > 0.5 * equivalent_mass_kg(v) * (100 / 3.6) ** 2 / p_max, v.id
+        assert a.top_speed_kmh <= v.max_speed_mps * 3.6 + 1e-9, v.id
+
+
+def test_model_derivative_golden_value():
+    """f(x, u, p) pinned for a fixed speed, wheel force, grade and parameter set."""
+    p = LongitudinalParams(
+        mass_kg=1850.0, m_eff_kg=1912.5, cda_m2=0.58, crr=0.0085, air_density_kgpm3=1.2
+    )
+    assert f(27.5, (2400.0, 0.04), p) == pytest.approx(0.657582434774429, rel=1e-14)
+    assert f(0.0, (0.0, 0.0), p) == pytest.approx(-0.08063245555555555, rel=1e-14)
+    assert f(10.0, (-3000.0, -0.02), p) == pytest.approx(-1.477754371781298, rel=1e-14)
+
+
+def test_params_from_vehicle_match_the_pack(m3):
+    p = LongitudinalParams.from_vehicle(m3)
+    assert p.mass_kg == m3.mass.test_mass_kg and p.m_eff_kg == equivalent_mass_kg(m3)
+    assert p.cda_m2 == m3.aero.cda_m2 and p.crr == m3.tires.rolling_resistance_coefficient
 
 
 def test_result_objects(m3):
@@ -184,8 +242,9 @@ def test_result_objects(m3):
     fig, axes = r.plot()
     assert len(axes) == 3
     j = r.to_json()
-    assert set(j) == {"cycle", "distance_km", "battery_energy_kwh", "consumption_battery_kwh_100km",
-                      "consumption_grid_kwh_100km", "trace_missed", "max_speed_shortfall_kmh"}  # fmt: skip
+    keys = {"cycle", "distance_km", "battery_energy_kwh", "consumption_battery_kwh_100km",
+            "consumption_grid_kwh_100km", "trace_missed", "max_speed_shortfall_kmh", "status"}
+    assert set(j) == keys and j["status"] == "ok"
     fig, ax = accelerate(m3).plot()
     assert ax.get_xlabel() == "time [s]"
 
@@ -193,3 +252,32 @@ def test_result_objects(m3):
 def test_api_names():
     assert callable(evbench.load_vehicle) and callable(evbench.read_spec_sheet)
     assert callable(evbench.load_cycle) and callable(evbench.drive)
+
+
+def test_handling_drivetrain_uses_the_longitudinal_envelope_and_split(m3, awd):
+    """One drivetrain rule: the handling model's wheel torques come from the same machine envelope and the
+    same loss-optimal AWD split as the cycle kernel."""
+    from evbench.components.drivetrain import axle_of, drive_split, wheel_torques
+    from evbench.maneuvers.handling.setup import drivetrain_for
+    from evbench.models.longitudinal_params import axle_arrays, drive_unit_map
+
+    omega = 60.0  # wheel speed, rad/s
+    tr = drivetrain_for(m3)
+    du = m3.drive_units[0]
+    m = drive_unit_map(du)
+    t_env = float(np.interp(omega * du.gear_ratio, m.speed_radps, m.max_torque_nm))
+    tq = wheel_torques(1e6, omega, omega, tr)  # demand far above the envelope
+    assert tq[2] + tq[3] == pytest.approx(t_env * du.gear_ratio * du.gearbox_efficiency, rel=1e-12)
+    assert tq[0] == tq[1] == 0.0
+    assert np.sum(wheel_torques(300.0, omega, omega, tr)) == pytest.approx(300.0, rel=1e-15)
+
+    tr = drivetrain_for(awd)
+    ax, tabs, _ = axle_arrays([awd])
+    unit = ax._replace(r=np.ones_like(ax.r))
+    front, rear = axle_of(unit, 0, 0), axle_of(unit, 0, 1)
+    demand = 800.0  # wheel torque, N m (part load)
+    w_f, w_r = omega * front.gear, omega * rear.gear
+    share = drive_split(front, rear, tabs, demand, w_f, w_r, 1.0, 1.0, 3, 0, np.zeros(4))
+    tq = wheel_torques(demand, omega, omega, tr)
+    assert tq[0] + tq[1] == pytest.approx(share * demand, rel=1e-12)
+    assert np.sum(tq) == pytest.approx(demand, rel=1e-12)

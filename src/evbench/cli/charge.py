@@ -22,7 +22,7 @@ def register(app: typer.Typer) -> None:
         json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
         plot: Annotated[str | None, typer.Option(help="write the charging curves of the first vehicle here")] = None,
     ) -> None:  # fmt: skip
-        """10 -> 80 % DC charging: seed 004 eq. 2 (generic curves) and the pack-ECM CC-CV run vs the real time."""
+        """10 -> 80 % DC charging: generic curves (Rosenberger et al., eq. 2) and a pack-ECM CC-CV run vs the real time."""
         from rich.table import Table
 
         from ..maneuvers.charging import charge_fleet

@@ -87,16 +87,11 @@ def register(app: typer.Typer) -> None:
         check_battery_voltage(v.battery, v.id)
         units = [_unit_json(v, du, model) for du in v.drive_units]
         if plot:
-            import matplotlib
+            from ..report.powertrain import plot_machine_maps
 
-            matplotlib.use("Agg", force=False)
-            import matplotlib.pyplot as plt
-
-            fig, axes = plt.subplots(1, len(v.drive_units), figsize=(7 * len(v.drive_units), 5), squeeze=False)
-            for ax, du in zip(axes[0], v.drive_units, strict=True):
-                m = machine_map_for(du, model, dc_voltage_v=v.battery.nominal_voltage_v)
-                m.plot(ax=ax, title=f"{v.id} {du.axle.value}: {du.motor_type.value} {du.layout.value} ({model})")
-            fig.savefig(plot, dpi=120)
+            maps = [machine_map_for(du, model, dc_voltage_v=v.battery.nominal_voltage_v) for du in v.drive_units]
+            titles = [f"{v.id} {du.axle.value}: {du.motor_type.value} {du.layout.value} ({model})" for du in v.drive_units]
+            plot_machine_maps(maps, titles, path=plot)
         if json_:
             print_json({"id": v.id, "drive_units": units})
             return
@@ -114,5 +109,5 @@ def register(app: typer.Typer) -> None:
                       fmt(u["added_unsprung_mass_per_wheel_kg"], 1))  # fmt: skip
         console().print(t)
         console().print(
-            "mass/volume/size: one machine scaled from its reference by lambda = (T/T_ref)^(1/3) (seed 004 eq. 1)"
+            "mass/volume/size: one machine scaled from its reference by lambda = (T/T_ref)^(1/3) (Rosenberger et al., eq. 1)"
         )

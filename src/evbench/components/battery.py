@@ -30,12 +30,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import cache
-from typing import NamedTuple, Protocol
+from typing import ClassVar, NamedTuple, Protocol
 
 import numpy as np
 from numba import njit
 
 from ..core.errors import InputError
+from ..core.result import Result, Status, finite_metrics
+from ..core.units import J_PER_KWH
 from ..data.registry import data_path
 from .machine.maps import interp_uniform
 
@@ -235,11 +237,16 @@ PACK_CHANNELS = ("current_a", "terminal_voltage_v", "soc", "v1_cell_v", "v2_cell
 
 
 @dataclass
-class PackResult:
-    """Time history of a pack simulation (named channels, SI) with metrics and plot."""
+class PackResult(Result):
+    """Time history of a pack simulation (named channels, SI) with metrics; drawn by
+    :func:`evbench.report.powertrain.plot_pack`."""
+
+    plotter: ClassVar[str] = "evbench.report.powertrain:plot_pack"
 
     time_s: np.ndarray
     channels: dict[str, np.ndarray]
+    status: Status = Status.OK
+    message: str = ""
 
     def to_dataframe(self):
         """Channels as a pandas DataFrame indexed by time_s."""
@@ -253,36 +260,19 @@ class PackResult:
         t = self.time_s
         c = self.channels
         p = c["current_a"] * c["terminal_voltage_v"]
-        e_out = float(np.trapezoid(np.maximum(p, 0.0), t)) / 3.6e6
-        e_in = float(np.trapezoid(np.maximum(-p, 0.0), t)) / 3.6e6
-        return {
-            "energy_out_kwh": e_out,
-            "energy_in_kwh": e_in,
-            "loss_kwh": float(np.trapezoid(c["loss_w"], t)) / 3.6e6,
-            "peak_loss_w": float(np.max(c["loss_w"])) if len(t) else 0.0,
-            "min_voltage_v": float(np.min(c["terminal_voltage_v"])) if len(t) else 0.0,
-            "max_voltage_v": float(np.max(c["terminal_voltage_v"])) if len(t) else 0.0,
-            "final_soc": float(c["soc"][-1]) if len(t) else 0.0,
-        }
-
-    def plot(self, axes=None):
-        """Current, terminal voltage and SOC over time; returns (fig, axes)."""
-        import matplotlib
-
-        matplotlib.use("Agg", force=False)
-        import matplotlib.pyplot as plt
-
-        if axes is None:
-            fig, axes = plt.subplots(3, 1, sharex=True, figsize=(7, 6))
-        else:
-            fig = axes[0].figure
-        for ax, key, label in zip(axes, ("current_a", "terminal_voltage_v", "soc"),
-                                  ("current [A]", "terminal voltage [V]", "SOC [-]"), strict=True):  # fmt: skip
-            ax.plot(self.time_s, self.channels[key])
-            ax.set_ylabel(label)
-            ax.grid(True, alpha=0.3)
-        axes[-1].set_xlabel("time [s]")
-        return fig, axes
+        e_out = float(np.trapezoid(np.maximum(p, 0.0), t)) / J_PER_KWH
+        e_in = float(np.trapezoid(np.maximum(-p, 0.0), t)) / J_PER_KWH
+        return finite_metrics(
+            {
+                "energy_out_kwh": e_out,
+                "energy_in_kwh": e_in,
+                "loss_kwh": float(np.trapezoid(c["loss_w"], t)) / J_PER_KWH,
+                "peak_loss_w": float(np.max(c["loss_w"])) if len(t) else 0.0,
+                "min_voltage_v": float(np.min(c["terminal_voltage_v"])) if len(t) else 0.0,
+                "max_voltage_v": float(np.max(c["terminal_voltage_v"])) if len(t) else 0.0,
+                "final_soc": float(c["soc"][-1]) if len(t) else 0.0,
+            }
+        )
 
 
 @dataclass(frozen=True)

@@ -1,10 +1,22 @@
-"""Drivetrain physics shared by every vehicle model: axle force envelopes and the AWD torque split.
+"""Drivetrain physics shared by every vehicle model: axle force envelopes and the AWD split.
 
-- :func:`_axle_capacity`: the largest wheel force of an axle at a motor speed (machine envelope scaled by
+One rule set, used by the longitudinal cycle/acceleration kernels and the handling kernel alike:
+
+- :func:`axle_capacity`: the largest wheel force of an axle at a motor speed (machine envelope scaled by
   the pack voltage, gear ratio, gearbox efficiency, traction limit);
-- :func:`_axle_power`: the DC power an axle draws for a wheel force (gearbox, machine loss map, inverter);
-- :func:`_best_split`: the front share of a total wheel force that minimises the DC power (AWD);
-- :func:`wheel_torques`: per-wheel torques of the handling model from a total torque demand.
+- :func:`generating_capacity`: the largest regenerative wheel force of all axles (generating envelope);
+- :func:`axle_power`: the DC power an axle draws for a wheel force (gearbox, machine loss map, inverter);
+- :func:`best_split`: the front share of a total wheel force that minimises the DC power (AWD);
+- :func:`drive_split`: the front share of a drive force (single axle, coasting AWD, loss-optimal AWD);
+- :func:`wheel_torques`: per-wheel torques of the handling model from a total wheel-torque demand.
+
+The AWD split minimises the electrical power in every step, as an AWD BEV controller does in part load:
+Rosenberger et al., §4.1.2, choose "the configuration with the least required electrical power for each
+time step" (scanned there in 1 % steps; here a coarse scan, a parabolic vertex and optional golden-section
+steps, same energy to 0.001 % on the built-in AWD cars).
+
+The parameters come in two packs (NamedTuples of arrays, leading variant axis, built in one place,
+:func:`evbench.models.longitudinal_params.axle_arrays`): :class:`AxleArrays` and :class:`MachineTables`.
 """
 
 from __future__ import annotations
@@ -16,45 +28,130 @@ from numba import njit
 
 from .machine.maps import bilinear, interp_uniform
 
+FRONT, REAR = 0, 1
+NO_TRACTION_LIMIT_N = 1e12  # normal load that makes the traction limit inactive (the tyre model limits)
+
+
+class AxleArrays(NamedTuple):
+    """Per-variant axle parameters, shape (n, 2) for [front, rear] (SI, at the motor unless stated)."""
+
+    has_axle: np.ndarray  # bool: a drive unit on this axle
+    gear: np.ndarray  # motor speed / wheel speed
+    eta_gb: np.ndarray  # gearbox efficiency (1 for wheel-hub machines)
+    r: np.ndarray  # wheel radius converting wheel force and torque, m
+    eta_inv: np.ndarray  # inverter efficiency
+    w_max: np.ndarray  # max motor speed, rad/s
+    w_dx: np.ndarray  # speed step of the map grid, rad/s
+    t_y0: np.ndarray  # first torque of the map grid, N m
+    t_dy: np.ndarray  # torque step of the map grid, N m
+    mi: np.ndarray  # int: index of the axle's map in MachineTables
+
+
+class MachineTables(NamedTuple):
+    """Machine maps of the drive units on the standard grid (de-duplicated; AxleArrays.mi indexes them)."""
+
+    loss_tabs: np.ndarray  # (m, n_speed, n_torque) loss power, W
+    tmax_tabs: np.ndarray  # (m, n_speed) motoring torque envelope, N m
+
+
+class Axle(NamedTuple):
+    """One axle of one variant, as the kernels use it: scalars and the index of its machine map (SI)."""
+
+    present: bool  # a drive unit on this axle
+    gear: float
+    eta_gb: float
+    r: float  # m
+    eta_inv: float
+    w_max: float  # rad/s
+    w_dx: float  # rad/s
+    t_y0: float  # N m
+    t_dy: float  # N m
+    mi: int  # index of the axle's map in MachineTables
+
 
 class Drivetrain(NamedTuple):
-    """Axle torque limits at the wheels and the split of a total torque demand (SI)."""
+    """Drivetrain of the handling model: front and rear :class:`Axle` with unit wheel radius (wheel force
+    per metre of radius = wheel torque, so the split acts on wheel torques), the friction brake balance
+    and the AWD split search settings."""
 
-    drive_front_share: float
-    torque_max_front_nm: float  # axle, at the wheels
-    power_max_front_w: float
-    torque_max_rear_nm: float
-    power_max_rear_w: float
+    front: Axle
+    rear: Axle
+    tables: MachineTables
     brake_front_share: float
-    wheel_radius_m: float
+    wheel_radius_m: float  # converts the driver's force demand into a wheel-torque demand
+    split_points: int
+    split_refine: int
+
+
+@njit(cache=True, inline="always")
+def axle_of(ax, v, a):
+    """The :class:`Axle` ``a`` (0 front, 1 rear) of variant ``v`` of an :class:`AxleArrays` pack."""
+    return Axle(
+        ax.has_axle[v, a],
+        ax.gear[v, a],
+        ax.eta_gb[v, a],
+        ax.r[v, a],
+        ax.eta_inv[v, a],
+        ax.w_max[v, a],
+        ax.w_dx[v, a],
+        ax.t_y0[v, a],
+        ax.t_dy[v, a],
+        ax.mi[v, a],
+    )
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _axle_capacity(tmax_tab, w_dx, w_max, w_m, gear, eta_gb, r, fz, mu, v_ratio):
-    """Max wheel force of an axle at motor speed w_m: envelope (voltage-scaled) and traction limit."""
-    if w_m > w_max * 1.0001:
+def axle_capacity(axle, tabs, w_m, fz, mu, v_ratio):
+    """Max wheel force (N) of ``axle`` at motor speed ``w_m`` (rad/s): machine envelope (corner speed
+    scaled by the pack voltage ratio ``v_ratio``) and traction limit ``mu * fz``."""
+    if w_m > axle.w_max * 1.0001:
         return 0.0
-    t_env = interp_uniform(0.0, w_dx, tmax_tab, w_m / v_ratio)
-    f = t_env * gear * eta_gb / r
+    t_env = interp_uniform(0.0, axle.w_dx, tabs.tmax_tabs[axle.mi], w_m / v_ratio)
+    f = t_env * axle.gear * axle.eta_gb / axle.r
     f_trac = mu * fz
     return f if f < f_trac else f_trac
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _axle_power(f_wheel, w_m, gear, eta_gb, r, loss_tab, w_dx, t_y0, t_dy, eta_inv, out):
-    """DC power of one axle for wheel force f_wheel (N); fills out = (torque, gb loss, m loss, inv loss)."""
+def _generating(axle, tabs, w_m, v_ratio):
+    if w_m <= axle.w_max * 1.0001:
+        t_env = interp_uniform(0.0, axle.w_dx, tabs.tmax_tabs[axle.mi], w_m / v_ratio)
+        return t_env * axle.gear / (axle.eta_gb * axle.r)
+    return 0.0
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def generating_capacity(front, rear, tabs, w_f, w_r, v_ratio):
+    """Largest regenerative wheel force (N) of both axles at motor speeds ``w_f``, ``w_r`` (rad/s)."""
+    cap_gen = 0.0
+    if front.present:
+        cap_gen += _generating(front, tabs, w_f, v_ratio)
+    if rear.present:
+        cap_gen += _generating(rear, tabs, w_r, v_ratio)
+    return cap_gen
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def axle_power(axle, tabs, f_wheel, w_m, out):
+    """DC power (W) of ``axle`` for wheel force ``f_wheel`` (N) at motor speed ``w_m`` (rad/s).
+
+    Fills ``out`` = (motor torque N m, gearbox loss W, machine loss W, inverter loss W).
+    """
     if f_wheel >= 0.0:
-        t_m = f_wheel * r / (gear * eta_gb)
+        t_m = f_wheel * axle.r / (axle.gear * axle.eta_gb)
     else:
-        t_m = f_wheel * r * eta_gb / gear
-    p_wheel = f_wheel * w_m * r / gear
+        t_m = f_wheel * axle.r * axle.eta_gb / axle.gear
+    p_wheel = f_wheel * w_m * axle.r / axle.gear
     p_mech = t_m * w_m
-    p_loss = bilinear(0.0, w_dx, t_y0, t_dy, loss_tab, w_m, t_m) if (w_m > 0.0 or t_m != 0.0) else 0.0
+    if w_m > 0.0 or t_m != 0.0:
+        p_loss = bilinear(0.0, axle.w_dx, axle.t_y0, axle.t_dy, tabs.loss_tabs[axle.mi], w_m, t_m)
+    else:
+        p_loss = 0.0
     p_el = p_mech + p_loss
     if p_el >= 0.0:
-        p_dc = p_el / eta_inv
+        p_dc = p_el / axle.eta_inv
     else:
-        p_dc = p_el * eta_inv
+        p_dc = p_el * axle.eta_inv
     out[0] = t_m
     out[1] = abs(p_mech - p_wheel)
     out[2] = p_loss
@@ -63,18 +160,16 @@ def _axle_power(f_wheel, w_m, gear, eta_gb, r, loss_tab, w_dx, t_y0, t_dy, eta_i
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _split_power(s, f_total, w_f, w_r, gear, eta_gb, r, loss_tabs, mi, w_dx, t_y0, t_dy, eta_inv, v, buf):
-    pf = _axle_power(s * f_total, w_f, gear[v, 0], eta_gb[v, 0], r[v, 0], loss_tabs[mi[v, 0]], w_dx[v, 0],
-                     t_y0[v, 0], t_dy[v, 0], eta_inv[v, 0], buf)  # fmt: skip
-    pr = _axle_power((1.0 - s) * f_total, w_r, gear[v, 1], eta_gb[v, 1], r[v, 1], loss_tabs[mi[v, 1]],
-                     w_dx[v, 1], t_y0[v, 1], t_dy[v, 1], eta_inv[v, 1], buf)  # fmt: skip
+def _split_power(front, rear, tabs, s, f_total, w_f, w_r, buf):
+    """DC power of both axles when the front takes the share ``s`` of ``f_total``."""
+    pf = axle_power(front, tabs, s * f_total, w_f, buf)
+    pr = axle_power(rear, tabs, (1.0 - s) * f_total, w_r, buf)
     return pf + pr
 
 
 @njit(cache=True, error_model="numpy")
-def _best_split(f_total, s_lo, s_hi, w_f, w_r, gear, eta_gb, r, loss_tabs, mi, w_dx, t_y0, t_dy, eta_inv, v,
-                n_pts, n_ref, buf):  # fmt: skip
-    """Front share of the wheel force minimising DC power within [s_lo, s_hi].
+def best_split(front, rear, tabs, f_total, s_lo, s_hi, w_f, w_r, n_pts, n_ref, buf):
+    """Front share of the wheel force ``f_total`` (N) minimising DC power within [s_lo, s_hi].
 
     Coarse scan of ``n_pts`` shares (both ends included), a parabola through the best point and its
     neighbours (exact for losses quadratic in torque), then ``n_ref`` golden-section steps.
@@ -89,7 +184,7 @@ def _best_split(f_total, s_lo, s_hi, w_f, w_r, gear, eta_gb, r, loss_tabs, mi, w
     step = (s_hi - s_lo) / (n_pts - 1)
     for k in range(n_pts):
         s = s_lo + k * step
-        p = _split_power(s, f_total, w_f, w_r, gear, eta_gb, r, loss_tabs, mi, w_dx, t_y0, t_dy, eta_inv, v, buf)
+        p = _split_power(front, rear, tabs, s, f_total, w_f, w_r, buf)
         if p < best_p:
             best_p = p
             best_s = s
@@ -102,8 +197,7 @@ def _best_split(f_total, s_lo, s_hi, w_f, w_r, gear, eta_gb, r, loss_tabs, mi, w
         curv = p_left - 2.0 * best_p + p_right
         if curv > 0.0:
             s_v = best_s - 0.5 * step * (p_right - p_left) / curv
-            p_v = _split_power(s_v, f_total, w_f, w_r, gear, eta_gb, r, loss_tabs, mi, w_dx, t_y0, t_dy, eta_inv, v,
-                               buf)  # fmt: skip
+            p_v = _split_power(front, rear, tabs, s_v, f_total, w_f, w_r, buf)
             if p_v < best_p:
                 best_p = p_v
                 best_s = s_v
@@ -114,50 +208,73 @@ def _best_split(f_total, s_lo, s_hi, w_f, w_r, gear, eta_gb, r, loss_tabs, mi, w
     gr = 0.6180339887498949
     c = b - gr * (b - a)
     d = a + gr * (b - a)
-    pc = _split_power(c, f_total, w_f, w_r, gear, eta_gb, r, loss_tabs, mi, w_dx, t_y0, t_dy, eta_inv, v, buf)
-    pd = _split_power(d, f_total, w_f, w_r, gear, eta_gb, r, loss_tabs, mi, w_dx, t_y0, t_dy, eta_inv, v, buf)
+    pc = _split_power(front, rear, tabs, c, f_total, w_f, w_r, buf)
+    pd = _split_power(front, rear, tabs, d, f_total, w_f, w_r, buf)
     for _ in range(n_ref):
         if pc < pd:
             b = d
             d = c
             pd = pc
             c = b - gr * (b - a)
-            pc = _split_power(c, f_total, w_f, w_r, gear, eta_gb, r, loss_tabs, mi, w_dx, t_y0, t_dy, eta_inv, v,
-                              buf)  # fmt: skip
+            pc = _split_power(front, rear, tabs, c, f_total, w_f, w_r, buf)
         else:
             a = c
             c = d
             pc = pd
             d = a + gr * (b - a)
-            pd = _split_power(d, f_total, w_f, w_r, gear, eta_gb, r, loss_tabs, mi, w_dx, t_y0, t_dy, eta_inv, v,
-                              buf)  # fmt: skip
+            pd = _split_power(front, rear, tabs, d, f_total, w_f, w_r, buf)
     s_ref = 0.5 * (a + b)
-    p_ref = _split_power(s_ref, f_total, w_f, w_r, gear, eta_gb, r, loss_tabs, mi, w_dx, t_y0, t_dy, eta_inv, v,
-                         buf)  # fmt: skip
+    p_ref = _split_power(front, rear, tabs, s_ref, f_total, w_f, w_r, buf)
     return s_ref if p_ref < best_p else best_s
 
 
-@njit(cache=True)
-def _axle_torque(demand, t_max, p_max, omega):
-    if demand <= 0.0:
-        return demand
-    lim = t_max
-    if omega > 1.0:
-        lim = min(lim, p_max / omega)
-    return min(demand, lim)
+@njit(cache=True, inline="always", error_model="numpy")
+def drive_split(front, rear, tabs, f_drive, w_f, w_r, v_ratio, mu, n_pts, n_ref, buf):
+    """Front share of the axle drive force ``f_drive`` (N, < 0 regenerating).
+
+    Single axle: 1 or 0. AWD coasting: 0.5 (both machines spin unloaded). AWD: :func:`best_split` within
+    the shares both machine envelopes can deliver.
+    """
+    both = front.present and rear.present
+    if both and f_drive == 0.0:
+        return 0.5
+    if not both:
+        return 1.0 if front.present else 0.0
+    capf = axle_capacity(front, tabs, w_f, NO_TRACTION_LIMIT_N, mu, v_ratio)
+    capr = axle_capacity(rear, tabs, w_r, NO_TRACTION_LIMIT_N, mu, v_ratio)
+    fa = abs(f_drive)
+    s_lo = max(0.0, 1.0 - capr / fa) if fa > 0 else 0.0
+    s_hi = min(1.0, capf / fa) if fa > 0 else 1.0
+    if s_lo > s_hi:
+        s_lo = s_hi = capf / (capf + capr) if capf + capr > 0 else 0.5
+    return best_split(front, rear, tabs, f_drive, s_lo, s_hi, w_f, w_r, n_pts, n_ref, buf)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def wheel_torques(total_nm, omega_front_radps, omega_rear_radps, tr):
-    """Per-wheel torques FL, FR, RL, RR from a total demand: drive split by axle (equal left/right, open
-    differential or two in-wheel machines), limited by each axle's torque/power envelope; braking split by
-    ``brake_front_share`` (friction brakes, unlimited)."""
+    """Per-wheel torques FL, FR, RL, RR (N m) from a total wheel-torque demand ``total_nm``.
+
+    Drive: limited by the machine envelopes of the axles at the wheel speeds (:func:`axle_capacity`, as
+    in the longitudinal model), split between the axles by :func:`drive_split` (loss-optimal for AWD),
+    equal left/right (open differential or two in-wheel machines). Braking: split by
+    ``brake_front_share`` (friction brakes, unlimited).
+    """
     out = np.zeros(4)
     if total_nm >= 0.0:
-        wf = omega_front_radps
-        wr = omega_rear_radps
-        tf = _axle_torque(total_nm * tr.drive_front_share, tr.torque_max_front_nm, tr.power_max_front_w, wf)
-        trr = _axle_torque(total_nm * (1.0 - tr.drive_front_share), tr.torque_max_rear_nm, tr.power_max_rear_w, wr)
+        front = tr.front
+        rear = tr.rear
+        tabs = tr.tables
+        w_f = omega_front_radps * front.gear
+        w_r = omega_rear_radps * rear.gear
+        cap = 0.0
+        if front.present:
+            cap += axle_capacity(front, tabs, w_f, NO_TRACTION_LIMIT_N, 1.0, 1.0)
+        if rear.present:
+            cap += axle_capacity(rear, tabs, w_r, NO_TRACTION_LIMIT_N, 1.0, 1.0)
+        total = total_nm if total_nm < cap else cap
+        share = drive_split(front, rear, tabs, total, w_f, w_r, 1.0, 1.0, tr.split_points, tr.split_refine, out)
+        tf = total * share if front.present else 0.0
+        trr = total * (1.0 - share) if rear.present else 0.0
     else:
         tf = total_nm * tr.brake_front_share
         trr = total_nm * (1.0 - tr.brake_front_share)

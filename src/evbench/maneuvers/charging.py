@@ -1,4 +1,4 @@
-"""DC fast charging 10 -> 80 % of a vehicle: seed 004 §4.3 generic-curve method and the pack-ECM CC-CV run.
+"""DC fast charging 10 -> 80 %: the generic-curve method of Rosenberger et al., §4.3, and a pack-ECM CC-CV run.
 
 ``charge_seed(vehicle)``: eq. 2 with the curve selected by the charging factor dc_mean/dc_max, net
 energy, eta = 0.95. ``charge_ecm(vehicle)``: CC-CV / power-limited charge of the pack ECM between the
@@ -11,30 +11,44 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from enum import StrEnum
+from typing import ClassVar
 
 import numpy as np
 
 from ..components.battery import battery_pack
 from ..components.charging import DEFAULT_TAPER, SEED_CHARGING_EFFICIENCY, BmsTaper, cccv_charge, seed_charge_time_s
+from ..core.result import Result, Status, clean_json, finite_metrics
+from ..core.units import J_PER_KWH
 from ..params.vehicle import Vehicle
 
 SOC_FROM = 0.10
 SOC_TO = 0.80
 
 
+class ChargeMethod(StrEnum):
+    """How the charging time is computed."""
+
+    SEED = "seed"  # Rosenberger et al., §4.3 eq. 2 (generic curves)
+    ECM = "ecm"  # pack equivalent circuit, CC-CV / power-limited
+
+
 @dataclass
-class ChargeResult:
+class ChargeResult(Result):
     """One charging run: named channels over time (SI), metrics, status.
 
     channels: time_s, soc (displayed, 0..1), power_w (at the pack terminals, ECM; scaled curve, seed),
-    and for the ECM run current_a, voltage_v, loss_w.
+    and for the ECM run current_a, voltage_v, loss_w. ``status`` is ``failed`` when the target SOC was
+    not reached (``message`` says where it stopped).
     """
 
+    plotter: ClassVar[str] = "evbench.report.powertrain:plot_charge"
+
     vehicle_id: str
-    method: str  # "seed" or "ecm"
+    method: ChargeMethod
     channels: dict[str, np.ndarray]
     time_s: float  # 10 -> 80 % time
-    status: str = "ok"  # "ok" or "failed"
+    status: Status = Status.OK
     message: str = ""
     info: dict[str, float | str] = field(default_factory=dict)
 
@@ -46,13 +60,19 @@ class ChargeResult:
     @property
     def metrics(self) -> dict[str, float]:
         """charge_10_80_min, mean power kW, charged energy kWh (finite floats; empty if the run failed)."""
-        if self.status != "ok":
+        if self.status != Status.OK:
             return {}
         out = {"charge_10_80_min": self.minutes}
-        for k, v in self.info.items():
-            if isinstance(v, float) and math.isfinite(v):
-                out[k] = v
-        return out
+        out.update({k: v for k, v in self.info.items() if isinstance(v, float)})
+        return finite_metrics(out)
+
+    def to_json(self) -> dict:
+        """Status, method, 10 -> 80 % time and the run's figures."""
+        out = {"id": self.vehicle_id, "method": self.method, "status": self.status, "minutes": self.minutes}
+        out.update(self.info)
+        if self.status != Status.OK:
+            out["message"] = self.message
+        return clean_json(out)
 
     def to_dataframe(self):
         """Channels as a pandas DataFrame."""
@@ -60,46 +80,28 @@ class ChargeResult:
 
         return pd.DataFrame(self.channels)
 
-    def plot(self, ax=None):
-        """Charging power over SOC; returns (fig, ax)."""
-        import matplotlib
-
-        matplotlib.use("Agg", force=False)
-        import matplotlib.pyplot as plt
-
-        if ax is None:
-            fig, ax = plt.subplots(figsize=(6, 4))
-        else:
-            fig = ax.figure
-        ax.plot(
-            100 * self.channels["soc"], self.channels["power_w"] / 1e3, label=f"{self.method} ({self.minutes:.1f} min)"
-        )
-        ax.set_xlabel("SOC [%]")
-        ax.set_ylabel("charging power [kW]")
-        ax.set_title(self.vehicle_id)
-        ax.grid(True, alpha=0.3)
-        ax.legend()
-        return fig, ax
-
 
 def charge_seed(
     vehicle: Vehicle, soc_from: float = SOC_FROM, soc_to: float = SOC_TO, efficiency: float = SEED_CHARGING_EFFICIENCY
 ) -> ChargeResult:
-    """Seed 004 §4.3 eq. 2 charging time (generic curve by charging factor, net energy, eta = 0.95)."""
+    """Rosenberger et al., §4.3 eq. 2 charging time (generic curve by charging factor, net energy, eta = 0.95)."""
     c = vehicle.charging
     t, curve, p_mean = seed_charge_time_s(
         vehicle.battery.net_energy_j, c.dc_max_power_w, c.dc_mean_power_w, soc_from, soc_to, efficiency
     )
     soc = np.linspace(soc_from, soc_to, 141)
     p = curve.power_w(100 * soc, c.dc_max_power_w)
-    # time along the curve (the integral the seed replaces by the mean power), for the channels
+    # time along the curve (the integral eq. 2 replaces by the mean power), for the channels
     dt = np.diff(soc) * vehicle.battery.net_energy_j / (0.5 * (p[1:] + p[:-1]) * efficiency)
     time = np.concatenate([[0.0], np.cumsum(dt)])
-    return ChargeResult(
-        vehicle.id, "seed", {"time_s": time, "soc": soc, "power_w": p}, t,
-        info={"curve": curve.name, "curve_factor": curve.factor, "vehicle_factor": c.dc_mean_power_w / c.dc_max_power_w,
-              "mean_power_kw": p_mean / 1e3, "integral_time_min": float(time[-1] / 60.0)},
-    )  # fmt: skip
+    info = {
+        "curve": curve.name,
+        "curve_factor": curve.factor,
+        "vehicle_factor": c.dc_mean_power_w / c.dc_max_power_w,
+        "mean_power_kw": p_mean / 1e3,
+        "integral_time_min": float(time[-1] / 60.0),
+    }
+    return ChargeResult(vehicle.id, ChargeMethod.SEED, {"time_s": time, "soc": soc, "power_w": p}, t, info=info)
 
 
 def charge_ecm(
@@ -123,33 +125,55 @@ def charge_ecm(
     g0, g1 = (float(x) for x in pack.gross_soc([soc_from, soc_to]))
     tr = cccv_charge(pack.ecm, g0, g1, vehicle.charging.dc_max_power_w, max_c_rate, v_cell_max, dt_s, taper=taper)
     disp = (tr.soc - pack.soc_min) / (pack.soc_max - pack.soc_min)
-    ch = {"time_s": tr.time_s, "soc": disp, "power_w": tr.power_w, "current_a": tr.current_a,
-          "voltage_v": tr.voltage_v, "loss_w": tr.loss_w}  # fmt: skip
+    ch = {
+        "time_s": tr.time_s,
+        "soc": disp,
+        "power_w": tr.power_w,
+        "current_a": tr.current_a,
+        "voltage_v": tr.voltage_v,
+        "loss_w": tr.loss_w,
+    }
     t = float(tr.time_s[-1])
-    e_kwh = float(np.trapezoid(tr.power_w, tr.time_s) / 3.6e6) if len(tr.time_s) > 1 else 0.0
-    loss_kwh = float(np.trapezoid(tr.loss_w, tr.time_s) / 3.6e6) if len(tr.time_s) > 1 else 0.0
-    info = {"mean_power_kw": e_kwh / (t / 3600.0) if t > 0 else 0.0, "energy_kwh": e_kwh,
-            "loss_kwh": loss_kwh, "peak_power_kw": float(tr.power_w.max() / 1e3),
-            "peak_c_rate": float(tr.current_a.max() / pack.capacity_ah)}  # fmt: skip
+    e_kwh = float(np.trapezoid(tr.power_w, tr.time_s) / J_PER_KWH) if len(tr.time_s) > 1 else 0.0
+    loss_kwh = float(np.trapezoid(tr.loss_w, tr.time_s) / J_PER_KWH) if len(tr.time_s) > 1 else 0.0
+    info = {
+        "mean_power_kw": e_kwh / (t / 3600.0) if t > 0 else 0.0,
+        "energy_kwh": e_kwh,
+        "loss_kwh": loss_kwh,
+        "peak_power_kw": float(tr.power_w.max() / 1e3),
+        "peak_c_rate": float(tr.current_a.max() / pack.capacity_ah),
+    }
     if not tr.reached:
-        return ChargeResult(vehicle.id, "ecm", ch, t, "failed",
-                            f"charge stopped at {100 * disp[-1]:.1f} % (current below cut-off or 6 h)", info)  # fmt: skip
-    return ChargeResult(vehicle.id, "ecm", ch, t, info=info)
+        msg = f"charge stopped at {100 * disp[-1]:.1f} % (current below cut-off or 6 h)"
+        return ChargeResult(vehicle.id, ChargeMethod.ECM, ch, t, Status.FAILED, msg, info)
+    return ChargeResult(vehicle.id, ChargeMethod.ECM, ch, t, info=info)
 
 
 @dataclass
-class ChargeComparison:
-    """Both charging methods beside the real 10-80 % time of one vehicle (minutes)."""
+class ChargeComparison(Result):
+    """Both charging methods beside the real 10-80 % time of one vehicle (minutes).
+
+    ``status`` is ``limited`` when the ECM run failed (the seed method always completes).
+    """
+
+    plotter: ClassVar[str] = "evbench.report.powertrain:plot_charge_comparison"
 
     vehicle_id: str
     seed: ChargeResult
     ecm: ChargeResult
     real_min: float | None
+    status: Status = Status.OK
+    message: str = ""
+
+    def __post_init__(self) -> None:
+        if self.ecm.status != Status.OK:
+            self.status = Status.LIMITED
+            self.message = f"ECM run: {self.ecm.message}"
 
     def deviation(self, method: str) -> float | None:
         """(simulated - real) / real of a method, or None without a real value or on failure."""
-        r = self.seed if method == "seed" else self.ecm
-        if self.real_min is None or r.status != "ok":
+        r = self.seed if method == ChargeMethod.SEED else self.ecm
+        if self.real_min is None or r.status != Status.OK:
             return None
         return r.minutes / self.real_min - 1.0
 
@@ -157,20 +181,20 @@ class ChargeComparison:
     def metrics(self) -> dict[str, float]:
         """charge_10_80_min (seed), charge_10_80_min_ecm and, with a real value, the deviations."""
         out: dict[str, float] = {"charge_10_80_min": self.seed.minutes}
-        if self.ecm.status == "ok":
+        if self.ecm.status == Status.OK:
             out["charge_10_80_min_ecm"] = self.ecm.minutes
         for m in ("seed", "ecm"):
             d = self.deviation(m)
             if d is not None:
                 out[f"charge_deviation_{m}"] = d
-        return out
+        return finite_metrics(out)
 
     def to_json(self) -> dict:
         """JSON object of ``evbench charge --json`` for this vehicle."""
-        return {
+        return clean_json({
             "id": self.vehicle_id,
             "charge_10_80_min": self.seed.minutes,
-            "charge_10_80_min_ecm": self.ecm.minutes if self.ecm.status == "ok" else None,
+            "charge_10_80_min_ecm": self.ecm.minutes if self.ecm.status == Status.OK else None,
             "ecm_status": self.ecm.status,
             "ecm_message": self.ecm.message,
             "real_dc_charge_10_80_min": self.real_min,
@@ -181,26 +205,39 @@ class ChargeComparison:
             "vehicle_factor": self.seed.info.get("vehicle_factor"),
             "mean_power_kw_seed": self.seed.info.get("mean_power_kw"),
             "mean_power_kw_ecm": self.ecm.info.get("mean_power_kw"),
-        }
+        })
 
-    def plot(self, ax=None):
-        """Both charging curves over SOC; returns (fig, ax)."""
-        fig, ax = self.seed.plot(ax)
-        self.ecm.plot(ax)
-        return fig, ax
+    def to_dataframe(self):
+        """Both runs' channels, one column block per method."""
+        import pandas as pd
+
+        return pd.concat({"seed": self.seed.to_dataframe(), "ecm": self.ecm.to_dataframe()}, axis=1)
 
 
 def charge(vehicle: Vehicle, **ecm_options) -> ChargeComparison:
-    """Seed and ECM 10 -> 80 % charging of ``vehicle`` beside its real value."""
+    """Generic-curve (Rosenberger et al., eq. 2) and ECM 10 -> 80 % charging of ``vehicle`` beside its real value."""
     return ChargeComparison(vehicle.id, charge_seed(vehicle), charge_ecm(vehicle, **ecm_options),
                             vehicle.real.dc_charge_10_80_min)  # fmt: skip
 
 
 @dataclass
-class FleetCharging:
-    """Charging comparisons of several vehicles with the mean deviations (fractions)."""
+class FleetCharging(Result):
+    """Charging comparisons of several vehicles with the mean deviations (fractions).
+
+    ``status`` is ``limited`` when the ECM run of any vehicle failed.
+    """
+
+    plotter: ClassVar[str] = "evbench.report.powertrain:plot_fleet_charging"
 
     rows: list[ChargeComparison]
+    status: Status = Status.OK
+    message: str = ""
+
+    def __post_init__(self) -> None:
+        failed = [r.vehicle_id for r in self.rows if r.status != Status.OK]
+        if failed:
+            self.status = Status.LIMITED
+            self.message = f"ECM run failed for {', '.join(failed)}"
 
     def mean_deviation(self, method: str) -> float | None:
         """Mean of (sim - real)/real over vehicles with a real value, or None if there is none."""
@@ -214,16 +251,27 @@ class FleetCharging:
         d = [abs(x) for x in d if x is not None]
         return float(np.mean(d)) if d else None
 
+    @property
+    def metrics(self) -> dict[str, float]:
+        """Mean and mean absolute deviations from the real times (fractions), where there are real values."""
+        return finite_metrics(
+            {
+                f"{kind}_{m}": fn(m)
+                for m in ChargeMethod
+                for kind, fn in (("mean_deviation", self.mean_deviation), ("mean_abs_deviation", self.mean_abs_deviation))
+            }
+        )
+
     def to_json(self) -> dict:
         """JSON of ``evbench charge --all --json``."""
-        return {
+        return clean_json({
             "vehicles": [r.to_json() for r in self.rows],
             "mean_deviation_seed": self.mean_deviation("seed"),
             "mean_deviation_ecm": self.mean_deviation("ecm"),
             "mean_abs_deviation_seed": self.mean_abs_deviation("seed"),
             "mean_abs_deviation_ecm": self.mean_abs_deviation("ecm"),
             "n_with_real": sum(r.real_min is not None for r in self.rows),
-        }
+        })
 
     def to_dataframe(self):
         """One row per vehicle."""

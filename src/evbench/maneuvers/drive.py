@@ -1,6 +1,7 @@
 """Drive cycles and acceleration runs: ``drive``, ``drive_batch``, ``accelerate``, ``accel_batch``.
 
-Results are objects with named channels (``to_dataframe()``), ``metrics`` and ``plot()``.
+Results follow the result protocol (:mod:`evbench.core.result`): ``status``, ``metrics``,
+``to_dataframe()``, ``to_json()`` and ``plot()`` (drawn by :mod:`evbench.report.longitudinal`).
 """
 
 from __future__ import annotations
@@ -8,14 +9,17 @@ from __future__ import annotations
 from collections import OrderedDict
 from contextlib import contextmanager
 from dataclasses import dataclass, field
+from enum import StrEnum
 from functools import cached_property
+from typing import ClassVar
 
 import numpy as np
 
 from ..core.errors import InputError
-from ..core.units import J_PER_KWH, KMH_PER_MPS
+from ..core.result import Result, Status, clean_json, finite_metrics
+from ..core.units import G_MPS2, J_PER_KWH, KMH_PER_MPS
 from ..models import longitudinal as lm
-from ..models.longitudinal_params import LongitudinalArrays, pack_vehicles
+from ..models.longitudinal_params import LongitudinalArrays, accel_inputs, cycle_inputs, pack_vehicles
 from ..params.vehicle import Vehicle
 from .cycles import Cycle, load_cycle
 
@@ -62,26 +66,22 @@ def _as_cycle(cycle: Cycle | str) -> Cycle:
 
 
 def _run_cycle(arr: LongitudinalArrays, cyc: Cycle, settings: lm.LongitudinalSettings, record: bool):
-    n = arr.mass.shape[0]
-    sums = np.zeros((n, lm.N_SUMS))
-    nt = len(cyc.time_s)
-    hist = np.zeros((n, nt, lm.N_CH)) if record else np.zeros((1, 1, lm.N_CH))
-    ecm = settings.battery_mode == lm.BatteryMode.ECM
-    with _threads_for(n):
-        lm.cycle_kernel(
-            cyc.time_s, cyc.speed_mps, cyc.grade_frac, arr.mass, arr.m_eff, arr.cda, arr.crr, arr.front_frac,
-            arr.cg_h, arr.wheelbase, arr.has_axle, arr.gear, arr.eta_gb, arr.r, arr.eta_inv, arr.w_max, arr.w_dx,
-            arr.t_y0, arr.t_dy, arr.mi, arr.loss_tabs, arr.tmax_tabs, arr.p_aux, arr.eta_batt, arr.regen_decel,
-            arr.regen_p_max, arr.regen_fade, 1 if ecm else 0, arr.e_gross, settings.initial_soc, arr.ecm_soc,
-            arr.ecm_ocv, arr.ecm_r0, arr.ecm_scal, arr.v_nom, settings.air_density_kgpm3, settings.road_friction,
-            settings.split_points, settings.split_refine, settings.trace_tolerance_mps, sums, hist, record,
-        )  # fmt: skip
-    return sums, hist
+    inputs = cycle_inputs(arr, cyc, settings, record)
+    with _threads_for(arr.vehicle.mass.shape[0]):
+        lm.cycle_kernel(*inputs)
+    out = inputs[-1]
+    return out.sums, out.hist
 
 
 @dataclass
-class DriveResult:
-    """Result of one vehicle on one cycle (SI channels; kWh and km only in the summary properties)."""
+class DriveResult(Result):
+    """Result of one vehicle on one cycle (SI channels; kWh and km only in the summary properties).
+
+    ``status`` is ``limited`` when the vehicle fell more than the trace tolerance below the cycle
+    (``message`` says by how much and for how long), else ``ok``.
+    """
+
+    plotter: ClassVar[str] = "evbench.report.longitudinal:plot_drive"
 
     vehicle_id: str
     cycle: Cycle
@@ -92,6 +92,8 @@ class DriveResult:
     trace_tolerance_mps: float
     battery_mode: str
     notes: list[str] = field(default_factory=list)
+    status: Status = Status.OK
+    message: str = ""
 
     @property
     def distance_km(self) -> float:
@@ -144,18 +146,20 @@ class DriveResult:
     @property
     def metrics(self) -> dict[str, float]:
         """Summary metrics (finite floats)."""
-        return {
-            "distance_km": self.distance_km,
-            "battery_energy_kwh": self.battery_energy_kwh,
-            "consumption_battery_kwh_100km": self.consumption_battery_kwh_100km,
-            "consumption_grid_kwh_100km": self.consumption_grid_kwh_100km,
-            "max_speed_shortfall_kmh": self.max_speed_shortfall_kmh,
-            "range_km": self.range_km,
-        }
+        return finite_metrics(
+            {
+                "distance_km": self.distance_km,
+                "battery_energy_kwh": self.battery_energy_kwh,
+                "consumption_battery_kwh_100km": self.consumption_battery_kwh_100km,
+                "consumption_grid_kwh_100km": self.consumption_grid_kwh_100km,
+                "max_speed_shortfall_kmh": self.max_speed_shortfall_kmh,
+                "range_km": self.range_km,
+            }
+        )
 
     def to_json(self) -> dict:
-        """The JSON object of ``evbench drive --json``."""
-        return {
+        """The JSON object of ``evbench drive --json`` (plus ``status`` and, when limited, ``message``)."""
+        out = {
             "cycle": self.cycle.name,
             "distance_km": self.distance_km,
             "battery_energy_kwh": self.battery_energy_kwh,
@@ -163,7 +167,11 @@ class DriveResult:
             "consumption_grid_kwh_100km": self.consumption_grid_kwh_100km,
             "trace_missed": self.trace_missed,
             "max_speed_shortfall_kmh": self.max_speed_shortfall_kmh,
+            "status": self.status,
         }
+        if self.status != Status.OK:
+            out["message"] = self.message
+        return clean_json(out)
 
     def to_dataframe(self):
         """Time series (SI columns) as a pandas DataFrame."""
@@ -171,24 +179,29 @@ class DriveResult:
 
         return pd.DataFrame({"time_s": self.cycle.time_s, **self.channels})
 
-    to_pandas = to_dataframe
-
-    def plot(self, axes=None):
-        """Speed trace, battery power and SOC; returns (fig, axes)."""
-        from ..report.plots import plot_drive
-
-        return plot_drive(self, axes=axes)
-
 
 @dataclass
-class BatchDriveResult:
-    """A batch of variants on one cycle: 1-D arrays over the variant axis."""
+class BatchDriveResult(Result):
+    """A batch of variants on one cycle: 1-D arrays over the variant axis.
+
+    ``status`` is ``limited`` when any variant missed the trace (``message`` says how many).
+    """
+
+    plotter: ClassVar[str] = "evbench.report.longitudinal:plot_drive_batch"
 
     cycle: Cycle
     sums: np.ndarray
     net_energy_j: np.ndarray
     ac_charging_efficiency: np.ndarray
     trace_tolerance_mps: float
+    status: Status = Status.OK
+    message: str = ""
+
+    def __post_init__(self) -> None:
+        n_missed = int(np.count_nonzero(self.trace_missed))
+        if n_missed:
+            self.status = Status.LIMITED
+            self.message = f"{n_missed} of {len(self)} variants missed the trace"
 
     @cached_property
     def distance_km(self) -> np.ndarray:
@@ -223,6 +236,35 @@ class BatchDriveResult:
     def __len__(self) -> int:
         return self.sums.shape[0]
 
+    @property
+    def metrics(self) -> dict[str, float]:
+        """Batch statistics: number of variants, mean/min/max battery consumption (kWh/100 km)."""
+        c = self.consumption_battery_kwh_100km
+        return finite_metrics(
+            {
+                "n_variants": len(self),
+                "consumption_battery_kwh_100km_mean": float(np.mean(c)) if len(self) else None,
+                "consumption_battery_kwh_100km_min": float(np.min(c)) if len(self) else None,
+                "consumption_battery_kwh_100km_max": float(np.max(c)) if len(self) else None,
+                "n_trace_missed": int(np.count_nonzero(self.trace_missed)),
+            }
+        )
+
+    def to_dataframe(self):
+        """One row per variant."""
+        import pandas as pd
+
+        return pd.DataFrame(
+            {
+                "distance_km": self.distance_km,
+                "consumption_battery_kwh_100km": self.consumption_battery_kwh_100km,
+                "consumption_grid_kwh_100km": self.consumption_grid_kwh_100km,
+                "range_km": self.range_km,
+                "max_speed_shortfall_kmh": self.max_speed_shortfall_kmh,
+                "trace_missed": self.trace_missed,
+            }
+        )
+
 
 def _check_cycle(vehicles: list[Vehicle], cyc: Cycle) -> None:
     if not vehicles:
@@ -240,16 +282,24 @@ def drive(
     sums, hist = _run_cycle(arr, cyc, settings, settings.record)
     channels = {name: hist[0, :, i] for i, name in enumerate(lm.CHANNEL_NAMES)} if settings.record else {}
     res = DriveResult(
-        vehicle.id, cyc, sums[0], channels, vehicle.battery.net_energy_j,
-        vehicle.charging.ac_charging_efficiency, settings.trace_tolerance_mps, settings.battery_mode.value,
-    )  # fmt: skip
+        vehicle.id,
+        cyc,
+        sums[0],
+        channels,
+        vehicle.battery.net_energy_j,
+        vehicle.charging.ac_charging_efficiency,
+        settings.trace_tolerance_mps,
+        settings.battery_mode.value,
+    )
     if res.distance_km <= 0:
         raise InputError("the cycle has no distance", source=cyc.name)
     if res.trace_missed:
-        res.notes.append(
+        res.status = Status.LIMITED
+        res.message = (
             f"trace missed: up to {res.max_speed_shortfall_kmh:.1f} km/h below the cycle for "
             f"{res.sums[lm.TIME_BEHIND_S]:.0f} s"
         )
+        res.notes.append(res.message)
     return res
 
 
@@ -262,30 +312,55 @@ def drive_batch(
     _check_cycle(vehicles, cyc)
     arr = pack_vehicles(list(vehicles), settings.battery_mode == lm.BatteryMode.ECM)
     sums, _ = _run_cycle(arr, cyc, settings, False)
-    return BatchDriveResult(
-        cyc, sums, arr.e_net.copy(), np.array([v.charging.ac_charging_efficiency for v in vehicles]),
-        settings.trace_tolerance_mps,
-    )  # fmt: skip
+    eta_ac = np.array([v.charging.ac_charging_efficiency for v in vehicles])
+    return BatchDriveResult(cyc, sums, arr.vehicle.e_net.copy(), eta_ac, settings.trace_tolerance_mps)
 
 
 # --- acceleration and top speed ---------------------------------------------------------------------
 
 
+class TopSpeedLimit(StrEnum):
+    """What sets the top speed."""
+
+    POWER = "power vs road load"
+    ELECTRONIC = "electronic limit"
+    MOTOR_SPEED = "max motor speed"
+
+
 @dataclass
-class AccelResult:
-    """Full-power acceleration from standstill and the top speed."""
+class AccelResult(Result):
+    """Full-power acceleration from standstill and the top speed.
+
+    ``status`` is ``limited`` when 100 km/h is not reached within the run (``message`` says so).
+    """
+
+    plotter: ClassVar[str] = "evbench.report.longitudinal:plot_accel"
 
     vehicle_id: str
     accel_0_100_s: float
     top_speed_kmh: float
-    top_speed_limited_by: str
+    top_speed_limited_by: TopSpeedLimit
     time_s: np.ndarray
     speed_mps: np.ndarray
+    status: Status = Status.OK
+    message: str = ""
 
     @property
     def metrics(self) -> dict[str, float]:
-        """0-100 km/h time (s) and top speed (km/h)."""
-        return {"accel_0_100_s": self.accel_0_100_s, "top_speed_kmh": self.top_speed_kmh}
+        """0-100 km/h time (s, absent when not reached) and top speed (km/h)."""
+        return finite_metrics({"accel_0_100_s": self.accel_0_100_s, "top_speed_kmh": self.top_speed_kmh})
+
+    def to_json(self) -> dict:
+        """Status, 0-100 km/h time, top speed and what limits it."""
+        out = {
+            "status": self.status,
+            "accel_0_100_s": self.accel_0_100_s,
+            "top_speed_kmh": self.top_speed_kmh,
+            "top_speed_limited_by": self.top_speed_limited_by,
+        }
+        if self.status != Status.OK:
+            out["message"] = self.message
+        return clean_json(out)
 
     def to_dataframe(self):
         """Speed over time as a DataFrame."""
@@ -293,44 +368,39 @@ class AccelResult:
 
         return pd.DataFrame({"time_s": self.time_s, "speed_mps": self.speed_mps})
 
-    def plot(self, ax=None):
-        """Speed over time; returns (fig, ax)."""
-        from ..report.plots import plot_accel
-
-        return plot_accel(self, ax=ax)
-
 
 def _top_speeds(arr: LongitudinalArrays, settings: lm.LongitudinalSettings) -> tuple[np.ndarray, list[str]]:
     """Top speed: the lowest of electronic limit, max motor speed and the power/resistance balance."""
-    n = arr.mass.shape[0]
+    veh, axl, tabs = arr.vehicle, arr.axles, arr.tables
+    n = veh.mass.shape[0]
     v = np.linspace(1.0, 120.0, 2381)  # m/s, 0.05 m/s steps
-    f_res = 0.5 * settings.air_density_kgpm3 * arr.cda[:, None] * v**2 + (arr.mass * 9.80665 * arr.crr)[:, None]
+    f_res = 0.5 * settings.air_density_kgpm3 * veh.cda[:, None] * v**2 + (veh.mass * G_MPS2 * veh.crr)[:, None]
     f_cap = np.zeros((n, v.size))
     w_cap = np.full(n, np.inf)
     for ax in range(2):
-        w = v[None, :] / arr.r[:, ax : ax + 1] * arr.gear[:, ax : ax + 1]
-        tmax = np.stack([np.interp(w[i], np.arange(arr.tmax_tabs.shape[1]) * arr.w_dx[i, ax],
-                                   arr.tmax_tabs[arr.mi[i, ax]]) for i in range(n)])  # fmt: skip
-        f = tmax * (arr.gear[:, ax] * arr.eta_gb[:, ax] / arr.r[:, ax])[:, None]
-        f[w > arr.w_max[:, ax : ax + 1] * 1.0001] = 0.0
-        f_cap += np.where(arr.has_axle[:, ax : ax + 1], f, 0.0)
-        v_w = np.where(arr.has_axle[:, ax], arr.w_max[:, ax] * arr.r[:, ax] / arr.gear[:, ax], np.inf)
+        w = v[None, :] / axl.r[:, ax : ax + 1] * axl.gear[:, ax : ax + 1]
+        grid = np.arange(tabs.tmax_tabs.shape[1])
+        tmax = np.stack([np.interp(w[i], grid * axl.w_dx[i, ax], tabs.tmax_tabs[axl.mi[i, ax]]) for i in range(n)])
+        f = tmax * (axl.gear[:, ax] * axl.eta_gb[:, ax] / axl.r[:, ax])[:, None]
+        f[w > axl.w_max[:, ax : ax + 1] * 1.0001] = 0.0
+        f_cap += np.where(axl.has_axle[:, ax : ax + 1], f, 0.0)
+        v_w = np.where(axl.has_axle[:, ax], axl.w_max[:, ax] * axl.r[:, ax] / axl.gear[:, ax], np.inf)
         w_cap = np.minimum(w_cap, v_w)
     ok = f_cap >= f_res
     # highest speed reachable continuously from low speed
     first_bad = np.where((~ok).any(axis=1), (~ok).argmax(axis=1), v.size)
     v_power = np.where(first_bad > 0, v[np.maximum(first_bad - 1, 0)], 0.0)
-    v_other = np.minimum(w_cap, arr.v_max_limit)
+    v_other = np.minimum(w_cap, veh.v_max_limit)
     # within one grid step of the motor-speed or electronic limit: that limit binds
     top = np.where(v_power >= v_other - 0.1, v_other, v_power)
     reasons = []
     for i in range(n):
         if top[i] < v_other[i]:
-            reasons.append("power vs road load")
-        elif arr.v_max_limit[i] <= w_cap[i] + 1e-6:
-            reasons.append("electronic limit")
+            reasons.append(TopSpeedLimit.POWER)
+        elif veh.v_max_limit[i] <= w_cap[i] + 1e-6:
+            reasons.append(TopSpeedLimit.ELECTRONIC)
         else:
-            reasons.append("max motor speed")
+            reasons.append(TopSpeedLimit.MOTOR_SPEED)
     return top, reasons
 
 
@@ -340,6 +410,9 @@ def ecm_voltage_ratio(vehicle: Vehicle, soc: float) -> float:
 
     p = sum(du.peak_power_w / (du.gearbox_efficiency * du.inverter_efficiency) for du in vehicle.drive_units)
     return BatteryPack.from_battery(vehicle.battery).voltage_ratio(soc, p / 0.95)
+
+
+ACCEL_RUN_S = 60.0  # length of the full-power run
 
 
 def accel_batch(
@@ -353,32 +426,29 @@ def accel_batch(
 
     In ECM battery mode the envelope's corner speed scales with the loaded pack voltage at
     ``settings.initial_soc`` unless ``voltage_ratio`` (per variant) is given.
-    """  # fmt: skip
+    """
     settings = settings or DEFAULT_SETTINGS
     arr = _packed(list(vehicles), False)
     n = len(vehicles)
-    out = np.zeros(n)
-    t_end = 60.0
-    nsteps = int(t_end / settings.accel_dt_s)
-    hist = np.zeros((n, nsteps)) if record else np.zeros((1, 1))
     if voltage_ratio is not None:
         vr = np.asarray(voltage_ratio, float)
     elif settings.battery_mode == lm.BatteryMode.ECM:
         vr = np.array([ecm_voltage_ratio(v, settings.initial_soc) for v in vehicles])
     else:
         vr = np.ones(n)
+    inputs = accel_inputs(arr, settings, ACCEL_RUN_S, v_target_kmh / KMH_PER_MPS, vr, record)
     with _threads_for(n):
-        lm.accel_kernel(
-            arr.mass, arr.m_eff, arr.cda, arr.crr, arr.front_frac, arr.cg_h, arr.wheelbase, arr.has_axle, arr.gear,
-            arr.eta_gb, arr.r, arr.w_max, arr.w_dx, arr.mi, arr.tmax_tabs, arr.v_max_limit,
-            settings.air_density_kgpm3, settings.road_friction, settings.accel_dt_s, t_end, v_target_kmh / KMH_PER_MPS,
-            vr, out, hist, record,
-        )  # fmt: skip
+        lm.accel_kernel(*inputs)
+    acc = inputs[-1]
     top, reasons = _top_speeds(arr, settings)
-    res = {"accel_0_100_s": out, "top_speed_kmh": top * KMH_PER_MPS, "top_speed_limited_by": np.array(reasons)}
+    res = {
+        "accel_0_100_s": acc.out_time,
+        "top_speed_kmh": top * KMH_PER_MPS,
+        "top_speed_limited_by": np.array(reasons),
+    }
     if record:
-        res["speed_mps"] = hist
-        res["time_s"] = np.arange(nsteps) * settings.accel_dt_s
+        res["speed_mps"] = acc.hist_v
+        res["time_s"] = np.arange(acc.hist_v.shape[1]) * settings.accel_dt_s
     return res
 
 
@@ -388,6 +458,16 @@ def accelerate(vehicle: Vehicle, settings: lm.LongitudinalSettings | None = None
     t100 = float(r["accel_0_100_s"][0])
     speed = r["speed_mps"][0]
     t = r["time_s"]
-    keep = t <= (min(t100, 55.0) + 5.0 if np.isfinite(t100) else 60.0)
-    return AccelResult(vehicle.id, t100, float(r["top_speed_kmh"][0]), str(r["top_speed_limited_by"][0]), t[keep],
-                       speed[keep])  # fmt: skip
+    keep = t <= (min(t100, 55.0) + 5.0 if np.isfinite(t100) else ACCEL_RUN_S)
+    res = AccelResult(
+        vehicle.id,
+        t100,
+        float(r["top_speed_kmh"][0]),
+        TopSpeedLimit(str(r["top_speed_limited_by"][0])),
+        t[keep],
+        speed[keep],
+    )
+    if not np.isfinite(t100):
+        res.status = Status.LIMITED
+        res.message = f"100 km/h not reached within {ACCEL_RUN_S:.0f} s"
+    return res

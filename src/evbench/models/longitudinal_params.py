@@ -1,4 +1,13 @@
-"""Vehicles -> the numba-friendly arrays of the longitudinal kernels (leading variant axis).
+"""Vehicles -> the typed packs of the longitudinal kernels (NamedTuples of arrays, leading variant axis).
+
+Every kernel input is built here, in one place:
+
+- :class:`VehicleArrays` (mass, road load, battery, regen limits per variant), :class:`EcmArrays` (pack
+  equivalent circuit), the drivetrain packs :class:`~evbench.components.drivetrain.AxleArrays` and
+  :class:`~evbench.components.drivetrain.MachineTables`: :func:`pack_vehicles`;
+- :class:`LongitudinalParams`, the parameters of the model equation ``f(x, u, p)``: ``from_vehicle()``;
+- :class:`CycleTrace`, :class:`CycleSettings`, :class:`CycleOutputs` and :class:`AccelSettings`:
+  :func:`cycle_inputs`, :func:`accel_inputs`.
 
 Machine maps are de-duplicated: variants that share a drive unit share one loss table.
 """
@@ -11,47 +20,113 @@ from typing import NamedTuple
 import numpy as np
 
 from ..components.battery import pack_ecm
+from ..components.drivetrain import AxleArrays, MachineTables
 from ..components.machine import machine_map_for
 from ..components.machine.maps import STANDARD_SPEED_POINTS, STANDARD_TORQUE_POINTS, MachineMap
 from ..params.vehicle import Axle, DriveLayout, DriveUnit, Vehicle
 
+# number of channels of a recorded run and of energy sums (the index names live in models.longitudinal)
+N_SUMS = 21
+N_CH = 13
+
+
+class LongitudinalParams(NamedTuple):
+    """Parameters of the longitudinal equation of motion ``f(x, u, p)`` of one vehicle (SI)."""
+
+    mass_kg: float  # test mass (road load, load transfer)
+    m_eff_kg: float  # equivalent mass incl. rotating parts (inertia)
+    cda_m2: float
+    crr: float  # rolling resistance coefficient
+    air_density_kgpm3: float
+
+    @classmethod
+    def from_vehicle(cls, vehicle: Vehicle, air_density_kgpm3: float = 1.2) -> LongitudinalParams:
+        """The parameters of ``vehicle`` (the same mapping as :func:`pack_vehicles`)."""
+        veh = _vehicle_arrays([vehicle])
+        return cls(float(veh.mass[0]), float(veh.m_eff[0]), float(veh.cda[0]), float(veh.crr[0]), air_density_kgpm3)
+
+
+class VehicleArrays(NamedTuple):
+    """Per-variant vehicle parameters, shape (n,) (SI)."""
+
+    mass: np.ndarray  # test mass, kg
+    m_eff: np.ndarray  # equivalent mass, kg
+    cda: np.ndarray  # m^2
+    crr: np.ndarray
+    front_frac: np.ndarray  # static front axle load fraction
+    cg_h: np.ndarray  # m
+    wheelbase: np.ndarray  # m
+    p_aux: np.ndarray  # auxiliaries, W
+    eta_batt: np.ndarray  # constant battery efficiency (simple mode)
+    regen_decel: np.ndarray  # m/s^2
+    regen_p_max: np.ndarray  # W
+    regen_fade: np.ndarray  # m/s
+    e_gross: np.ndarray  # J
+    e_net: np.ndarray  # J
+    v_max_limit: np.ndarray  # m/s
+    v_nom: np.ndarray  # nominal pack voltage, V
+
+
+class EcmArrays(NamedTuple):
+    """Pack equivalent circuit per variant: SOC grid, cell OCV and R0 (n, k) and the scalars (n, 7):
+    r1, tau1, r2, tau2, cells in series, cells in parallel, cell capacity (C)."""
+
+    soc: np.ndarray
+    ocv: np.ndarray
+    r0: np.ndarray
+    scal: np.ndarray
+
 
 class LongitudinalArrays(NamedTuple):
-    """Per-variant parameters (shape (n,) or (n, 2) for [front, rear]) and the shared map tables."""
+    """All per-variant packs of a batch and the (de-duplicated) machine maps they index."""
 
-    mass: np.ndarray
-    m_eff: np.ndarray
-    cda: np.ndarray
-    crr: np.ndarray
-    front_frac: np.ndarray
-    cg_h: np.ndarray
-    wheelbase: np.ndarray
-    has_axle: np.ndarray
-    gear: np.ndarray
-    eta_gb: np.ndarray
-    r: np.ndarray
-    eta_inv: np.ndarray
-    w_max: np.ndarray
-    w_dx: np.ndarray
-    t_y0: np.ndarray
-    t_dy: np.ndarray
-    mi: np.ndarray
-    loss_tabs: np.ndarray
-    tmax_tabs: np.ndarray
-    p_aux: np.ndarray
-    eta_batt: np.ndarray
-    regen_decel: np.ndarray
-    regen_p_max: np.ndarray
-    regen_fade: np.ndarray
-    e_gross: np.ndarray
-    e_net: np.ndarray
-    v_max_limit: np.ndarray
-    v_nom: np.ndarray
-    ecm_soc: np.ndarray
-    ecm_ocv: np.ndarray
-    ecm_r0: np.ndarray
-    ecm_scal: np.ndarray
+    vehicle: VehicleArrays
+    axles: AxleArrays
+    tables: MachineTables
+    ecm: EcmArrays
     maps: tuple
+
+
+class CycleTrace(NamedTuple):
+    """The cycle: time (s), target speed (m/s), grade (rise/run) at each sample."""
+
+    t: np.ndarray
+    v_cyc: np.ndarray
+    grade: np.ndarray
+
+
+class CycleSettings(NamedTuple):
+    """Solver and environment settings of the cycle kernel."""
+
+    battery_mode: int  # 0 constant efficiency, 1 pack ECM
+    soc0: float
+    rho: float  # air density, kg/m^3
+    mu: float  # road friction
+    n_pts: int  # AWD split scan points
+    n_ref: int  # AWD split golden-section steps
+    tol: float  # trace tolerance, m/s
+    record: bool
+
+
+class CycleOutputs(NamedTuple):
+    """Kernel outputs: energy sums (n, N_SUMS) and, if recorded, channels (n, nt, N_CH)."""
+
+    sums: np.ndarray
+    hist: np.ndarray
+
+
+class AccelSettings(NamedTuple):
+    """Settings and outputs of the full-power acceleration kernel."""
+
+    rho: float
+    mu: float
+    dt: float
+    t_end: float
+    v_target: float  # m/s
+    v_ratio: np.ndarray  # (n,) pack voltage / nominal
+    out_time: np.ndarray  # (n,) time to v_target, s
+    hist_v: np.ndarray  # (n, steps) speed, if recorded
+    record: bool
 
 
 _MAP_CACHE: OrderedDict = OrderedDict()
@@ -85,35 +160,46 @@ def equivalent_mass_kg(v: Vehicle) -> float:
     return v.mass.test_mass_kg + j / r**2
 
 
-def pack_vehicles(vehicles: list[Vehicle], with_ecm: bool = False) -> LongitudinalArrays:
-    """Arrays for ``vehicles`` (ECM arrays filled only when ``with_ecm``)."""
+def _vehicle_arrays(vehicles: list[Vehicle]) -> VehicleArrays:
+    """Vehicle parameters of the variants (v_nom = nominal voltage; the ECM replaces it by its OCV)."""
+
+    def col(get) -> np.ndarray:
+        return np.array([float(get(v)) for v in vehicles], dtype=np.float64).reshape(len(vehicles))
+
+    return VehicleArrays(
+        mass=col(lambda v: v.mass.test_mass_kg),
+        m_eff=col(equivalent_mass_kg),
+        cda=col(lambda v: v.aero.cda_m2),
+        crr=col(lambda v: v.tires.rolling_resistance_coefficient),
+        front_frac=col(lambda v: v.mass.front_axle_load_frac),
+        cg_h=col(lambda v: v.mass.cg_height_m),
+        wheelbase=col(lambda v: v.dimensions.wheelbase_m),
+        p_aux=col(lambda v: v.auxiliaries.power_w),
+        eta_batt=col(lambda v: v.battery.efficiency),
+        regen_decel=col(lambda v: v.brakes.regen_max_decel_mps2),
+        regen_p_max=col(lambda v: v.brakes.regen_max_power_w),
+        regen_fade=col(lambda v: v.brakes.regen_fade_speed_mps),
+        e_gross=col(lambda v: v.battery.gross_energy_j),
+        e_net=col(lambda v: v.battery.net_energy_j),
+        v_max_limit=col(lambda v: v.max_speed_mps),
+        v_nom=col(lambda v: v.battery.nominal_voltage_v),
+    )
+
+
+def axle_arrays(vehicles: list[Vehicle]) -> tuple[AxleArrays, MachineTables, tuple[MachineMap, ...]]:
+    """Axle packs of the variants (front, rear) and their de-duplicated machine maps.
+
+    Gearbox efficiency applies to central drive units only (wheel-hub machines drive the wheel directly).
+    """
     n = len(vehicles)
-    f = lambda: np.zeros(n)  # noqa: E731
-    f2 = lambda: np.zeros((n, 2))  # noqa: E731
-    mass, m_eff, cda, crr, ff, cgh, wb = f(), f(), f(), f(), f(), f(), f()
-    p_aux, eta_b, rd, rp, rf, eg, en, vlim, vnom = f(), f(), f(), f(), f(), f(), f(), f(), f()
     has = np.zeros((n, 2), dtype=np.bool_)
-    gear, eta_gb, r, eta_inv, w_max, w_dx, t_y0, t_dy = (f2() for _ in range(8))
-    gear[:] = 1.0
-    eta_gb[:] = 1.0
-    eta_inv[:] = 1.0
-    w_max[:] = 1.0
-    w_dx[:] = 1.0
-    t_dy[:] = 1.0
+    gear, eta_gb, r, eta_inv, w_max, w_dx, t_y0, t_dy = (np.zeros((n, 2)) for _ in range(8))
+    for a in (gear, eta_gb, eta_inv, w_max, w_dx, t_dy):
+        a[:] = 1.0
     mi = np.zeros((n, 2), dtype=np.int64)
     maps: list[MachineMap] = []
     index: dict[tuple, int] = {}
-    ecm_soc = ecm_ocv = ecm_r0 = None
-    ecm_scal = np.ones((n, 7))
-    ecm_rows = []
     for i, v in enumerate(vehicles):
-        mass[i] = v.mass.test_mass_kg
-        m_eff[i] = equivalent_mass_kg(v)
-        cda[i] = v.aero.cda_m2
-        crr[i] = v.tires.rolling_resistance_coefficient
-        ff[i] = v.mass.front_axle_load_frac
-        cgh[i] = v.mass.cg_height_m
-        wb[i] = v.dimensions.wheelbase_m
         r[i, 0] = v.tires.front.dynamic_radius_m
         r[i, 1] = v.tires.rear.dynamic_radius_m
         for du in v.drive_units:
@@ -132,37 +218,80 @@ def pack_vehicles(vehicles: list[Vehicle], with_ecm: bool = False) -> Longitudin
             w_dx[i, ax] = m.speed_radps[1] - m.speed_radps[0]
             t_y0[i, ax] = m.torque_nm[0]
             t_dy[i, ax] = m.torque_nm[1] - m.torque_nm[0]
-        p_aux[i] = v.auxiliaries.power_w
-        eta_b[i] = v.battery.efficiency
-        rd[i] = v.brakes.regen_max_decel_mps2
-        rp[i] = v.brakes.regen_max_power_w
-        rf[i] = v.brakes.regen_fade_speed_mps
-        eg[i] = v.battery.gross_energy_j
-        en[i] = v.battery.net_energy_j
-        vlim[i] = v.max_speed_mps
-        vnom[i] = v.battery.nominal_voltage_v
-        if with_ecm:
-            e = pack_ecm(v.battery)
-            ecm_rows.append(e)
-            ecm_scal[i] = (e.r1_cell_ohm, e.tau1_s, e.r2_cell_ohm, e.tau2_s, e.cells_series, e.cells_parallel,
-                           e.capacity_cell_c)  # fmt: skip
-    if with_ecm:
-        k = max(len(e.soc_grid) for e in ecm_rows)
-        ecm_soc, ecm_ocv, ecm_r0 = np.zeros((n, k)), np.zeros((n, k)), np.zeros((n, k))
-        for i, e in enumerate(ecm_rows):
-            grid = np.linspace(0.0, 1.0, k)
-            ecm_soc[i] = grid
-            ecm_ocv[i] = np.interp(grid, e.soc_grid, e.ocv_cell_v)
-            ecm_r0[i] = np.interp(grid, e.soc_grid, e.r0_cell_ohm)
-            vnom[i] = float(np.interp(0.5, e.soc_grid, e.ocv_cell_v)) * e.cells_series
-    else:
-        ecm_soc = np.tile(np.linspace(0.0, 1.0, 2), (n, 1))
-        ecm_ocv = np.ones((n, 2))
-        ecm_r0 = np.ones((n, 2))
-    loss_tabs = np.stack([m.loss_w for m in maps])
-    tmax_tabs = np.stack([m.max_torque_nm for m in maps])
-    return LongitudinalArrays(
-        mass, m_eff, cda, crr, ff, cgh, wb, has, gear, eta_gb, r, eta_inv, w_max, w_dx, t_y0, t_dy, mi,
-        loss_tabs, tmax_tabs, p_aux, eta_b, rd, rp, rf, eg, en, vlim, vnom, ecm_soc, ecm_ocv, ecm_r0, ecm_scal,
-        tuple(maps),
-    )  # fmt: skip
+    tables = MachineTables(np.stack([m.loss_w for m in maps]), np.stack([m.max_torque_nm for m in maps]))
+    return AxleArrays(has, gear, eta_gb, r, eta_inv, w_max, w_dx, t_y0, t_dy, mi), tables, tuple(maps)
+
+
+def _ecm_arrays(vehicles: list[Vehicle], veh: VehicleArrays) -> EcmArrays:
+    """Pack ECMs on a common SOC grid; sets ``veh.v_nom`` to the mid-SOC open-circuit pack voltage."""
+    n = len(vehicles)
+    rows = [pack_ecm(v.battery) for v in vehicles]
+    scal = np.array(
+        [(e.r1_cell_ohm, e.tau1_s, e.r2_cell_ohm, e.tau2_s, e.cells_series, e.cells_parallel, e.capacity_cell_c)
+         for e in rows],
+        dtype=np.float64,
+    ).reshape(n, 7)  # fmt: skip
+    k = max(len(e.soc_grid) for e in rows)
+    soc, ocv, r0 = np.zeros((n, k)), np.zeros((n, k)), np.zeros((n, k))
+    grid = np.linspace(0.0, 1.0, k)
+    for i, e in enumerate(rows):
+        soc[i] = grid
+        ocv[i] = np.interp(grid, e.soc_grid, e.ocv_cell_v)
+        r0[i] = np.interp(grid, e.soc_grid, e.r0_cell_ohm)
+        veh.v_nom[i] = float(np.interp(0.5, e.soc_grid, e.ocv_cell_v)) * e.cells_series
+    return EcmArrays(soc, ocv, r0, scal)
+
+
+def _no_ecm(n: int) -> EcmArrays:
+    """Placeholder ECM pack (simple battery mode)."""
+    return EcmArrays(np.tile(np.linspace(0.0, 1.0, 2), (n, 1)), np.ones((n, 2)), np.ones((n, 2)), np.ones((n, 7)))
+
+
+def pack_vehicles(vehicles: list[Vehicle], with_ecm: bool = False) -> LongitudinalArrays:
+    """All packs of ``vehicles`` (ECM arrays filled only when ``with_ecm``)."""
+    veh = _vehicle_arrays(vehicles)
+    axles, tables, maps = axle_arrays(vehicles)
+    ecm = _ecm_arrays(vehicles, veh) if with_ecm else _no_ecm(len(vehicles))
+    return LongitudinalArrays(veh, axles, tables, ecm, maps)
+
+
+def cycle_inputs(arr: LongitudinalArrays, cycle, settings, record: bool) -> tuple:
+    """Arguments of :func:`evbench.models.longitudinal.cycle_kernel` (packs) for a packed batch on ``cycle``.
+
+    ``settings`` is a :class:`~evbench.models.longitudinal.LongitudinalSettings`.
+    """
+    n = arr.vehicle.mass.shape[0]
+    nt = len(cycle.time_s)
+    out = CycleOutputs(np.zeros((n, N_SUMS)), np.zeros((n, nt, N_CH)) if record else np.zeros((1, 1, N_CH)))
+    cfg = CycleSettings(
+        1 if settings.battery_mode == "ecm" else 0,
+        float(settings.initial_soc),
+        float(settings.air_density_kgpm3),
+        float(settings.road_friction),
+        int(settings.split_points),
+        int(settings.split_refine),
+        float(settings.trace_tolerance_mps),
+        bool(record),
+    )
+    trace = CycleTrace(cycle.time_s, cycle.speed_mps, cycle.grade_frac)
+    return trace, arr.vehicle, arr.axles, arr.tables, arr.ecm, cfg, out
+
+
+def accel_inputs(
+    arr: LongitudinalArrays, settings, t_end_s: float, v_target_mps: float, v_ratio: np.ndarray, record: bool
+) -> tuple:
+    """Arguments of :func:`evbench.models.longitudinal.accel_kernel` (packs) for a packed batch."""
+    n = arr.vehicle.mass.shape[0]
+    nsteps = int(t_end_s / settings.accel_dt_s)
+    acc = AccelSettings(
+        float(settings.air_density_kgpm3),
+        float(settings.road_friction),
+        float(settings.accel_dt_s),
+        float(t_end_s),
+        float(v_target_mps),
+        np.ascontiguousarray(v_ratio, dtype=np.float64),
+        np.zeros(n),
+        np.zeros((n, nsteps)) if record else np.zeros((1, 1)),
+        bool(record),
+    )
+    return arr.vehicle, arr.axles, arr.tables, acc

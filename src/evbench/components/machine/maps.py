@@ -9,9 +9,12 @@ Any machine model (generic, scaled reference, IPM dq) plugs in by producing a :c
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 from numba import njit
+
+from ...core.result import Result, finite_metrics
 
 # standard grid used when maps of many variants are stacked for the batch kernels
 STANDARD_SPEED_POINTS = 61
@@ -19,8 +22,9 @@ STANDARD_TORQUE_POINTS = 81
 
 
 @dataclass(frozen=True, eq=False)
-class MachineMap:
-    """Envelope and losses of the machine(s) of one drive unit (axle totals).
+class MachineMap(Result):
+    """Envelope and losses of the machine(s) of one drive unit (axle totals); ``plot(ax=None, title="")``
+    draws the efficiency contours within the envelope (:func:`evbench.report.powertrain.plot_machine_map`).
 
     speed_radps: uniform grid 0..max speed, shape (ns,)
     torque_nm: uniform grid -T..+T, shape (nt,)
@@ -34,6 +38,8 @@ class MachineMap:
     max_torque_nm: np.ndarray
     min_torque_nm: np.ndarray
     source: str = ""
+
+    plotter: ClassVar[str] = "evbench.report.powertrain:plot_machine_map"
 
     def __post_init__(self) -> None:
         ns, nt = len(self.speed_radps), len(self.torque_nm)
@@ -115,11 +121,24 @@ class MachineMap:
         return MachineMap(self.speed_radps, self.torque_nm * k, self.loss_w * k, self.max_torque_nm * k,
                           self.min_torque_nm * k, f"{n_machines} x {self.source}")  # fmt: skip
 
-    def plot(self, ax=None, title: str = ""):
-        """Efficiency contour with the torque envelope; returns (fig, ax)."""
-        from ...report.plots import plot_machine_map
+    @property
+    def metrics(self) -> dict[str, float]:
+        """Peak efficiency, peak motoring torque (N m), max speed (rad/s)."""
+        return finite_metrics(
+            {
+                "peak_efficiency": self.peak_efficiency(),
+                "peak_torque_nm": float(np.max(self.max_torque_nm)),
+                "max_speed_radps": self.max_speed_radps,
+            }
+        )
 
-        return plot_machine_map(self, ax=ax, title=title)
+    def to_dataframe(self):
+        """Torque envelope over speed (one row per grid speed)."""
+        import pandas as pd
+
+        return pd.DataFrame(
+            {"speed_radps": self.speed_radps, "max_torque_nm": self.max_torque_nm, "min_torque_nm": self.min_torque_nm}
+        )
 
 
 @njit(cache=True, inline="always")

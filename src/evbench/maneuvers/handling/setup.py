@@ -5,9 +5,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, replace
 
-from ...components.drivetrain import Drivetrain
+import numpy as np
+
+from ...components.drivetrain import Axle, Drivetrain, axle_of
 from ...control.driver import DEFAULT_DRIVER, DriverParams
 from ...models.double_track import DoubleTrackParams, double_track_params
+from ...models.longitudinal_params import axle_arrays
 from .simulate import Limits
 
 BRAKE_FRONT_SHARE = 0.7  # friction brake balance (assumption: typical passenger car)
@@ -45,16 +48,15 @@ class HandlingSetup:
         return linear_single_track(self.vehicle, self.tires)
 
 
-def drivetrain_for(vehicle) -> Drivetrain:
-    """Axle torque/power limits at the wheels from the drive units; AWD demand split by wheel torque."""
-    t = {"front": 0.0, "rear": 0.0}
-    pw = {"front": 0.0, "rear": 0.0}
-    for du in vehicle.drive_units:
-        t[du.axle.value] = du.peak_torque_nm * du.gear_ratio * du.gearbox_efficiency
-        pw[du.axle.value] = du.peak_power_w * du.gearbox_efficiency
-    share = t["front"] / (t["front"] + t["rear"])
-    return Drivetrain(share, t["front"], pw["front"], t["rear"], pw["rear"], BRAKE_FRONT_SHARE,
-                      vehicle.tires.rear.dynamic_radius_m)  # fmt: skip
+def drivetrain_for(vehicle, split_points: int = 3, split_refine: int = 0) -> Drivetrain:
+    """The drivetrain pack of the handling model: the longitudinal model's axles of ``vehicle`` (same
+    machine envelopes and loss maps, same loss-optimal AWD split), with unit wheel radius so that the axle
+    forces are wheel torques, and the friction brake balance."""
+    axles, tables, _maps = axle_arrays([vehicle])
+    unit_radius = axles._replace(r=np.ones_like(axles.r))
+    front, rear = (Axle(*(x.item() for x in axle_of.py_func(unit_radius, 0, a))) for a in (0, 1))
+    r_wheel = vehicle.tires.rear.dynamic_radius_m
+    return Drivetrain(front, rear, tables, BRAKE_FRONT_SHARE, r_wheel, split_points, split_refine)
 
 
 def setup_for(vehicle, tires=None, *, dt_s: float = 1e-3, driver: DriverParams = DEFAULT_DRIVER,
