@@ -14,11 +14,15 @@ def _variants(base, n: int, seed: int = 0):
     rng = np.random.default_rng(seed)
     out = []
     for _ in range(n):
-        out.append(base.with_changes({
-            "mass.test_mass_kg": float(base.mass.test_mass_kg * rng.uniform(0.9, 1.1)),
-            "aero.drag_coefficient": float(base.aero.drag_coefficient * rng.uniform(0.9, 1.1)),
-            "tires.rolling_resistance_coefficient": float(rng.uniform(0.006, 0.010)),
-        }))  # fmt: skip
+        out.append(
+            base.with_changes(
+                {
+                    "mass.test_mass_kg": float(base.mass.test_mass_kg * rng.uniform(0.9, 1.1)),
+                    "aero.drag_coefficient": float(base.aero.drag_coefficient * rng.uniform(0.9, 1.1)),
+                    "tires.rolling_resistance_coefficient": float(rng.uniform(0.006, 0.010)),
+                }
+            )
+        )
     return out
 
 
@@ -39,7 +43,7 @@ def cases() -> list[Case]:
             0.3,
             repeats=5,
             note="incl. packing the variants",
-        ),  # fmt: skip
+        ),
         Case("drive_batch WLTC 3b, 1000 variants (AWD)", lambda: drive_batch(batch_awd, cyc), None, repeats=3),
         Case("0-100 + top speed, 1 vehicle", lambda: accel_batch([id3]), None, repeats=20),
         Case(
@@ -47,5 +51,5 @@ def cases() -> list[Case]:
             lambda: drive(id3, cyc, LongitudinalSettings(record=False, battery_mode="ecm")),
             None,
             repeats=20,
-        ),  # fmt: skip
+        ),
     ]

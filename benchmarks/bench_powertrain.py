@@ -36,12 +36,20 @@ def cases() -> list[Case]:
     ecm = LongitudinalSettings(battery_mode="ecm", record=False)
     t_simple = _median_time(lambda: drive(vehicle, "wltc_class3b", simple))
     return [
-        Case("IPM dq map 100x100 (envelope + losses)", lambda: ipm_map(params, w_max, 100, 100, power_limit_w=240e3),
-             target_s=0.050),
+        Case(
+            "IPM dq map 100x100 (envelope + losses)",
+            lambda: ipm_map(params, w_max, 100, 100, power_limit_w=240e3),
+            target_s=0.050,
+        ),
         Case("scaled reference map 61x81", lambda: scale_reference("PMSM", 420.0, 240e3, w_max).machine_map()),
         Case("WLTC 3b drive, simple battery", lambda: drive(vehicle, "wltc_class3b", simple), repeats=9),
-        Case("WLTC 3b drive, ECM battery", lambda: drive(vehicle, "wltc_class3b", ecm), target_s=5.0 * t_simple,
-             repeats=9, note=f"target = 5 x simple ({t_simple * 1e3:.2f} ms)"),
+        Case(
+            "WLTC 3b drive, ECM battery",
+            lambda: drive(vehicle, "wltc_class3b", ecm),
+            target_s=5.0 * t_simple,
+            repeats=9,
+            note=f"target = 5 x simple ({t_simple * 1e3:.2f} ms)",
+        ),
         Case("charge 10-80 % seed eq. 2", lambda: charge_seed(vehicle)),
         Case("charge 10-80 % pack-ECM CC-CV (1 s steps)", lambda: charge_ecm(vehicle)),
-    ]  # fmt: skip
+    ]

@@ -43,10 +43,19 @@ def test_lfp_plateau_flatter_than_nmc():
 def _single_rc_pack(r0=0.0, r1=0.01, tau1=30.0):
     e = cell_ecm("NMC", 50.0)
     return BatteryPack(
-        e._replace(r0_cell_ohm=np.full_like(e.r0_cell_ohm, r0), r1_cell_ohm=r1, tau1_s=tau1, r2_cell_ohm=0.0,
-                   tau2_s=1.0, ocv_cell_v=np.full_like(e.ocv_cell_v, 3.7)),
-        "NMC", 0.0, 1.0, 3.7,
-    )  # fmt: skip
+        e._replace(
+            r0_cell_ohm=np.full_like(e.r0_cell_ohm, r0),
+            r1_cell_ohm=r1,
+            tau1_s=tau1,
+            r2_cell_ohm=0.0,
+            tau2_s=1.0,
+            ocv_cell_v=np.full_like(e.ocv_cell_v, 3.7),
+        ),
+        "NMC",
+        0.0,
+        1.0,
+        3.7,
+    )
 
 
 def test_step_response_of_a_single_rc_pair():
@@ -79,8 +88,18 @@ def test_energy_balance_full_discharge_and_charge():
 
 def test_pack_power_step_delivers_requested_power():
     e = pack_ecm(evbench.load_vehicle("tesla_m3_srp_2021").battery)
-    args = (e.soc_grid, e.ocv_cell_v, e.r0_cell_ohm, e.r1_cell_ohm, e.tau1_s, e.r2_cell_ohm, e.tau2_s,
-            float(e.cells_series), float(e.cells_parallel), e.capacity_cell_c)  # fmt: skip
+    args = (
+        e.soc_grid,
+        e.ocv_cell_v,
+        e.r0_cell_ohm,
+        e.r1_cell_ohm,
+        e.tau1_s,
+        e.r2_cell_ohm,
+        e.tau2_s,
+        float(e.cells_series),
+        float(e.cells_parallel),
+        e.capacity_cell_c,
+    )
     for p in (-80e3, 0.0, 50e3, 200e3):
         cur, v_t, soc, v1, v2, loss, p_del = pack_power_step(p, 0.6, 0.0, 0.0, 1.0, *args)
         assert p_del == pytest.approx(p)

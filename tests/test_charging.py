@@ -52,8 +52,9 @@ def test_charge_seed_vehicle():
 def test_cccv_power_limited_closed_form():
     """Tiny resistance and no current limit: time = OCV energy / power."""
     e = cell_ecm("NMC", 50.0, cells_series=100, cells_parallel=2)
-    e = e._replace(r0_cell_ohm=np.full_like(e.r0_cell_ohm, 1e-7), r1_cell_ohm=0.0, r2_cell_ohm=0.0,
-                   i_cell_max_charge_a=1e4)  # fmt: skip
+    e = e._replace(
+        r0_cell_ohm=np.full_like(e.r0_cell_ohm, 1e-7), r1_cell_ohm=0.0, r2_cell_ohm=0.0, i_cell_max_charge_a=1e4
+    )
     tr = cccv_charge(e, 0.2, 0.6, 50e3, dt_s=1.0)
     assert tr.reached
     s = np.linspace(0.2, 0.6, 401)
@@ -117,8 +118,12 @@ def test_bad_input():
 
 def test_powertrain_provider_keys():
     out = powertrain_metrics(evbench.load_vehicle("peugeot_e208_2020"))
-    assert set(out) == {"charge_10_80_min", "charge_10_80_min_ecm", "motor_peak_efficiency",
-                        "wltp_mean_drivetrain_efficiency"}  # fmt: skip
+    assert set(out) == {
+        "charge_10_80_min",
+        "charge_10_80_min_ecm",
+        "motor_peak_efficiency",
+        "wltp_mean_drivetrain_efficiency",
+    }
     assert all(math.isfinite(x) for x in out.values())
     assert 0.9 < out["motor_peak_efficiency"] < 0.99
     assert 0.6 < out["wltp_mean_drivetrain_efficiency"] < 0.95

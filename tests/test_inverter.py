@@ -56,8 +56,9 @@ def test_pack_voltage_range_check():
     for vid in evbench.builtin_vehicles():
         b = evbench.load_vehicle(vid).battery
         pack = battery_pack(b)
-        check_pack_voltage(pack.cells_series, pack.ecm.v_cell_min, pack.ecm.v_cell_max,
-                           inverter_for_voltage(b.nominal_voltage_v), vid)  # fmt: skip
+        check_pack_voltage(
+            pack.cells_series, pack.ecm.v_cell_min, pack.ecm.v_cell_max, inverter_for_voltage(b.nominal_voltage_v), vid
+        )
     with pytest.raises(InputError, match=r"180 cells in series give .* outside the inverter range"):
         check_pack_voltage(180, 2.8, 4.2, SI_IGBT_400V, "x.yaml")
     with pytest.raises(InputError, match="v_dc_min_v"):

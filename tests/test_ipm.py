@@ -24,14 +24,25 @@ RPM = math.pi / 30.0
 
 
 def surface_pm(r=0.0, v_dc=400.0):
-    return IpmParameters(resistance_ohm=r, ld_h=2e-4, lq_h=2e-4, psi_pm_vs=0.08, pole_pairs=4,
-                         current_max_a=400.0, dc_voltage_v=v_dc)  # fmt: skip
+    return IpmParameters(
+        resistance_ohm=r, ld_h=2e-4, lq_h=2e-4, psi_pm_vs=0.08, pole_pairs=4, current_max_a=400.0, dc_voltage_v=v_dc
+    )
 
 
 def interior_pm(r=0.0, v_dc=400.0):
-    return IpmParameters(resistance_ohm=r, ld_h=1.0e-4, lq_h=2.5e-4, psi_pm_vs=0.06, pole_pairs=4,
-                         current_max_a=500.0, dc_voltage_v=v_dc, iron_hyst_ws=2.0, iron_eddy_ws2=0.002,
-                         friction_nms=0.1, windage_nms3=1e-9)  # fmt: skip
+    return IpmParameters(
+        resistance_ohm=r,
+        ld_h=1.0e-4,
+        lq_h=2.5e-4,
+        psi_pm_vs=0.06,
+        pole_pairs=4,
+        current_max_a=500.0,
+        dc_voltage_v=v_dc,
+        iron_hyst_ws=2.0,
+        iron_eddy_ws2=0.002,
+        friction_nms=0.1,
+        windage_nms3=1e-9,
+    )
 
 
 def test_mtpa_angle_zero_for_surface_machine():

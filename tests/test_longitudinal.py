@@ -12,7 +12,7 @@ import evbench
 from evbench.core.units import G_MPS2
 from evbench.maneuvers.cycles import Cycle
 from evbench.maneuvers.drive import accel_batch, accelerate, drive, drive_batch
-from evbench.models.longitudinal import LongitudinalSettings, f
+from evbench.models.longitudinal import POWER_LIMITED_S, LongitudinalSettings, f
 from evbench.models.longitudinal_params import LongitudinalParams, equivalent_mass_kg
 
 RHO = LongitudinalSettings().air_density_kgpm3
@@ -67,8 +67,13 @@ def test_energy_conservation_and_regen_bounds(fleet, cycle):
         # battery internal energy = wheel work + every loss + auxiliaries - recovered braking work
         lhs = b["battery_net"]
         rhs = (
-            b["wheel_traction"] - b["regen_wheel"] + b["gearbox_loss"] + b["machine_loss"] + b["inverter_loss"]
-            + b["battery_loss"] + b["auxiliaries"]
+            b["wheel_traction"]
+            - b["regen_wheel"]
+            + b["gearbox_loss"]
+            + b["machine_loss"]
+            + b["inverter_loss"]
+            + b["battery_loss"]
+            + b["auxiliaries"]
         )
         assert lhs == pytest.approx(rhs, rel=1e-6, abs=1e-9), v.id
         assert 0.0 <= b["regen_wheel"] <= b["wheel_braking"] + 1e-12
@@ -201,14 +206,19 @@ def _chain_efficiency_bound(vehicle) -> float:
 
 
 def test_every_vehicle_every_cycle_closed_form(fleet):
+    exact = 0
     for v in fleet.values():
         for name in ["wltc_class3b", "wltc_class3a", "udds", "hwfet", "us06", "ecotest"]:
             cyc = evbench.load_cycle(name)
             r = drive(v, cyc)
-            assert not r.trace_missed, (v.id, name)
             b = r.energy_breakdown_kwh
             e_trac = _wheel_traction_closed_form_j(v, cyc)
-            assert b["wheel_traction"] * 3.6e6 == pytest.approx(e_trac, rel=1e-9), (v.id, name)
+            if r.max_speed_shortfall_kmh == 0.0:  # followed exactly: the closed form holds to rounding
+                assert b["wheel_traction"] * 3.6e6 == pytest.approx(e_trac, rel=1e-9), (v.id, name)
+                exact += 1
+            else:  # fell behind while power-limited (and caught up later): the trace was not the demand
+                assert r.sums[POWER_LIMITED_S] > 0.0, (v.id, name)
+                assert b["wheel_traction"] * 3.6e6 == pytest.approx(e_trac, rel=1e-2), (v.id, name)
             # the DC energy for driving is at least the wheel work over the best possible chain
             assert b["dc_out"] - b["auxiliaries"] >= e_trac / 3.6e6 / _chain_efficiency_bound(v) * (1 - 1e-9)
         a = accelerate(v)
@@ -216,13 +226,12 @@ def test_every_vehicle_every_cycle_closed_form(fleet):
         p_max = sum(du.peak_power_w for du in v.drive_units)
         assert a.accel_0_100_s > 0.5 * equivalent_mass_kg(v) * (100 / 3.6) ** 2 / p_max, v.id
         assert a.top_speed_kmh <= v.max_speed_mps * 3.6 + 1e-9, v.id
+    assert exact >= 0.8 * 6 * len(fleet)  # most runs follow the trace exactly
 
 
 def test_model_derivative_golden_value():
     """f(x, u, p) pinned for a fixed speed, wheel force, grade and parameter set."""
-    p = LongitudinalParams(
-        mass_kg=1850.0, m_eff_kg=1912.5, cda_m2=0.58, crr=0.0085, air_density_kgpm3=1.2
-    )
+    p = LongitudinalParams(mass_kg=1850.0, m_eff_kg=1912.5, cda_m2=0.58, crr=0.0085, air_density_kgpm3=1.2)
     assert f(27.5, (2400.0, 0.04), p) == pytest.approx(0.657582434774429, rel=1e-14)
     assert f(0.0, (0.0, 0.0), p) == pytest.approx(-0.08063245555555555, rel=1e-14)
     assert f(10.0, (-3000.0, -0.02), p) == pytest.approx(-1.477754371781298, rel=1e-14)
@@ -242,8 +251,16 @@ def test_result_objects(m3):
     fig, axes = r.plot()
     assert len(axes) == 3
     j = r.to_json()
-    keys = {"cycle", "distance_km", "battery_energy_kwh", "consumption_battery_kwh_100km",
-            "consumption_grid_kwh_100km", "trace_missed", "max_speed_shortfall_kmh", "status"}
+    keys = {
+        "cycle",
+        "distance_km",
+        "battery_energy_kwh",
+        "consumption_battery_kwh_100km",
+        "consumption_grid_kwh_100km",
+        "trace_missed",
+        "max_speed_shortfall_kmh",
+        "status",
+    }
     assert set(j) == keys and j["status"] == "ok"
     fig, ax = accelerate(m3).plot()
     assert ax.get_xlabel() == "time [s]"

@@ -21,7 +21,7 @@ def register(app: typer.Typer) -> None:
         taper: Annotated[bool, typer.Option("--taper", help="ECM run: BMS current taper above 50 % SOC")] = False,
         json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
         plot: Annotated[str | None, typer.Option(help="write the charging curves of the first vehicle here")] = None,
-    ) -> None:  # fmt: skip
+    ) -> None:
         """10 -> 80 % DC charging: generic curves (Rosenberger et al., eq. 2) and a pack-ECM CC-CV run vs the real time."""
         from rich.table import Table
 
@@ -42,9 +42,16 @@ def register(app: typer.Typer) -> None:
             j = r.to_json()
             pct = lambda x: "-" if x is None else f"{100 * x:+.1f} %"  # noqa: E731
             ecm = fmt(j["charge_10_80_min_ecm"], 1) if j["ecm_status"] == "ok" else f"failed: {j['ecm_message']}"
-            t.add_row(r.vehicle_id, fmt(j["charge_10_80_min"], 1), ecm, fmt(j["real_dc_charge_10_80_min"], 1),
-                      pct(j["deviation_seed"]), pct(j["deviation_ecm"]), f"{j['curve']} ({j['curve_factor']:.2f})",
-                      f"{j['mean_power_kw_seed']:.0f} / {j['mean_power_kw_ecm']:.0f}")  # fmt: skip
+            t.add_row(
+                r.vehicle_id,
+                fmt(j["charge_10_80_min"], 1),
+                ecm,
+                fmt(j["real_dc_charge_10_80_min"], 1),
+                pct(j["deviation_seed"]),
+                pct(j["deviation_ecm"]),
+                f"{j['curve']} ({j['curve_factor']:.2f})",
+                f"{j['mean_power_kw_seed']:.0f} / {j['mean_power_kw_ecm']:.0f}",
+            )
         console().print(t)
         s = fleet.to_json()
         if s["n_with_real"]:

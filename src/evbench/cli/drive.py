@@ -15,13 +15,15 @@ def register(app: typer.Typer) -> None:
     @app.command("drive")
     def drive_cmd(
         vehicle: Annotated[list[str] | None, typer.Argument(help="built-in id, YAML path or --specs row id")] = None,
-        cycle: Annotated[str, typer.Option(help="wltc_class3b, wltc_class3a, udds, hwfet, us06, ecotest or a CSV")] = "wltc_class3b",
+        cycle: Annotated[
+            str, typer.Option(help="wltc_class3b, wltc_class3a, udds, hwfet, us06, ecotest or a CSV")
+        ] = "wltc_class3b",
         specs: Annotated[str | None, typer.Option(help="spec sheet (CSV/xlsx) the ids refer to")] = None,
         all_: Annotated[bool, typer.Option("--all", help="every built-in vehicle (or every --specs row)")] = False,
         battery: Annotated[str, typer.Option(help="battery model: simple | ecm")] = "simple",
         json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
         plot: Annotated[str | None, typer.Option(help="write a plot of the (first) run to this PNG/SVG file")] = None,
-    ) -> None:  # fmt: skip
+    ) -> None:
         """Drive a cycle: distance, battery and grid consumption, whether the trace was followed."""
         from rich.table import Table
 
@@ -50,8 +52,14 @@ def register(app: typer.Typer) -> None:
             t.add_column(c)
         for v, r in zip(vehicles, results, strict=True):
             trace = f"MISSED by {r.max_speed_shortfall_kmh:.1f} km/h" if r.trace_missed else "followed"
-            t.add_row(v.id, fmt(r.distance_km, 3), fmt(r.battery_energy_kwh, 3), fmt(r.consumption_battery_kwh_100km),
-                      fmt(r.consumption_grid_kwh_100km), trace)  # fmt: skip
+            t.add_row(
+                v.id,
+                fmt(r.distance_km, 3),
+                fmt(r.battery_energy_kwh, 3),
+                fmt(r.consumption_battery_kwh_100km),
+                fmt(r.consumption_grid_kwh_100km),
+                trace,
+            )
         console().print(t)
         for note in cyc.notes:
             console().print(f"note: {note}")

@@ -50,13 +50,19 @@ def _unit_json(vehicle, du, model: str) -> dict:
         from ..components.machine.ipm import base_speed_radps, ipm_from_rating
 
         n = du.n_machines
-        prm = ipm_from_rating(du.peak_torque_nm / n, du.peak_power_w / n, du.max_speed_radps,
-                              vehicle.battery.nominal_voltage_v)  # fmt: skip
+        prm = ipm_from_rating(
+            du.peak_torque_nm / n, du.peak_power_w / n, du.max_speed_radps, vehicle.battery.nominal_voltage_v
+        )
         out["ipm_parameters"] = {
-            "resistance_mohm": prm.resistance_ohm * 1e3, "ld_mh": prm.ld_h * 1e3, "lq_mh": prm.lq_h * 1e3,
-            "psi_pm_vs": prm.psi_pm_vs, "pole_pairs": prm.pole_pairs, "current_max_a": prm.current_max_a,
-            "dc_voltage_v": prm.dc_voltage_v, "base_speed_rpm": base_speed_radps(prm) * rpm,
-        }  # fmt: skip
+            "resistance_mohm": prm.resistance_ohm * 1e3,
+            "ld_mh": prm.ld_h * 1e3,
+            "lq_mh": prm.lq_h * 1e3,
+            "psi_pm_vs": prm.psi_pm_vs,
+            "pole_pairs": prm.pole_pairs,
+            "current_max_a": prm.current_max_a,
+            "dc_voltage_v": prm.dc_voltage_v,
+            "base_speed_rpm": base_speed_radps(prm) * rpm,
+        }
     return out
 
 
@@ -72,7 +78,7 @@ def register(app: typer.Typer) -> None:
         specs: Annotated[str | None, typer.Option(help="spec sheet (CSV/xlsx) the id refers to")] = None,
         plot: Annotated[str | None, typer.Option(help="write envelope + efficiency maps to this PNG/SVG")] = None,
         json_: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
-    ) -> None:  # fmt: skip
+    ) -> None:
         """Torque envelope, efficiency map, scaled size/mass of each drive unit (axle totals)."""
         from rich.table import Table
 
@@ -90,23 +96,47 @@ def register(app: typer.Typer) -> None:
             from ..report.powertrain import plot_machine_maps
 
             maps = [machine_map_for(du, model, dc_voltage_v=v.battery.nominal_voltage_v) for du in v.drive_units]
-            titles = [f"{v.id} {du.axle.value}: {du.motor_type.value} {du.layout.value} ({model})" for du in v.drive_units]
+            titles = [
+                f"{v.id} {du.axle.value}: {du.motor_type.value} {du.layout.value} ({model})" for du in v.drive_units
+            ]
             plot_machine_maps(maps, titles, path=plot)
         if json_:
             print_json({"id": v.id, "drive_units": units})
             return
         t = Table(title=f"{v.id}: drive units ({model} machine model, axle totals)")
-        cols = ("axle", "type", "layout", "T peak N m", "P peak kW", "n max rpm", "n base rpm", "eta peak",
-                "lambda", "mass kg", "volume L", "D x L mm", "+unsprung kg/wheel")  # fmt: skip
+        cols = (
+            "axle",
+            "type",
+            "layout",
+            "T peak N m",
+            "P peak kW",
+            "n max rpm",
+            "n base rpm",
+            "eta peak",
+            "lambda",
+            "mass kg",
+            "volume L",
+            "D x L mm",
+            "+unsprung kg/wheel",
+        )
         for c in cols:
             t.add_column(c)
         for u in units:
-            t.add_row(u["axle"], u["motor_type"], f"{u['n_machines']} x {u['layout']}", fmt(u["peak_torque_nm"], 0),
-                      fmt(u["peak_power_kw"], 0), fmt(u["max_speed_rpm"], 0), fmt(u["base_speed_rpm"], 0),
-                      fmt(u["peak_efficiency"], 3), fmt(u["scale_factor"], 3), fmt(u["machine_mass_kg"], 1),
-                      fmt(u["machine_volume_l"], 1),
-                      f"{u['machine_outer_diameter_mm']:.0f} x {u['machine_outer_length_mm']:.0f}",
-                      fmt(u["added_unsprung_mass_per_wheel_kg"], 1))  # fmt: skip
+            t.add_row(
+                u["axle"],
+                u["motor_type"],
+                f"{u['n_machines']} x {u['layout']}",
+                fmt(u["peak_torque_nm"], 0),
+                fmt(u["peak_power_kw"], 0),
+                fmt(u["max_speed_rpm"], 0),
+                fmt(u["base_speed_rpm"], 0),
+                fmt(u["peak_efficiency"], 3),
+                fmt(u["scale_factor"], 3),
+                fmt(u["machine_mass_kg"], 1),
+                fmt(u["machine_volume_l"], 1),
+                f"{u['machine_outer_diameter_mm']:.0f} x {u['machine_outer_length_mm']:.0f}",
+                fmt(u["added_unsprung_mass_per_wheel_kg"], 1),
+            )
         console().print(t)
         console().print(
             "mass/volume/size: one machine scaled from its reference by lambda = (T/T_ref)^(1/3) (Rosenberger et al., eq. 1)"

@@ -81,13 +81,46 @@ class Chemistry:
 
 
 CHEMISTRIES: dict[str, Chemistry] = {
-    "NMC": Chemistry("NMC", 0.050, 0.35, 15.0, 0.45, 400.0, 2.8, 4.2, 5.0, 3.0,
-                     "typical graphite/NMC automotive cell values (assumption)"),
-    "NCA": Chemistry("NCA", 0.060, 0.35, 15.0, 0.50, 400.0, 2.7, 4.2, 5.0, 2.5,
-                     "typical graphite/NCA cylindrical cell values (assumption)"),
-    "LFP": Chemistry("LFP", 0.055, 0.30, 20.0, 0.40, 500.0, 2.5, 3.65, 4.0, 3.0,
-                     "typical graphite/LFP prismatic cell values (assumption)"),
-}  # fmt: skip
+    "NMC": Chemistry(
+        "NMC",
+        0.050,
+        0.35,
+        15.0,
+        0.45,
+        400.0,
+        2.8,
+        4.2,
+        5.0,
+        3.0,
+        "typical graphite/NMC automotive cell values (assumption)",
+    ),
+    "NCA": Chemistry(
+        "NCA",
+        0.060,
+        0.35,
+        15.0,
+        0.50,
+        400.0,
+        2.7,
+        4.2,
+        5.0,
+        2.5,
+        "typical graphite/NCA cylindrical cell values (assumption)",
+    ),
+    "LFP": Chemistry(
+        "LFP",
+        0.055,
+        0.30,
+        20.0,
+        0.40,
+        500.0,
+        2.5,
+        3.65,
+        4.0,
+        3.0,
+        "typical graphite/LFP prismatic cell values (assumption)",
+    ),
+}
 
 
 @cache
@@ -132,12 +165,21 @@ def cell_ecm(chemistry: str, capacity_ah: float, cells_series: int = 1, cells_pa
     chem = CHEMISTRIES[str(getattr(chemistry, "value", chemistry))]
     r0_mid = chem.specific_r0_ohm_ah / capacity_ah
     return PackEcm(
-        soc_grid=soc, ocv_cell_v=ocv, r0_cell_ohm=r0_mid * r0f,
-        r1_cell_ohm=chem.r1_frac * r0_mid, tau1_s=chem.tau1_s, r2_cell_ohm=chem.r2_frac * r0_mid,
-        tau2_s=chem.tau2_s, cells_series=int(cells_series), cells_parallel=int(cells_parallel),
-        capacity_cell_c=capacity_ah * 3600.0, v_cell_min=chem.v_min_v, v_cell_max=chem.v_max_v,
-        i_cell_max_discharge_a=chem.max_discharge_c * capacity_ah, i_cell_max_charge_a=chem.max_charge_c * capacity_ah,
-    )  # fmt: skip
+        soc_grid=soc,
+        ocv_cell_v=ocv,
+        r0_cell_ohm=r0_mid * r0f,
+        r1_cell_ohm=chem.r1_frac * r0_mid,
+        tau1_s=chem.tau1_s,
+        r2_cell_ohm=chem.r2_frac * r0_mid,
+        tau2_s=chem.tau2_s,
+        cells_series=int(cells_series),
+        cells_parallel=int(cells_parallel),
+        capacity_cell_c=capacity_ah * 3600.0,
+        v_cell_min=chem.v_min_v,
+        v_cell_max=chem.v_max_v,
+        i_cell_max_discharge_a=chem.max_discharge_c * capacity_ah,
+        i_cell_max_charge_a=chem.max_charge_c * capacity_ah,
+    )
 
 
 def pack_ecm(battery: Battery) -> PackEcm:
@@ -368,8 +410,23 @@ class BatteryPack:
             raise InputError(f"soc0 = {soc0} outside 0-1", field="soc0")
         e = self.ecm
         out = np.zeros((len(t), len(PACK_CHANNELS)))
-        _simulate(mode, t, uu, float(soc0), e.soc_grid, e.ocv_cell_v, e.r0_cell_ohm, e.r1_cell_ohm, e.tau1_s,
-                  e.r2_cell_ohm, e.tau2_s, float(e.cells_series), float(e.cells_parallel), e.capacity_cell_c, out)  # fmt: skip
+        _simulate(
+            mode,
+            t,
+            uu,
+            float(soc0),
+            e.soc_grid,
+            e.ocv_cell_v,
+            e.r0_cell_ohm,
+            e.r1_cell_ohm,
+            e.tau1_s,
+            e.r2_cell_ohm,
+            e.tau2_s,
+            float(e.cells_series),
+            float(e.cells_parallel),
+            e.capacity_cell_c,
+            out,
+        )
         return PackResult(t, {name: out[:, i].copy() for i, name in enumerate(PACK_CHANNELS)})
 
     def simulate_current(self, time_s, current_a, soc0: float = 0.9) -> PackResult:

@@ -97,8 +97,27 @@ def seed_charge_time_s(
 
 
 @njit(cache=True)
-def _cccv(soc0, soc_end, dt, t_max, p_max_cell, c_max, v_max, soc_grid, ocv, r0_tab, r1, tau1, r2, tau2, q_c,
-          c_cutoff, knee, c_end, out):  # fmt: skip
+def _cccv(
+    soc0,
+    soc_end,
+    dt,
+    t_max,
+    p_max_cell,
+    c_max,
+    v_max,
+    soc_grid,
+    ocv,
+    r0_tab,
+    r1,
+    tau1,
+    r2,
+    tau2,
+    q_c,
+    c_cutoff,
+    knee,
+    c_end,
+    out,
+):
     """Charge one cell from soc0 to soc_end. out columns: time, soc, current (charge +), v_t, power, loss.
 
     Returns (number of rows, reached).
@@ -220,13 +239,33 @@ def cccv_charge(
     n_rows = int(max_time_s / dt_s) + 2
     out = np.zeros((n_rows, 6))
     n, reached = _cccv(
-        float(soc_from), float(soc_to), float(dt_s), float(max_time_s), max_power_w / n_cells, float(c_max),
-        v_max, ecm.soc_grid, ecm.ocv_cell_v, ecm.r0_cell_ohm, ecm.r1_cell_ohm, ecm.tau1_s, ecm.r2_cell_ohm,
-        ecm.tau2_s, ecm.capacity_cell_c, 0.02 * q_ah, 2.0 if taper is None else taper.knee_soc,
-        0.0 if taper is None else min(taper.end_c_rate * q_ah, c_max), out,
-    )  # fmt: skip
+        float(soc_from),
+        float(soc_to),
+        float(dt_s),
+        float(max_time_s),
+        max_power_w / n_cells,
+        float(c_max),
+        v_max,
+        ecm.soc_grid,
+        ecm.ocv_cell_v,
+        ecm.r0_cell_ohm,
+        ecm.r1_cell_ohm,
+        ecm.tau1_s,
+        ecm.r2_cell_ohm,
+        ecm.tau2_s,
+        ecm.capacity_cell_c,
+        0.02 * q_ah,
+        2.0 if taper is None else taper.knee_soc,
+        0.0 if taper is None else min(taper.end_c_rate * q_ah, c_max),
+        out,
+    )
     o = out[:n]
     return CcCvTrace(
-        time_s=o[:, 0].copy(), soc=o[:, 1].copy(), current_a=o[:, 2] * ecm.cells_parallel,
-        voltage_v=o[:, 3] * ecm.cells_series, power_w=o[:, 4] * n_cells, loss_w=o[:, 5] * n_cells, reached=reached,
-    )  # fmt: skip
+        time_s=o[:, 0].copy(),
+        soc=o[:, 1].copy(),
+        current_a=o[:, 2] * ecm.cells_parallel,
+        voltage_v=o[:, 3] * ecm.cells_series,
+        power_w=o[:, 4] * n_cells,
+        loss_w=o[:, 5] * n_cells,
+        reached=reached,
+    )

@@ -61,15 +61,35 @@ class InverterParameters:
 
 
 SI_IGBT_400V = InverterParameters(
-    name="Si IGBT 650 V class (400 V systems)", u_t0_v=0.8, r_t_ohm=1.3e-3, u_d0_v=0.9, r_d_ohm=1.0e-3,
-    e_sw_ref_j=0.040, i_ref_a=600.0, v_ref_v=400.0, k_v=1.3, switching_frequency_hz=10e3,
-    v_dc_min_v=200.0, v_dc_max_v=480.0, i_max_a=900.0,
-)  # fmt: skip
+    name="Si IGBT 650 V class (400 V systems)",
+    u_t0_v=0.8,
+    r_t_ohm=1.3e-3,
+    u_d0_v=0.9,
+    r_d_ohm=1.0e-3,
+    e_sw_ref_j=0.040,
+    i_ref_a=600.0,
+    v_ref_v=400.0,
+    k_v=1.3,
+    switching_frequency_hz=10e3,
+    v_dc_min_v=200.0,
+    v_dc_max_v=480.0,
+    i_max_a=900.0,
+)
 SIC_MOSFET_800V = InverterParameters(
-    name="SiC MOSFET 1200 V class (800 V systems)", u_t0_v=0.0, r_t_ohm=2.6e-3, u_d0_v=1.2, r_d_ohm=2.0e-3,
-    e_sw_ref_j=0.012, i_ref_a=400.0, v_ref_v=800.0, k_v=1.2, switching_frequency_hz=12e3,
-    v_dc_min_v=450.0, v_dc_max_v=920.0, i_max_a=700.0,
-)  # fmt: skip
+    name="SiC MOSFET 1200 V class (800 V systems)",
+    u_t0_v=0.0,
+    r_t_ohm=2.6e-3,
+    u_d0_v=1.2,
+    r_d_ohm=2.0e-3,
+    e_sw_ref_j=0.012,
+    i_ref_a=400.0,
+    v_ref_v=800.0,
+    k_v=1.2,
+    switching_frequency_hz=12e3,
+    v_dc_min_v=450.0,
+    v_dc_max_v=920.0,
+    i_max_a=700.0,
+)
 INVERTERS = {"si_igbt_400v": SI_IGBT_400V, "sic_mosfet_800v": SIC_MOSFET_800V}
 
 

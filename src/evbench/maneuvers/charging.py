@@ -9,7 +9,6 @@ dc_max_power_w, the chemistry's max charge C-rate and cell voltage limit. ``char
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from enum import StrEnum
 from typing import ClassVar
@@ -191,21 +190,23 @@ class ChargeComparison(Result):
 
     def to_json(self) -> dict:
         """JSON object of ``evbench charge --json`` for this vehicle."""
-        return clean_json({
-            "id": self.vehicle_id,
-            "charge_10_80_min": self.seed.minutes,
-            "charge_10_80_min_ecm": self.ecm.minutes if self.ecm.status == Status.OK else None,
-            "ecm_status": self.ecm.status,
-            "ecm_message": self.ecm.message,
-            "real_dc_charge_10_80_min": self.real_min,
-            "deviation_seed": self.deviation("seed"),
-            "deviation_ecm": self.deviation("ecm"),
-            "curve": self.seed.info.get("curve"),
-            "curve_factor": self.seed.info.get("curve_factor"),
-            "vehicle_factor": self.seed.info.get("vehicle_factor"),
-            "mean_power_kw_seed": self.seed.info.get("mean_power_kw"),
-            "mean_power_kw_ecm": self.ecm.info.get("mean_power_kw"),
-        })
+        return clean_json(
+            {
+                "id": self.vehicle_id,
+                "charge_10_80_min": self.seed.minutes,
+                "charge_10_80_min_ecm": self.ecm.minutes if self.ecm.status == Status.OK else None,
+                "ecm_status": self.ecm.status,
+                "ecm_message": self.ecm.message,
+                "real_dc_charge_10_80_min": self.real_min,
+                "deviation_seed": self.deviation("seed"),
+                "deviation_ecm": self.deviation("ecm"),
+                "curve": self.seed.info.get("curve"),
+                "curve_factor": self.seed.info.get("curve_factor"),
+                "vehicle_factor": self.seed.info.get("vehicle_factor"),
+                "mean_power_kw_seed": self.seed.info.get("mean_power_kw"),
+                "mean_power_kw_ecm": self.ecm.info.get("mean_power_kw"),
+            }
+        )
 
     def to_dataframe(self):
         """Both runs' channels, one column block per method."""
@@ -216,8 +217,9 @@ class ChargeComparison(Result):
 
 def charge(vehicle: Vehicle, **ecm_options) -> ChargeComparison:
     """Generic-curve (Rosenberger et al., eq. 2) and ECM 10 -> 80 % charging of ``vehicle`` beside its real value."""
-    return ChargeComparison(vehicle.id, charge_seed(vehicle), charge_ecm(vehicle, **ecm_options),
-                            vehicle.real.dc_charge_10_80_min)  # fmt: skip
+    return ChargeComparison(
+        vehicle.id, charge_seed(vehicle), charge_ecm(vehicle, **ecm_options), vehicle.real.dc_charge_10_80_min
+    )
 
 
 @dataclass
@@ -258,20 +260,25 @@ class FleetCharging(Result):
             {
                 f"{kind}_{m}": fn(m)
                 for m in ChargeMethod
-                for kind, fn in (("mean_deviation", self.mean_deviation), ("mean_abs_deviation", self.mean_abs_deviation))
+                for kind, fn in (
+                    ("mean_deviation", self.mean_deviation),
+                    ("mean_abs_deviation", self.mean_abs_deviation),
+                )
             }
         )
 
     def to_json(self) -> dict:
         """JSON of ``evbench charge --all --json``."""
-        return clean_json({
-            "vehicles": [r.to_json() for r in self.rows],
-            "mean_deviation_seed": self.mean_deviation("seed"),
-            "mean_deviation_ecm": self.mean_deviation("ecm"),
-            "mean_abs_deviation_seed": self.mean_abs_deviation("seed"),
-            "mean_abs_deviation_ecm": self.mean_abs_deviation("ecm"),
-            "n_with_real": sum(r.real_min is not None for r in self.rows),
-        })
+        return clean_json(
+            {
+                "vehicles": [r.to_json() for r in self.rows],
+                "mean_deviation_seed": self.mean_deviation("seed"),
+                "mean_deviation_ecm": self.mean_deviation("ecm"),
+                "mean_abs_deviation_seed": self.mean_abs_deviation("seed"),
+                "mean_abs_deviation_ecm": self.mean_abs_deviation("ecm"),
+                "n_with_real": sum(r.real_min is not None for r in self.rows),
+            }
+        )
 
     def to_dataframe(self):
         """One row per vehicle."""

@@ -62,8 +62,9 @@ def _read_csv(path: Path, name: str, provenance: str) -> Cycle:
             reader = csv.DictReader(fh)
             cols = [c.strip() for c in (reader.fieldnames or [])]
             if "time_s" not in cols or "speed_kmh" not in cols:
-                raise InputError(f"columns {cols} lack time_s and speed_kmh; accepted: time_s,speed_kmh[,grade_pct]",
-                                 source=src)  # fmt: skip
+                raise InputError(
+                    f"columns {cols} lack time_s and speed_kmh; accepted: time_s,speed_kmh[,grade_pct]", source=src
+                )
             t, v, g = [], [], []
             for i, row in enumerate(reader, start=2):
                 row = {k.strip(): val for k, val in row.items() if k}
@@ -123,11 +124,16 @@ def ecotest_cycle() -> Cycle:
     t = np.concatenate([t, t[-1] + np.arange(1, n_stop + 2)])
     v = np.concatenate([v, np.maximum(v[-1] - 1.5 * np.arange(1, n_stop + 2), 0.0)])
     return Cycle(
-        "ecotest", t, v, np.zeros_like(v),
+        "ecotest",
+        t,
+        v,
+        np.zeros_like(v),
         provenance="WLTC 3b (<= 1723 s) + " + tail.provenance,
-        notes=("Ecotest-like: WLTC class 3b cut at 1723 s plus a ~130 km/h motorway tail and a 1.5 m/s2 stop;"
-               " imitates the ADAC Ecotest and is not the official ADAC cycle",),
-    )  # fmt: skip
+        notes=(
+            "Ecotest-like: WLTC class 3b cut at 1723 s plus a ~130 km/h motorway tail and a 1.5 m/s2 stop;"
+            " imitates the ADAC Ecotest and is not the official ADAC cycle",
+        ),
+    )
 
 
 def load_cycle(name_or_path: str | Path) -> Cycle:

@@ -40,7 +40,7 @@ from ..components.battery import pack_power_step
 from ..components.drivetrain import axle_capacity, axle_of, axle_power, drive_split, generating_capacity
 from ..core.errors import InputError
 from ..core.units import G_MPS2
-from .longitudinal_params import N_CH, N_SUMS, LongitudinalParams
+from .longitudinal_params import N_CH, N_SUMS, LongitudinalParams  # noqa: F401  (N_CH re-exported)
 
 FRONT, REAR = 0, 1
 V_STANDSTILL_MPS = 1e-6  # below this mean step speed the vehicle stands (no rolling resistance)
@@ -149,8 +149,6 @@ class LongitudinalSettings:
         if not 0.05 <= self.initial_soc <= 1.0:
             raise InputError("initial_soc outside 0.05-1", field="initial_soc")
         object.__setattr__(self, "battery_mode", BatteryMode(self.battery_mode))
-
-
 
 
 # --- the model equation ------------------------------------------------------------------------------
@@ -332,9 +330,22 @@ def _cycle_one(v, trace, veh, ax, tabs, ecm, cfg, out):
         if battery_mode == 1:
             sc = ecm.scal
             cur, v_pack, soc_n, v1, v2, loss_b, p_del = pack_power_step(
-                p_dc, soc, v1, v2, dt, ecm.soc[v], ecm.ocv[v], ecm.r0[v],
-                sc[v, 0], sc[v, 1], sc[v, 2], sc[v, 3], sc[v, 4], sc[v, 5], sc[v, 6],
-            )  # fmt: skip
+                p_dc,
+                soc,
+                v1,
+                v2,
+                dt,
+                ecm.soc[v],
+                ecm.ocv[v],
+                ecm.r0[v],
+                sc[v, 0],
+                sc[v, 1],
+                sc[v, 2],
+                sc[v, 3],
+                sc[v, 4],
+                sc[v, 5],
+                sc[v, 6],
+            )
             p_int = p_del + loss_b
             soc = soc_n
         else:

@@ -227,10 +227,12 @@ def _ecm_arrays(vehicles: list[Vehicle], veh: VehicleArrays) -> EcmArrays:
     n = len(vehicles)
     rows = [pack_ecm(v.battery) for v in vehicles]
     scal = np.array(
-        [(e.r1_cell_ohm, e.tau1_s, e.r2_cell_ohm, e.tau2_s, e.cells_series, e.cells_parallel, e.capacity_cell_c)
-         for e in rows],
+        [
+            (e.r1_cell_ohm, e.tau1_s, e.r2_cell_ohm, e.tau2_s, e.cells_series, e.cells_parallel, e.capacity_cell_c)
+            for e in rows
+        ],
         dtype=np.float64,
-    ).reshape(n, 7)  # fmt: skip
+    ).reshape(n, 7)
     k = max(len(e.soc_grid) for e in rows)
     soc, ocv, r0 = np.zeros((n, k)), np.zeros((n, k)), np.zeros((n, k))
     grid = np.linspace(0.0, 1.0, k)

@@ -41,7 +41,8 @@ def generic_map(
     tn = np.abs(T) / peak_torque_nm
     sn = S / max_speed_radps
     fw = np.maximum(S / w_base - 1.0, 0.0) ** 2
-    loss = peak_power_w * (a_cu * tn**2 + a_fe * sn**1.5 * (0.3 + 0.7 * tn) + a_mech * sn**2 + a_0
-                           + a_fw * fw * tn + a_ex * tn)  # fmt: skip
+    loss = peak_power_w * (
+        a_cu * tn**2 + a_fe * sn**1.5 * (0.3 + 0.7 * tn) + a_mech * sn**2 + a_0 + a_fw * fw * tn + a_ex * tn
+    )
     tmax = np.minimum(peak_torque_nm, peak_power_w / np.maximum(s, 1e-9))
     return MachineMap(s, t, loss, tmax, -tmax, f"generic {motor_type} (evbench.components.machine.generic)")

@@ -105,12 +105,18 @@ class IpmParameters:
         return IpmParameters(**{**self.__dict__, "dc_voltage_v": float(dc_voltage_v)})
 
     def _args(self):
-        return (float(self.resistance_ohm), float(self.ld_h), float(self.lq_h), float(self.psi_pm_vs),
-                float(self.pole_pairs), float(self.current_max_a), float(self.voltage_max_v))  # fmt: skip
+        return (
+            float(self.resistance_ohm),
+            float(self.ld_h),
+            float(self.lq_h),
+            float(self.psi_pm_vs),
+            float(self.pole_pairs),
+            float(self.current_max_a),
+            float(self.voltage_max_v),
+        )
 
     def _loss_args(self):
-        return (float(self.iron_hyst_ws), float(self.iron_eddy_ws2), float(self.friction_nms),
-                float(self.windage_nms3))  # fmt: skip
+        return (float(self.iron_hyst_ws), float(self.iron_eddy_ws2), float(self.friction_nms), float(self.windage_nms3))
 
 
 @njit(cache=True)
@@ -245,8 +251,7 @@ def _loss_of(w_m, i_d, i_q, r, ld, lq, psi, p, kh, ke, cfr, cwi):
     psi_d = ld * i_d + psi
     psi_q = lq * i_q
     psi_sq = psi_d * psi_d + psi_q * psi_q
-    return (1.5 * r * (i_d * i_d + i_q * i_q) + (kh * w_e + ke * w_e * w_e) * psi_sq
-            + cfr * w_m + cwi * w_m * w_m * w_m)  # fmt: skip
+    return 1.5 * r * (i_d * i_d + i_q * i_q) + (kh * w_e + ke * w_e * w_e) * psi_sq + cfr * w_m + cwi * w_m * w_m * w_m
 
 
 @njit(cache=True)
@@ -301,8 +306,14 @@ def operating_points(params: IpmParameters, speed_radps, torque_nm) -> IpmOperat
         [_loss_of(w, a, b, r, ld, lq, psi, p, kh, ke, cfr, cwi) for w, a, b in zip(s.ravel(), ids, iqs, strict=True)]
     )
     shape = s.shape
-    return IpmOperatingPoints(feas.reshape(shape), ids.reshape(shape), iqs.reshape(shape), vd.reshape(shape),
-                              vq.reshape(shape), loss.reshape(shape))  # fmt: skip
+    return IpmOperatingPoints(
+        feas.reshape(shape),
+        ids.reshape(shape),
+        iqs.reshape(shape),
+        vd.reshape(shape),
+        vq.reshape(shape),
+        loss.reshape(shape),
+    )
 
 
 def torque_envelope(params: IpmParameters, speed_radps) -> tuple[np.ndarray, np.ndarray]:
@@ -404,8 +415,12 @@ def ipm_from_rating(
     voltage limit at the corner speed, I_max from the MTPA torque; R and loss coefficients from the
     fractions DEFAULT_*_FRACTION of peak power.
     """
-    for name, v in (("peak_torque_nm", peak_torque_nm), ("peak_power_w", peak_power_w),
-                    ("max_speed_radps", max_speed_radps), ("dc_voltage_v", dc_voltage_v)):  # fmt: skip
+    for name, v in (
+        ("peak_torque_nm", peak_torque_nm),
+        ("peak_power_w", peak_power_w),
+        ("max_speed_radps", max_speed_radps),
+        ("dc_voltage_v", dc_voltage_v),
+    ):
         if not (math.isfinite(v) and v > 0):
             raise InputError(f"{name} = {v} must be > 0", field=name)
     if saliency < 1.0:
@@ -467,5 +482,11 @@ def ipm_drive_map(
         pf = np.where(i_amp * v_amp > 0, (op.vd_v * op.id_a + op.vq_v * op.iq_a) / (i_amp * v_amp), 1.0)
     m = v_amp / (params.dc_voltage_v / 2.0)
     loss = base.loss_w + inverter_loss_w(inverter, i_amp, params.dc_voltage_v, m, pf)
-    return MachineMap(base.speed_radps, base.torque_nm, loss, base.max_torque_nm, base.min_torque_nm,
-                      f"IPM dq model + inverter ({inverter.name})")  # fmt: skip
+    return MachineMap(
+        base.speed_radps,
+        base.torque_nm,
+        loss,
+        base.max_torque_nm,
+        base.min_torque_nm,
+        f"IPM dq model + inverter ({inverter.name})",
+    )

@@ -61,8 +61,16 @@ class MachineMap(Result):
         """Loss power at operating points (arrays broadcast), W."""
         s, t = np.broadcast_arrays(np.asarray(speed_radps, float), np.asarray(torque_nm, float))
         out = np.empty(s.shape)
-        _loss_many(self.speed_radps[0], self.speed_radps[1] - self.speed_radps[0], self.torque_nm[0],
-                   self.torque_nm[1] - self.torque_nm[0], self.loss_w, s.ravel(), t.ravel(), out.ravel())  # fmt: skip
+        _loss_many(
+            self.speed_radps[0],
+            self.speed_radps[1] - self.speed_radps[0],
+            self.torque_nm[0],
+            self.torque_nm[1] - self.torque_nm[0],
+            self.loss_w,
+            s.ravel(),
+            t.ravel(),
+            out.ravel(),
+        )
         return out
 
     def envelope(self, speed_radps) -> tuple[np.ndarray, np.ndarray]:
@@ -118,8 +126,14 @@ class MachineMap(Result):
         if n_machines == 1:
             return self
         k = float(n_machines)
-        return MachineMap(self.speed_radps, self.torque_nm * k, self.loss_w * k, self.max_torque_nm * k,
-                          self.min_torque_nm * k, f"{n_machines} x {self.source}")  # fmt: skip
+        return MachineMap(
+            self.speed_radps,
+            self.torque_nm * k,
+            self.loss_w * k,
+            self.max_torque_nm * k,
+            self.min_torque_nm * k,
+            f"{n_machines} x {self.source}",
+        )
 
     @property
     def metrics(self) -> dict[str, float]:
@@ -159,8 +173,12 @@ def bilinear(x0: float, dx: float, y0: float, dy: float, table: np.ndarray, x: f
     j = int(fy)
     ux = fx - i
     uy = fy - j
-    return (table[i, j] * (1 - ux) * (1 - uy) + table[i + 1, j] * ux * (1 - uy)
-            + table[i, j + 1] * (1 - ux) * uy + table[i + 1, j + 1] * ux * uy)  # fmt: skip
+    return (
+        table[i, j] * (1 - ux) * (1 - uy)
+        + table[i + 1, j] * ux * (1 - uy)
+        + table[i, j + 1] * (1 - ux) * uy
+        + table[i + 1, j + 1] * ux * uy
+    )
 
 
 @njit(cache=True, inline="always")

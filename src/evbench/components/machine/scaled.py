@@ -151,14 +151,24 @@ REFERENCES: dict[str, ReferenceMachine] = {
 }
 
 IN_WHEEL_REFERENCE = ReferenceMachine(
-    name="ref-PMSM-axial-flux-in-wheel", motor_type="PMSM", peak_torque_nm=230.0, peak_power_w=110e3,
-    max_speed_radps=6500 * RPM, active_diameter_m=0.228, active_length_m=0.086, active_mass_kg=10.5,
-    rotor_inertia_kgm2=0.0421, end_winding_factor=0.0, housing_radial_m=0.004, housing_radial_frac=0.0,
+    name="ref-PMSM-axial-flux-in-wheel",
+    motor_type="PMSM",
+    peak_torque_nm=230.0,
+    peak_power_w=110e3,
+    max_speed_radps=6500 * RPM,
+    active_diameter_m=0.228,
+    active_length_m=0.086,
+    active_mass_kg=10.5,
+    rotor_inertia_kgm2=0.0421,
+    end_winding_factor=0.0,
+    housing_radial_m=0.004,
+    housing_radial_frac=0.0,
     end_shield_m=0.003,
-    losses=LossCoefficients(a_cu=0.115, k_fw=0.10, a_mag=0.0, a_ex=0.0, a_h=0.0077, a_e=0.0026,
-                            a_fr=0.0019, a_wi=0.00008),
+    losses=LossCoefficients(
+        a_cu=0.115, k_fw=0.10, a_mag=0.0, a_ex=0.0, a_h=0.0077, a_e=0.0026, a_fr=0.0019, a_wi=0.00008
+    ),
     note="axial-flux PMSM of the EMRAX 228 class (seed 001 in-wheel machine), approximate catalogue values",
-)  # fmt: skip
+)
 
 
 def reference_for(motor_type: str, layout: str = "central") -> ReferenceMachine:
@@ -172,8 +182,14 @@ def reference_for(motor_type: str, layout: str = "central") -> ReferenceMachine:
             # in-wheel machines are PM machines in practice; an IM/EESM hub machine is scaled from its
             # type's losses but with the axial-flux geometry (assumption, recorded in the source string)
             base = IN_WHEEL_REFERENCE
-            return ReferenceMachine(**{**base.__dict__, "motor_type": mt, "losses": REFERENCES[mt].losses,
-                                       "name": f"{base.name}-{mt}-losses"})  # fmt: skip
+            return ReferenceMachine(
+                **{
+                    **base.__dict__,
+                    "motor_type": mt,
+                    "losses": REFERENCES[mt].losses,
+                    "name": f"{base.name}-{mt}-losses",
+                }
+            )
         return IN_WHEEL_REFERENCE
     if lay != "central":
         raise InputError(f"unknown layout {lay!r}; accepted: central, in_wheel", field="layout")
@@ -256,9 +272,14 @@ class ScaledMachine:
         t = np.linspace(-self.peak_torque_nm, self.peak_torque_nm, n_torque)
         S, T = np.meshgrid(s, t, indexing="ij")
         tmax = np.minimum(self.peak_torque_nm, self.peak_power_w / np.maximum(s, 1e-9))
-        return MachineMap(s, t, self.loss_w(S, T), tmax, -tmax,
-                          f"scaled {self.reference.name} lambda={self.scale_factor:.3f} "
-                          "(evbench.components.machine.scaled)")  # fmt: skip
+        return MachineMap(
+            s,
+            t,
+            self.loss_w(S, T),
+            tmax,
+            -tmax,
+            f"scaled {self.reference.name} lambda={self.scale_factor:.3f} (evbench.components.machine.scaled)",
+        )
 
 
 def scale_reference(
@@ -305,13 +326,25 @@ def scale_reference(
     housing_mass = ALUMINIUM_DENSITY_KGPM3 * shell
     active_mass = ref.active_mass_kg * lam**3
     return ScaledMachine(
-        motor_type=ref.motor_type, layout=str(getattr(layout, "value", layout)), reference=ref,
-        scale_factor=lam, peak_torque_nm=float(peak_torque_nm), peak_power_w=power, max_speed_radps=speed,
-        paper_peak_power_w=paper_power, paper_max_speed_radps=paper_speed, active_diameter_m=d,
-        active_length_m=length, outer_diameter_m=d_out, outer_length_m=l_out, volume_m3=volume,
-        active_mass_kg=active_mass, housing_mass_kg=housing_mass, mass_kg=active_mass + housing_mass,
+        motor_type=ref.motor_type,
+        layout=str(getattr(layout, "value", layout)),
+        reference=ref,
+        scale_factor=lam,
+        peak_torque_nm=float(peak_torque_nm),
+        peak_power_w=power,
+        max_speed_radps=speed,
+        paper_peak_power_w=paper_power,
+        paper_max_speed_radps=paper_speed,
+        active_diameter_m=d,
+        active_length_m=length,
+        outer_diameter_m=d_out,
+        outer_length_m=l_out,
+        volume_m3=volume,
+        active_mass_kg=active_mass,
+        housing_mass_kg=housing_mass,
+        mass_kg=active_mass + housing_mass,
         rotor_inertia_kgm2=ref.rotor_inertia_kgm2 * lam**5,
-    )  # fmt: skip
+    )
 
 
 def scaled_machine_for(drive_unit) -> ScaledMachine:
