@@ -113,6 +113,25 @@ def axle_capacity(axle, tabs, w_m, fz, mu, v_ratio):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
+def motor_speed(axle, wheel_speed):
+    """Motor speed (rad/s) of ``axle`` at ``wheel_speed`` (vehicle speed m/s over the radius, or the wheel
+    angular speed rad/s for a unit-radius axle)."""
+    return wheel_speed / axle.r * axle.gear
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def drive_capacity(front, rear, tabs, speed_f, speed_r, fz_f, fz_r, mu, v_ratio):
+    """Largest total wheel force (N) of the axles present at wheel speeds ``speed_f``, ``speed_r`` (see
+    :func:`motor_speed`) and normal loads ``fz_f``, ``fz_r`` (N)."""
+    cap = 0.0
+    if front.present:
+        cap += axle_capacity(front, tabs, motor_speed(front, speed_f), fz_f, mu, v_ratio)
+    if rear.present:
+        cap += axle_capacity(rear, tabs, motor_speed(rear, speed_r), fz_r, mu, v_ratio)
+    return cap
+
+
+@njit(cache=True, inline="always", error_model="numpy")
 def _generating(axle, tabs, w_m, v_ratio):
     if w_m <= axle.w_max * 1.0001:
         t_env = interp_uniform(0.0, axle.w_dx, tabs.tmax_tabs[axle.mi], w_m / v_ratio)
@@ -264,13 +283,10 @@ def wheel_torques(total_nm, omega_front_radps, omega_rear_radps, tr):
         front = tr.front
         rear = tr.rear
         tabs = tr.tables
-        w_f = omega_front_radps * front.gear
-        w_r = omega_rear_radps * rear.gear
-        cap = 0.0
-        if front.present:
-            cap += axle_capacity(front, tabs, w_f, NO_TRACTION_LIMIT_N, 1.0, 1.0)
-        if rear.present:
-            cap += axle_capacity(rear, tabs, w_r, NO_TRACTION_LIMIT_N, 1.0, 1.0)
+        w_f = motor_speed(front, omega_front_radps)
+        w_r = motor_speed(rear, omega_rear_radps)
+        no_lim = NO_TRACTION_LIMIT_N
+        cap = drive_capacity(front, rear, tabs, omega_front_radps, omega_rear_radps, no_lim, no_lim, 1.0, 1.0)
         total = total_nm if total_nm < cap else cap
         share = drive_split(front, rear, tabs, total, w_f, w_r, 1.0, 1.0, tr.split_points, tr.split_refine, out)
         tf = total * share if front.present else 0.0

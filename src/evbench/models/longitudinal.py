@@ -37,7 +37,14 @@ import numpy as np
 from numba import njit, prange
 
 from ..components.battery import pack_power_step
-from ..components.drivetrain import axle_capacity, axle_of, axle_power, drive_split, generating_capacity
+from ..components.drivetrain import (
+    axle_of,
+    axle_power,
+    drive_capacity,
+    drive_split,
+    generating_capacity,
+    motor_speed,
+)
 from ..core.errors import InputError
 from ..core.units import G_MPS2
 from .longitudinal_params import N_CH, N_SUMS, LongitudinalParams  # noqa: F401  (N_CH re-exported)
@@ -181,6 +188,13 @@ def f(x: float, u: tuple[float, float], p: LongitudinalParams) -> float:
     return (u[0] - (f_aero + f_roll + f_grade)) / p.m_eff_kg
 
 
+@njit(cache=True, inline="always", error_model="numpy")
+def axle_loads(mass_kg, front_frac, cg_h_m, wheelbase_m, accel_mps2, cos_g):
+    """Front and rear axle normal loads (N) with longitudinal load transfer at ``accel_mps2`` on a grade."""
+    fzf = mass_kg * (G_MPS2 * front_frac * cos_g - accel_mps2 * cg_h_m / wheelbase_m)
+    return fzf, mass_kg * G_MPS2 * cos_g - fzf
+
+
 @njit(cache=True, inline="always")
 def params_at(veh, v: int, rho: float, rolling: bool) -> LongitudinalParams:
     """:class:`LongitudinalParams` of variant ``v`` of a :class:`VehicleArrays` pack (``rolling=False``:
@@ -259,13 +273,8 @@ def _cycle_one(v, trace, veh, ax, tabs, ecm, cfg, out):
                 f_grade = 0.0
             f_x = m_eff * a + f_res
             # capability
-            fzf = mass * (G_MPS2 * front_frac * cos_g - a * cg_h / wheelbase)
-            fzr = mass * G_MPS2 * cos_g - fzf
-            cap = 0.0
-            if front.present:
-                cap += axle_capacity(front, tabs, vm / front.r * front.gear, fzf, mu, v_ratio)
-            if rear.present:
-                cap += axle_capacity(rear, tabs, vm / rear.r * rear.gear, fzr, mu, v_ratio)
+            fzf, fzr = axle_loads(mass, front_frac, cg_h, wheelbase, a, cos_g)
+            cap = drive_capacity(front, rear, tabs, vm, vm, fzf, fzr, mu, v_ratio)
             if f_x > cap and f_x > 0.0:
                 limited = True
                 f_x = cap
@@ -278,8 +287,8 @@ def _cycle_one(v, trace, veh, ax, tabs, ecm, cfg, out):
                 break
         vm = 0.5 * (spd + new_spd)
         ds = vm * dt
-        w_f = vm / front.r * front.gear if front.present else 0.0
-        w_r = vm / rear.r * rear.gear if rear.present else 0.0
+        w_f = motor_speed(front, vm) if front.present else 0.0
+        w_r = motor_speed(rear, vm) if rear.present else 0.0
         # wheel force -> drive (regen) force and friction brakes
         f_drive = 0.0
         f_fric = 0.0
@@ -436,13 +445,8 @@ def _accel_one(v, veh, ax, tabs, acc):
     a = 0.0
     acc.out_time[v] = np.inf
     for k in range(nsteps):
-        fzf = mass * (G_MPS2 * front_frac - a * cg_h / wheelbase)
-        fzr = mass * G_MPS2 - fzf
-        f_x = 0.0
-        if front.present:
-            f_x += axle_capacity(front, tabs, spd / front.r * front.gear, fzf, mu, v_ratio)
-        if rear.present:
-            f_x += axle_capacity(rear, tabs, spd / rear.r * rear.gear, fzr, mu, v_ratio)
+        fzf, fzr = axle_loads(mass, front_frac, cg_h, wheelbase, a, 1.0)
+        f_x = drive_capacity(front, rear, tabs, spd, spd, fzf, fzr, mu, v_ratio)
         a_new = f(spd, (f_x, 0.0), p)
         a = 0.5 * (a + a_new)  # damp the load-transfer fixed point
         if spd >= v_max:

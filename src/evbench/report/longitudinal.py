@@ -16,6 +16,14 @@ def figure(nrows: int = 1, ncols: int = 1, figsize=(8, 5), sharex: bool = False)
     return fig, axes
 
 
+def axis_or_new(ax=None, figsize=(8, 5)):
+    """``(ax.figure, ax)``, or a new figure with one axis when ``ax`` is None."""
+    if ax is None:
+        fig, a = figure(figsize=figsize)
+        return fig, a[0, 0]
+    return ax.figure, ax
+
+
 def plot_drive(result, axes=None):
     """Speed (cycle vs driven), battery power and SOC of a DriveResult over time; returns (fig, axes)."""
     if axes is None:
@@ -46,11 +54,7 @@ def plot_drive(result, axes=None):
 
 def plot_drive_batch(result, ax=None):
     """Histogram of the battery consumption of a BatchDriveResult; returns (fig, ax)."""
-    if ax is None:
-        fig, a = figure()
-        ax = a[0, 0]
-    else:
-        fig = ax.figure
+    fig, ax = axis_or_new(ax)
     ax.hist(result.consumption_battery_kwh_100km, bins=min(40, max(5, len(result) // 10)), color="C0")
     ax.set_xlabel("battery consumption [kWh/100 km]")
     ax.set_ylabel("variants")
@@ -61,11 +65,7 @@ def plot_drive_batch(result, ax=None):
 
 def plot_accel(result, ax=None):
     """Speed over time of the full-power run of an AccelResult; returns (fig, ax)."""
-    if ax is None:
-        fig, a = figure()
-        ax = a[0, 0]
-    else:
-        fig = ax.figure
+    fig, ax = axis_or_new(ax)
     ax.plot(result.time_s, result.speed_mps * KMH_PER_MPS)
     ax.axhline(100, color="0.6", ls="--")
     ax.set_xlabel("time [s]")

@@ -5,18 +5,14 @@ from __future__ import annotations
 import numpy as np
 
 from ..core.units import RADPS_PER_RPM
-from .longitudinal import figure
+from .longitudinal import axis_or_new, figure
 
 EFFICIENCY_LEVELS = (0.70, 0.80, 0.85, 0.88, 0.90, 0.92, 0.94, 0.95, 0.96, 0.97, 0.98)
 
 
 def plot_machine_map(machine_map, ax=None, title: str = ""):
     """Motoring efficiency contours of a MachineMap within its torque envelope; returns (fig, ax)."""
-    if ax is None:
-        fig, a = figure()
-        ax = a[0, 0]
-    else:
-        fig = ax.figure
+    fig, ax = axis_or_new(ax)
     s, t, eta = machine_map.efficiency_grid(120, 100)
     rpm = s / RADPS_PER_RPM
     cs = ax.contourf(rpm, t, eta.T, levels=list(EFFICIENCY_LEVELS), cmap="viridis", extend="both")
@@ -57,11 +53,7 @@ def plot_pack(result, axes=None):
 
 def plot_charge(result, ax=None):
     """Charging power over SOC of a ChargeResult; returns (fig, ax)."""
-    if ax is None:
-        fig, a = figure(figsize=(6, 4))
-        ax = a[0, 0]
-    else:
-        fig = ax.figure
+    fig, ax = axis_or_new(ax, figsize=(6, 4))
     label = f"{result.method} ({result.minutes:.1f} min)"
     ax.plot(100 * np.asarray(result.channels["soc"]), np.asarray(result.channels["power_w"]) / 1e3, label=label)
     ax.set_xlabel("SOC [%]")
@@ -81,11 +73,7 @@ def plot_charge_comparison(result, ax=None):
 
 def plot_fleet_charging(result, ax=None):
     """Simulated vs real 10-80 % charging times of a FleetCharging; returns (fig, ax)."""
-    if ax is None:
-        fig, a = figure(figsize=(6, 5))
-        ax = a[0, 0]
-    else:
-        fig = ax.figure
+    fig, ax = axis_or_new(ax, figsize=(6, 5))
     rows = [r for r in result.rows if r.real_min is not None]
     real = [r.real_min for r in rows]
     ax.plot(real, [r.seed.minutes for r in rows], "o", label="Rosenberger et al. eq. 2")
