@@ -19,7 +19,7 @@ from ..core.errors import InputError
 from ..core.result import Result, Status, clean_json, finite_metrics
 from ..core.units import G_MPS2, J_PER_KWH, KMH_PER_MPS
 from ..models import longitudinal as lm
-from ..models.longitudinal_params import LongitudinalArrays, accel_inputs, cycle_inputs, pack_vehicles
+from ..models.longitudinal_params import AccelSettings, LongitudinalArrays, accel_inputs, cycle_inputs, pack_vehicles
 from ..params.vehicle import Vehicle
 from .cycles import Cycle, load_cycle
 
@@ -69,8 +69,8 @@ def _run_cycle(arr: LongitudinalArrays, cyc: Cycle, settings: lm.LongitudinalSet
     inputs = cycle_inputs(arr, cyc, settings, record)
     with _threads_for(arr.vehicle.mass.shape[0]):
         lm.cycle_kernel(*inputs)
-    out = inputs[-1]
-    return out.sums, out.hist
+    sums, hist = inputs[-1]  # CycleOutputs
+    return sums, hist
 
 
 @dataclass
@@ -439,7 +439,7 @@ def accel_batch(
     inputs = accel_inputs(arr, settings, ACCEL_RUN_S, v_target_kmh / KMH_PER_MPS, vr, record)
     with _threads_for(n):
         lm.accel_kernel(*inputs)
-    acc = inputs[-1]
+    acc = AccelSettings(*inputs[-1])
     top, reasons = _top_speeds(arr, settings)
     res = {
         "accel_0_100_s": acc.out_time,

@@ -38,6 +38,8 @@ from numba import njit, prange
 
 from ..components.battery import pack_power_step
 from ..components.drivetrain import (
+    AxleArrays,
+    MachineTables,
     axle_of,
     axle_power,
     drive_capacity,
@@ -47,7 +49,17 @@ from ..components.drivetrain import (
 )
 from ..core.errors import InputError
 from ..core.units import G_MPS2
-from .longitudinal_params import N_CH, N_SUMS, LongitudinalParams  # noqa: F401  (N_CH re-exported)
+from .longitudinal_params import (  # noqa: F401  (N_CH re-exported)
+    N_CH,
+    N_SUMS,
+    AccelSettings,
+    CycleOutputs,
+    CycleSettings,
+    CycleTrace,
+    EcmArrays,
+    LongitudinalParams,
+    VehicleArrays,
+)
 
 FRONT, REAR = 0, 1
 V_STANDSTILL_MPS = 1e-6  # below this mean step speed the vehicle stands (no rolling resistance)
@@ -412,9 +424,19 @@ def _cycle_one(v, trace, veh, ax, tabs, ecm, cfg, out):
 
 @njit(cache=True, parallel=True)
 def cycle_kernel(trace, veh, ax, tabs, ecm, cfg, out):
-    """Simulate every variant over the cycle in parallel (packs of
-    :func:`~evbench.models.longitudinal_params.cycle_inputs`); fills ``out.sums`` and, if recorded,
-    ``out.hist``."""
+    """Simulate every variant over the cycle in parallel; fills ``out.sums`` and, if recorded, ``out.hist``.
+
+    The arguments are the packs of :func:`~evbench.models.longitudinal_params.cycle_inputs` as plain
+    tuples (numba types plain tuples of arrays at C speed, named tuples in Python); they are named again
+    here.
+    """
+    trace = CycleTrace(*trace)
+    veh = VehicleArrays(*veh)
+    ax = AxleArrays(*ax)
+    tabs = MachineTables(*tabs)
+    ecm = EcmArrays(*ecm)
+    cfg = CycleSettings(*cfg)
+    out = CycleOutputs(*out)
     for v in prange(veh.mass.shape[0]):
         _cycle_one(v, trace, veh, ax, tabs, ecm, cfg, out)
 
@@ -463,7 +485,11 @@ def _accel_one(v, veh, ax, tabs, acc):
 
 @njit(cache=True, parallel=True)
 def accel_kernel(veh, ax, tabs, acc):
-    """Full-power acceleration of every variant (parallel over variants; packs of
-    :func:`~evbench.models.longitudinal_params.accel_inputs`)."""
+    """Full-power acceleration of every variant (parallel over variants; the packs of
+    :func:`~evbench.models.longitudinal_params.accel_inputs` as plain tuples, named again here)."""
+    veh = VehicleArrays(*veh)
+    ax = AxleArrays(*ax)
+    tabs = MachineTables(*tabs)
+    acc = AccelSettings(*acc)
     for v in prange(veh.mass.shape[0]):
         _accel_one(v, veh, ax, tabs, acc)

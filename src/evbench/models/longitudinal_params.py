@@ -258,7 +258,8 @@ def pack_vehicles(vehicles: list[Vehicle], with_ecm: bool = False) -> Longitudin
 
 
 def cycle_inputs(arr: LongitudinalArrays, cycle, settings, record: bool) -> tuple:
-    """Arguments of :func:`evbench.models.longitudinal.cycle_kernel` (packs) for a packed batch on ``cycle``.
+    """Arguments of :func:`evbench.models.longitudinal.cycle_kernel` for a packed batch on ``cycle``: the
+    packs trace, vehicle, axles, tables, ECM, settings and outputs (as plain tuples).
 
     ``settings`` is a :class:`~evbench.models.longitudinal.LongitudinalSettings`.
     """
@@ -276,7 +277,13 @@ def cycle_inputs(arr: LongitudinalArrays, cycle, settings, record: bool) -> tupl
         bool(record),
     )
     trace = CycleTrace(cycle.time_s, cycle.speed_mps, cycle.grade_frac)
-    return trace, arr.vehicle, arr.axles, arr.tables, arr.ecm, cfg, out
+    return _plain(trace, arr.vehicle, arr.axles, arr.tables, arr.ecm, cfg, out)
+
+
+def _plain(*packs: tuple) -> tuple:
+    """The packs as plain tuples: the kernels' dispatch types plain tuples of arrays in C, named tuples in
+    Python (several microseconds per call); the kernels name them again."""
+    return tuple(tuple(p) for p in packs)
 
 
 def accel_inputs(
@@ -296,4 +303,4 @@ def accel_inputs(
         np.zeros((n, nsteps)) if record else np.zeros((1, 1)),
         bool(record),
     )
-    return arr.vehicle, arr.axles, arr.tables, acc
+    return _plain(arr.vehicle, arr.axles, arr.tables, acc)
