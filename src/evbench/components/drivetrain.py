@@ -101,12 +101,12 @@ def axle_of(ax, v, a):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def axle_capacity(axle, tabs, w_m, fz, mu, v_ratio):
+def axle_capacity(axle, tmax_tabs, w_m, fz, mu, v_ratio):
     """Max wheel force (N) of ``axle`` at motor speed ``w_m`` (rad/s): machine envelope (corner speed
     scaled by the pack voltage ratio ``v_ratio``) and traction limit ``mu * fz``."""
     if w_m > axle.w_max * 1.0001:
         return 0.0
-    t_env = interp_uniform(0.0, axle.w_dx, tabs.tmax_tabs[axle.mi], w_m / v_ratio)
+    t_env = interp_uniform(0.0, axle.w_dx, tmax_tabs[axle.mi], w_m / v_ratio)
     f = t_env * axle.gear * axle.eta_gb / axle.r
     f_trac = mu * fz
     return f if f < f_trac else f_trac
@@ -120,38 +120,38 @@ def motor_speed(axle, wheel_speed):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def drive_capacity(front, rear, tabs, speed_f, speed_r, fz_f, fz_r, mu, v_ratio):
+def drive_capacity(front, rear, tmax_tabs, speed_f, speed_r, fz_f, fz_r, mu, v_ratio):
     """Largest total wheel force (N) of the axles present at wheel speeds ``speed_f``, ``speed_r`` (see
     :func:`motor_speed`) and normal loads ``fz_f``, ``fz_r`` (N)."""
     cap = 0.0
     if front.present:
-        cap += axle_capacity(front, tabs, motor_speed(front, speed_f), fz_f, mu, v_ratio)
+        cap += axle_capacity(front, tmax_tabs, motor_speed(front, speed_f), fz_f, mu, v_ratio)
     if rear.present:
-        cap += axle_capacity(rear, tabs, motor_speed(rear, speed_r), fz_r, mu, v_ratio)
+        cap += axle_capacity(rear, tmax_tabs, motor_speed(rear, speed_r), fz_r, mu, v_ratio)
     return cap
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _generating(axle, tabs, w_m, v_ratio):
+def _generating(axle, tmax_tabs, w_m, v_ratio):
     if w_m <= axle.w_max * 1.0001:
-        t_env = interp_uniform(0.0, axle.w_dx, tabs.tmax_tabs[axle.mi], w_m / v_ratio)
+        t_env = interp_uniform(0.0, axle.w_dx, tmax_tabs[axle.mi], w_m / v_ratio)
         return t_env * axle.gear / (axle.eta_gb * axle.r)
     return 0.0
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def generating_capacity(front, rear, tabs, w_f, w_r, v_ratio):
+def generating_capacity(front, rear, tmax_tabs, w_f, w_r, v_ratio):
     """Largest regenerative wheel force (N) of both axles at motor speeds ``w_f``, ``w_r`` (rad/s)."""
     cap_gen = 0.0
     if front.present:
-        cap_gen += _generating(front, tabs, w_f, v_ratio)
+        cap_gen += _generating(front, tmax_tabs, w_f, v_ratio)
     if rear.present:
-        cap_gen += _generating(rear, tabs, w_r, v_ratio)
+        cap_gen += _generating(rear, tmax_tabs, w_r, v_ratio)
     return cap_gen
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def axle_power(axle, tabs, f_wheel, w_m, out):
+def axle_power(axle, loss_tabs, f_wheel, w_m, out):
     """DC power (W) of ``axle`` for wheel force ``f_wheel`` (N) at motor speed ``w_m`` (rad/s).
 
     Fills ``out`` = (motor torque N m, gearbox loss W, machine loss W, inverter loss W).
@@ -163,7 +163,7 @@ def axle_power(axle, tabs, f_wheel, w_m, out):
     p_wheel = f_wheel * w_m * axle.r / axle.gear
     p_mech = t_m * w_m
     if w_m > 0.0 or t_m != 0.0:
-        p_loss = bilinear(0.0, axle.w_dx, axle.t_y0, axle.t_dy, tabs.loss_tabs[axle.mi], w_m, t_m)
+        p_loss = bilinear(0.0, axle.w_dx, axle.t_y0, axle.t_dy, loss_tabs[axle.mi], w_m, t_m)
     else:
         p_loss = 0.0
     p_el = p_mech + p_loss
@@ -179,15 +179,15 @@ def axle_power(axle, tabs, f_wheel, w_m, out):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _split_power(front, rear, tabs, s, f_total, w_f, w_r, buf):
+def _split_power(front, rear, loss_tabs, s, f_total, w_f, w_r, buf):
     """DC power of both axles when the front takes the share ``s`` of ``f_total``."""
-    pf = axle_power(front, tabs, s * f_total, w_f, buf)
-    pr = axle_power(rear, tabs, (1.0 - s) * f_total, w_r, buf)
+    pf = axle_power(front, loss_tabs, s * f_total, w_f, buf)
+    pr = axle_power(rear, loss_tabs, (1.0 - s) * f_total, w_r, buf)
     return pf + pr
 
 
 @njit(cache=True, error_model="numpy")
-def best_split(front, rear, tabs, f_total, s_lo, s_hi, w_f, w_r, n_pts, n_ref, buf):
+def best_split(front, rear, loss_tabs, f_total, s_lo, s_hi, w_f, w_r, n_pts, n_ref, buf):
     """Front share of the wheel force ``f_total`` (N) minimising DC power within [s_lo, s_hi].
 
     Coarse scan of ``n_pts`` shares (both ends included), a parabola through the best point and its
@@ -203,7 +203,7 @@ def best_split(front, rear, tabs, f_total, s_lo, s_hi, w_f, w_r, n_pts, n_ref, b
     step = (s_hi - s_lo) / (n_pts - 1)
     for k in range(n_pts):
         s = s_lo + k * step
-        p = _split_power(front, rear, tabs, s, f_total, w_f, w_r, buf)
+        p = _split_power(front, rear, loss_tabs, s, f_total, w_f, w_r, buf)
         if p < best_p:
             best_p = p
             best_s = s
@@ -216,7 +216,7 @@ def best_split(front, rear, tabs, f_total, s_lo, s_hi, w_f, w_r, n_pts, n_ref, b
         curv = p_left - 2.0 * best_p + p_right
         if curv > 0.0:
             s_v = best_s - 0.5 * step * (p_right - p_left) / curv
-            p_v = _split_power(front, rear, tabs, s_v, f_total, w_f, w_r, buf)
+            p_v = _split_power(front, rear, loss_tabs, s_v, f_total, w_f, w_r, buf)
             if p_v < best_p:
                 best_p = p_v
                 best_s = s_v
@@ -227,28 +227,28 @@ def best_split(front, rear, tabs, f_total, s_lo, s_hi, w_f, w_r, n_pts, n_ref, b
     gr = 0.6180339887498949
     c = b - gr * (b - a)
     d = a + gr * (b - a)
-    pc = _split_power(front, rear, tabs, c, f_total, w_f, w_r, buf)
-    pd = _split_power(front, rear, tabs, d, f_total, w_f, w_r, buf)
+    pc = _split_power(front, rear, loss_tabs, c, f_total, w_f, w_r, buf)
+    pd = _split_power(front, rear, loss_tabs, d, f_total, w_f, w_r, buf)
     for _ in range(n_ref):
         if pc < pd:
             b = d
             d = c
             pd = pc
             c = b - gr * (b - a)
-            pc = _split_power(front, rear, tabs, c, f_total, w_f, w_r, buf)
+            pc = _split_power(front, rear, loss_tabs, c, f_total, w_f, w_r, buf)
         else:
             a = c
             c = d
             pc = pd
             d = a + gr * (b - a)
-            pd = _split_power(front, rear, tabs, d, f_total, w_f, w_r, buf)
+            pd = _split_power(front, rear, loss_tabs, d, f_total, w_f, w_r, buf)
     s_ref = 0.5 * (a + b)
-    p_ref = _split_power(front, rear, tabs, s_ref, f_total, w_f, w_r, buf)
+    p_ref = _split_power(front, rear, loss_tabs, s_ref, f_total, w_f, w_r, buf)
     return s_ref if p_ref < best_p else best_s
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def drive_split(front, rear, tabs, f_drive, w_f, w_r, v_ratio, mu, n_pts, n_ref, buf):
+def drive_split(front, rear, tmax_tabs, loss_tabs, f_drive, w_f, w_r, v_ratio, mu, n_pts, n_ref, buf):
     """Front share of the axle drive force ``f_drive`` (N, < 0 regenerating).
 
     Single axle: 1 or 0. AWD coasting: 0.5 (both machines spin unloaded). AWD: :func:`best_split` within
@@ -259,14 +259,14 @@ def drive_split(front, rear, tabs, f_drive, w_f, w_r, v_ratio, mu, n_pts, n_ref,
         return 0.5
     if not both:
         return 1.0 if front.present else 0.0
-    capf = axle_capacity(front, tabs, w_f, NO_TRACTION_LIMIT_N, mu, v_ratio)
-    capr = axle_capacity(rear, tabs, w_r, NO_TRACTION_LIMIT_N, mu, v_ratio)
+    capf = axle_capacity(front, tmax_tabs, w_f, NO_TRACTION_LIMIT_N, mu, v_ratio)
+    capr = axle_capacity(rear, tmax_tabs, w_r, NO_TRACTION_LIMIT_N, mu, v_ratio)
     fa = abs(f_drive)
     s_lo = max(0.0, 1.0 - capr / fa) if fa > 0 else 0.0
     s_hi = min(1.0, capf / fa) if fa > 0 else 1.0
     if s_lo > s_hi:
         s_lo = s_hi = capf / (capf + capr) if capf + capr > 0 else 0.5
-    return best_split(front, rear, tabs, f_drive, s_lo, s_hi, w_f, w_r, n_pts, n_ref, buf)
+    return best_split(front, rear, loss_tabs, f_drive, s_lo, s_hi, w_f, w_r, n_pts, n_ref, buf)
 
 
 @njit(cache=True, error_model="numpy")
@@ -282,13 +282,16 @@ def wheel_torques(total_nm, omega_front_radps, omega_rear_radps, tr):
     if total_nm >= 0.0:
         front = tr.front
         rear = tr.rear
-        tabs = tr.tables
+        tmax_tabs = tr.tables.tmax_tabs
+        loss_tabs = tr.tables.loss_tabs
         w_f = motor_speed(front, omega_front_radps)
         w_r = motor_speed(rear, omega_rear_radps)
         no_lim = NO_TRACTION_LIMIT_N
-        cap = drive_capacity(front, rear, tabs, omega_front_radps, omega_rear_radps, no_lim, no_lim, 1.0, 1.0)
+        cap = drive_capacity(front, rear, tmax_tabs, omega_front_radps, omega_rear_radps, no_lim, no_lim, 1.0, 1.0)
         total = total_nm if total_nm < cap else cap
-        share = drive_split(front, rear, tabs, total, w_f, w_r, 1.0, 1.0, tr.split_points, tr.split_refine, out)
+        share = drive_split(
+            front, rear, tmax_tabs, loss_tabs, total, w_f, w_r, 1.0, 1.0, tr.split_points, tr.split_refine, out
+        )
         tf = total * share if front.present else 0.0
         trr = total * (1.0 - share) if rear.present else 0.0
     else:

@@ -40,9 +40,9 @@ from ..components.battery import pack_power_step
 from ..components.drivetrain import (
     AxleArrays,
     MachineTables,
+    axle_capacity,
     axle_of,
     axle_power,
-    drive_capacity,
     drive_split,
     generating_capacity,
     motor_speed,
@@ -228,6 +228,8 @@ def _cycle_one(v, trace, veh, ax, tabs, ecm, cfg, out):
     p_rest = params_at(veh, v, cfg.rho, False)
     front = axle_of(ax, v, FRONT)
     rear = axle_of(ax, v, REAR)
+    tmax_tabs = tabs.tmax_tabs  # extracted once: no reference counting in the loop
+    loss_tabs = tabs.loss_tabs
     mass = veh.mass[v]
     m_eff = veh.m_eff[v]
     front_frac = veh.front_frac[v]
@@ -286,7 +288,11 @@ def _cycle_one(v, trace, veh, ax, tabs, ecm, cfg, out):
             f_x = m_eff * a + f_res
             # capability
             fzf, fzr = axle_loads(mass, front_frac, cg_h, wheelbase, a, cos_g)
-            cap = drive_capacity(front, rear, tabs, vm, vm, fzf, fzr, mu, v_ratio)
+            cap = 0.0  # the axle envelopes written out, not drive_capacity(): no reference counting in the loop
+            if front.present:
+                cap += axle_capacity(front, tmax_tabs, motor_speed(front, vm), fzf, mu, v_ratio)
+            if rear.present:
+                cap += axle_capacity(rear, tmax_tabs, motor_speed(rear, vm), fzr, mu, v_ratio)
             if f_x > cap and f_x > 0.0:
                 limited = True
                 f_x = cap
@@ -311,7 +317,7 @@ def _cycle_one(v, trace, veh, ax, tabs, ecm, cfg, out):
             f_brake = -f_x
             fade = 1.0 if regen_fade <= 0.0 else min(1.0, vm / regen_fade)
             f_regen_lim = regen_decel * mass * fade
-            cap_gen = generating_capacity(front, rear, tabs, w_f, w_r, v_ratio)
+            cap_gen = generating_capacity(front, rear, tmax_tabs, w_f, w_r, v_ratio)
             f_regen = min(f_brake, f_regen_lim, cap_gen)
             f_drive = -f_regen
             f_fric = f_brake - f_regen
@@ -322,15 +328,20 @@ def _cycle_one(v, trace, veh, ax, tabs, ecm, cfg, out):
         tq_f = 0.0
         tq_r = 0.0
         if f_drive != 0.0 or vm > V_STANDSTILL_MPS:  # spinning machines have no-load losses at zero torque
-            share = drive_split(front, rear, tabs, f_drive, w_f, w_r, v_ratio, mu, n_pts, n_ref, buf)
+            if front.present and rear.present:  # checked here: the single-axle path touches no table
+                share = drive_split(
+                    front, rear, tmax_tabs, loss_tabs, f_drive, w_f, w_r, v_ratio, mu, n_pts, n_ref, buf
+                )
+            else:
+                share = 1.0 if front.present else 0.0
             if front.present:
-                p_dc += axle_power(front, tabs, f_drive * share, w_f, buf)
+                p_dc += axle_power(front, loss_tabs, f_drive * share, w_f, buf)
                 gb_loss += buf[1]
                 m_loss += buf[2]
                 inv_loss += buf[3]
                 tq_f = buf[0]
             if rear.present:
-                p_dc += axle_power(rear, tabs, f_drive * (1.0 - share), w_r, buf)
+                p_dc += axle_power(rear, loss_tabs, f_drive * (1.0 - share), w_r, buf)
                 gb_loss += buf[1]
                 m_loss += buf[2]
                 inv_loss += buf[3]
@@ -451,6 +462,7 @@ def _accel_one(v, veh, ax, tabs, acc):
     p = params_at(veh, v, acc.rho, True)
     front = axle_of(ax, v, FRONT)
     rear = axle_of(ax, v, REAR)
+    tmax_tabs = tabs.tmax_tabs
     mu = acc.mu
     v_ratio = acc.v_ratio[v]
     mass = veh.mass[v]
@@ -468,7 +480,11 @@ def _accel_one(v, veh, ax, tabs, acc):
     acc.out_time[v] = np.inf
     for k in range(nsteps):
         fzf, fzr = axle_loads(mass, front_frac, cg_h, wheelbase, a, 1.0)
-        f_x = drive_capacity(front, rear, tabs, spd, spd, fzf, fzr, mu, v_ratio)
+        f_x = 0.0  # the axle envelopes written out, not drive_capacity(): no reference counting in the loop
+        if front.present:
+            f_x += axle_capacity(front, tmax_tabs, motor_speed(front, spd), fzf, mu, v_ratio)
+        if rear.present:
+            f_x += axle_capacity(rear, tmax_tabs, motor_speed(rear, spd), fzr, mu, v_ratio)
         a_new = f(spd, (f_x, 0.0), p)
         a = 0.5 * (a + a_new)  # damp the load-transfer fixed point
         if spd >= v_max:
