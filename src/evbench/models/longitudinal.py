@@ -86,47 +86,19 @@ MAX_SHORTFALL_MPS = 17
 TIME_BEHIND_S = 18
 POWER_LIMITED_S = 19
 FINAL_SOC = 20
-SUM_NAMES = (
-    "wheel_traction",
-    "wheel_braking",
-    "regen_wheel",
-    "friction_brake",
-    "aero",
-    "rolling",
-    "grade",
-    "gearbox_loss",
-    "machine_loss",
-    "inverter_loss",
-    "battery_loss",
-    "auxiliaries",
-    "battery_net",
-    "battery_out",
-    "battery_in",
-    "dc_out",
-    "distance_m",
-    "max_shortfall_mps",
-    "time_behind_s",
-    "power_limited_s",
-    "final_soc",
+SUM_NAMES = tuple(
+    "wheel_traction wheel_braking regen_wheel friction_brake aero rolling grade"
+    " gearbox_loss machine_loss inverter_loss battery_loss auxiliaries battery_net battery_out"
+    " battery_in dc_out distance_m max_shortfall_mps time_behind_s power_limited_s final_soc".split()
 )
 
 # recorded channels
 CH_SPEED, CH_TARGET, CH_ACCEL, CH_FORCE, CH_P_BATT, CH_SOC = 0, 1, 2, 3, 4, 5
 CH_TQ_F, CH_TQ_R, CH_W_F, CH_W_R, CH_P_FRICTION, CH_SPLIT, CH_V_PACK = 6, 7, 8, 9, 10, 11, 12
-CHANNEL_NAMES = (
-    "speed_mps",
-    "target_speed_mps",
-    "accel_mps2",
-    "wheel_force_n",
-    "battery_power_w",
-    "soc",
-    "motor_torque_front_nm",
-    "motor_torque_rear_nm",
-    "motor_speed_front_radps",
-    "motor_speed_rear_radps",
-    "friction_brake_power_w",
-    "front_force_share",
-    "pack_voltage_v",
+CHANNEL_NAMES = tuple(
+    "speed_mps target_speed_mps accel_mps2 wheel_force_n battery_power_w soc"
+    " motor_torque_front_nm motor_torque_rear_nm motor_speed_front_radps motor_speed_rear_radps"
+    " friction_brake_power_w front_force_share pack_voltage_v".split()
 )
 
 
