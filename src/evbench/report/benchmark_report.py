@@ -18,7 +18,7 @@ from string import Template
 
 import numpy as np
 
-from .plots import _figure
+from .longitudinal import figure as _figure
 
 REPORT_FILE = "benchmark_report.html"
 CSV_FILE = "ranking.csv"
