@@ -89,7 +89,7 @@ def test_weak_car_misses_us06(m3):
     r = drive(weak, "us06")
     assert r.trace_missed and r.max_speed_shortfall_kmh > 5.0
     assert r.status == "limited" and "trace missed" in r.message and r.notes[0] == r.message
-    assert r.to_json()["status"] == "limited" and r.to_json()["message"] == r.message
+    assert r.to_json()["trace_missed"] is True
     assert not drive(m3, "us06").trace_missed
 
 
@@ -259,9 +259,8 @@ def test_result_objects(m3):
         "consumption_grid_kwh_100km",
         "trace_missed",
         "max_speed_shortfall_kmh",
-        "status",
     }
-    assert set(j) == keys and j["status"] == "ok"
+    assert set(j) == keys and r.status == "ok" and not r.message
     fig, ax = accelerate(m3).plot()
     assert ax.get_xlabel() == "time [s]"
 

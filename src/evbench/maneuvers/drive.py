@@ -158,20 +158,19 @@ class DriveResult(Result):
         )
 
     def to_json(self) -> dict:
-        """The JSON object of ``evbench drive --json`` (plus ``status`` and, when limited, ``message``)."""
-        out = {
-            "cycle": self.cycle.name,
-            "distance_km": self.distance_km,
-            "battery_energy_kwh": self.battery_energy_kwh,
-            "consumption_battery_kwh_100km": self.consumption_battery_kwh_100km,
-            "consumption_grid_kwh_100km": self.consumption_grid_kwh_100km,
-            "trace_missed": self.trace_missed,
-            "max_speed_shortfall_kmh": self.max_speed_shortfall_kmh,
-            "status": self.status,
-        }
-        if self.status != Status.OK:
-            out["message"] = self.message
-        return clean_json(out)
+        """The JSON object of ``evbench drive --json`` (its keys are fixed: ``trace_missed`` and
+        ``max_speed_shortfall_kmh`` carry what ``status`` / ``message`` say)."""
+        return clean_json(
+            {
+                "cycle": self.cycle.name,
+                "distance_km": self.distance_km,
+                "battery_energy_kwh": self.battery_energy_kwh,
+                "consumption_battery_kwh_100km": self.consumption_battery_kwh_100km,
+                "consumption_grid_kwh_100km": self.consumption_grid_kwh_100km,
+                "trace_missed": self.trace_missed,
+                "max_speed_shortfall_kmh": self.max_speed_shortfall_kmh,
+            }
+        )
 
     def to_dataframe(self):
         """Time series (SI columns) as a pandas DataFrame."""
