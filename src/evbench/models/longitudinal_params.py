@@ -15,6 +15,7 @@ Machine maps are de-duplicated: variants that share a drive unit share one loss 
 from __future__ import annotations
 
 from collections import OrderedDict
+from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
@@ -265,7 +266,14 @@ def cycle_inputs(arr: LongitudinalArrays, cycle, settings, record: bool) -> tupl
     """
     n = arr.vehicle.mass.shape[0]
     nt = len(cycle.time_s)
-    out = CycleOutputs(np.zeros((n, N_SUMS)), np.zeros((n, nt, N_CH)) if record else np.zeros((1, 1, N_CH)))
+    out = (np.zeros((n, N_SUMS)), np.zeros((n, nt, N_CH)) if record else np.zeros((1, 1, N_CH)))
+    trace = (cycle.time_s, cycle.speed_mps, cycle.grade_frac)
+    return (trace, *_plain(arr.vehicle, arr.axles, arr.tables, arr.ecm), _cycle_settings(settings, record), out)
+
+
+@lru_cache(maxsize=64)
+def _cycle_settings(settings, record: bool) -> tuple:
+    """The :class:`CycleSettings` pack of ``settings`` (plain tuple; settings are frozen, so cached)."""
     cfg = CycleSettings(
         1 if settings.battery_mode == "ecm" else 0,
         float(settings.initial_soc),
@@ -276,8 +284,7 @@ def cycle_inputs(arr: LongitudinalArrays, cycle, settings, record: bool) -> tupl
         float(settings.trace_tolerance_mps),
         bool(record),
     )
-    trace = CycleTrace(cycle.time_s, cycle.speed_mps, cycle.grade_frac)
-    return _plain(trace, arr.vehicle, arr.axles, arr.tables, arr.ecm, cfg, out)
+    return tuple(cfg)
 
 
 def _plain(*packs: tuple) -> tuple:
