@@ -251,10 +251,12 @@ def _cycle_one(v, trace, veh, ax, tabs, ecm, cfg, out):
         limited = False
         for _it in range(2):
             vm = 0.5 * (spd + new_spd)
-            p = p_roll if vm > V_STANDSTILL_MPS else p_rest
-            f_aero, f_roll, f_grade = road_load(vm, sin_g, cos_g, p)
+            moving = vm > V_STANDSTILL_MPS
+            f_aero, f_roll, f_grade = road_load(vm, sin_g, cos_g, p_roll)
+            if not moving:
+                f_roll = 0.0  # no rolling resistance at rest
             f_res = f_aero + f_roll + f_grade
-            if vm <= V_STANDSTILL_MPS and f_grade < 0.0 and a <= 0.0:
+            if not moving and f_grade < 0.0 and a <= 0.0:
                 f_res = 0.0  # standing on the brakes
                 f_grade = 0.0
             f_x = m_eff * a + f_res
@@ -268,7 +270,7 @@ def _cycle_one(v, trace, veh, ax, tabs, ecm, cfg, out):
             if f_x > cap and f_x > 0.0:
                 limited = True
                 f_x = cap
-                a = f(vm, (f_x, grade[k + 1]), p)
+                a = f(vm, (f_x, grade[k + 1]), p_roll if moving else p_rest)
                 new_spd = spd + a * dt
                 if new_spd < 0.0:
                     new_spd = 0.0
