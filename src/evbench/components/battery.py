@@ -30,12 +30,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import cache
-from typing import NamedTuple, Protocol
+from typing import ClassVar, NamedTuple, Protocol
 
 import numpy as np
 from numba import njit
 
 from ..core.errors import InputError
+from ..core.result import Result, Status, finite_metrics
+from ..core.units import J_PER_KWH
 from ..data.registry import data_path
 from .machine.maps import interp_uniform
 
@@ -79,13 +81,46 @@ class Chemistry:
 
 
 CHEMISTRIES: dict[str, Chemistry] = {
-    "NMC": Chemistry("NMC", 0.050, 0.35, 15.0, 0.45, 400.0, 2.8, 4.2, 5.0, 3.0,
-                     "typical graphite/NMC automotive cell values (assumption)"),
-    "NCA": Chemistry("NCA", 0.060, 0.35, 15.0, 0.50, 400.0, 2.7, 4.2, 5.0, 2.5,
-                     "typical graphite/NCA cylindrical cell values (assumption)"),
-    "LFP": Chemistry("LFP", 0.055, 0.30, 20.0, 0.40, 500.0, 2.5, 3.65, 4.0, 3.0,
-                     "typical graphite/LFP prismatic cell values (assumption)"),
-}  # fmt: skip
+    "NMC": Chemistry(
+        "NMC",
+        0.050,
+        0.35,
+        15.0,
+        0.45,
+        400.0,
+        2.8,
+        4.2,
+        5.0,
+        3.0,
+        "typical graphite/NMC automotive cell values (assumption)",
+    ),
+    "NCA": Chemistry(
+        "NCA",
+        0.060,
+        0.35,
+        15.0,
+        0.50,
+        400.0,
+        2.7,
+        4.2,
+        5.0,
+        2.5,
+        "typical graphite/NCA cylindrical cell values (assumption)",
+    ),
+    "LFP": Chemistry(
+        "LFP",
+        0.055,
+        0.30,
+        20.0,
+        0.40,
+        500.0,
+        2.5,
+        3.65,
+        4.0,
+        3.0,
+        "typical graphite/LFP prismatic cell values (assumption)",
+    ),
+}
 
 
 @cache
@@ -130,12 +165,21 @@ def cell_ecm(chemistry: str, capacity_ah: float, cells_series: int = 1, cells_pa
     chem = CHEMISTRIES[str(getattr(chemistry, "value", chemistry))]
     r0_mid = chem.specific_r0_ohm_ah / capacity_ah
     return PackEcm(
-        soc_grid=soc, ocv_cell_v=ocv, r0_cell_ohm=r0_mid * r0f,
-        r1_cell_ohm=chem.r1_frac * r0_mid, tau1_s=chem.tau1_s, r2_cell_ohm=chem.r2_frac * r0_mid,
-        tau2_s=chem.tau2_s, cells_series=int(cells_series), cells_parallel=int(cells_parallel),
-        capacity_cell_c=capacity_ah * 3600.0, v_cell_min=chem.v_min_v, v_cell_max=chem.v_max_v,
-        i_cell_max_discharge_a=chem.max_discharge_c * capacity_ah, i_cell_max_charge_a=chem.max_charge_c * capacity_ah,
-    )  # fmt: skip
+        soc_grid=soc,
+        ocv_cell_v=ocv,
+        r0_cell_ohm=r0_mid * r0f,
+        r1_cell_ohm=chem.r1_frac * r0_mid,
+        tau1_s=chem.tau1_s,
+        r2_cell_ohm=chem.r2_frac * r0_mid,
+        tau2_s=chem.tau2_s,
+        cells_series=int(cells_series),
+        cells_parallel=int(cells_parallel),
+        capacity_cell_c=capacity_ah * 3600.0,
+        v_cell_min=chem.v_min_v,
+        v_cell_max=chem.v_max_v,
+        i_cell_max_discharge_a=chem.max_discharge_c * capacity_ah,
+        i_cell_max_charge_a=chem.max_charge_c * capacity_ah,
+    )
 
 
 def pack_ecm(battery: Battery) -> PackEcm:
@@ -235,11 +279,16 @@ PACK_CHANNELS = ("current_a", "terminal_voltage_v", "soc", "v1_cell_v", "v2_cell
 
 
 @dataclass
-class PackResult:
-    """Time history of a pack simulation (named channels, SI) with metrics and plot."""
+class PackResult(Result):
+    """Time history of a pack simulation (named channels, SI) with metrics; drawn by
+    :func:`evbench.report.powertrain.plot_pack`."""
+
+    plotter: ClassVar[str] = "evbench.report.powertrain:plot_pack"
 
     time_s: np.ndarray
     channels: dict[str, np.ndarray]
+    status: Status = Status.OK
+    message: str = ""
 
     def to_dataframe(self):
         """Channels as a pandas DataFrame indexed by time_s."""
@@ -253,36 +302,19 @@ class PackResult:
         t = self.time_s
         c = self.channels
         p = c["current_a"] * c["terminal_voltage_v"]
-        e_out = float(np.trapezoid(np.maximum(p, 0.0), t)) / 3.6e6
-        e_in = float(np.trapezoid(np.maximum(-p, 0.0), t)) / 3.6e6
-        return {
-            "energy_out_kwh": e_out,
-            "energy_in_kwh": e_in,
-            "loss_kwh": float(np.trapezoid(c["loss_w"], t)) / 3.6e6,
-            "peak_loss_w": float(np.max(c["loss_w"])) if len(t) else 0.0,
-            "min_voltage_v": float(np.min(c["terminal_voltage_v"])) if len(t) else 0.0,
-            "max_voltage_v": float(np.max(c["terminal_voltage_v"])) if len(t) else 0.0,
-            "final_soc": float(c["soc"][-1]) if len(t) else 0.0,
-        }
-
-    def plot(self, axes=None):
-        """Current, terminal voltage and SOC over time; returns (fig, axes)."""
-        import matplotlib
-
-        matplotlib.use("Agg", force=False)
-        import matplotlib.pyplot as plt
-
-        if axes is None:
-            fig, axes = plt.subplots(3, 1, sharex=True, figsize=(7, 6))
-        else:
-            fig = axes[0].figure
-        for ax, key, label in zip(axes, ("current_a", "terminal_voltage_v", "soc"),
-                                  ("current [A]", "terminal voltage [V]", "SOC [-]"), strict=True):  # fmt: skip
-            ax.plot(self.time_s, self.channels[key])
-            ax.set_ylabel(label)
-            ax.grid(True, alpha=0.3)
-        axes[-1].set_xlabel("time [s]")
-        return fig, axes
+        e_out = float(np.trapezoid(np.maximum(p, 0.0), t)) / J_PER_KWH
+        e_in = float(np.trapezoid(np.maximum(-p, 0.0), t)) / J_PER_KWH
+        return finite_metrics(
+            {
+                "energy_out_kwh": e_out,
+                "energy_in_kwh": e_in,
+                "loss_kwh": float(np.trapezoid(c["loss_w"], t)) / J_PER_KWH,
+                "peak_loss_w": float(np.max(c["loss_w"])) if len(t) else 0.0,
+                "min_voltage_v": float(np.min(c["terminal_voltage_v"])) if len(t) else 0.0,
+                "max_voltage_v": float(np.max(c["terminal_voltage_v"])) if len(t) else 0.0,
+                "final_soc": float(c["soc"][-1]) if len(t) else 0.0,
+            }
+        )
 
 
 @dataclass(frozen=True)
@@ -378,8 +410,23 @@ class BatteryPack:
             raise InputError(f"soc0 = {soc0} outside 0-1", field="soc0")
         e = self.ecm
         out = np.zeros((len(t), len(PACK_CHANNELS)))
-        _simulate(mode, t, uu, float(soc0), e.soc_grid, e.ocv_cell_v, e.r0_cell_ohm, e.r1_cell_ohm, e.tau1_s,
-                  e.r2_cell_ohm, e.tau2_s, float(e.cells_series), float(e.cells_parallel), e.capacity_cell_c, out)  # fmt: skip
+        _simulate(
+            mode,
+            t,
+            uu,
+            float(soc0),
+            e.soc_grid,
+            e.ocv_cell_v,
+            e.r0_cell_ohm,
+            e.r1_cell_ohm,
+            e.tau1_s,
+            e.r2_cell_ohm,
+            e.tau2_s,
+            float(e.cells_series),
+            float(e.cells_parallel),
+            e.capacity_cell_c,
+            out,
+        )
         return PackResult(t, {name: out[:, i].copy() for i, name in enumerate(PACK_CHANNELS)})
 
     def simulate_current(self, time_s, current_a, soc0: float = 0.9) -> PackResult:
