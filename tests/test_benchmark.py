@@ -412,13 +412,14 @@ def test_wltc_runs_once_per_vehicle(fleet, monkeypatch):
     per vehicle: the cycle kernel is called once per vehicle on the WLTC."""
     from evbench.maneuvers.cycles import load_cycle
     from evbench.models import longitudinal as lm
+    from evbench.models.longitudinal_params import CycleTrace
 
     n_wltc = len(load_cycle("wltc_class3b").time_s)
     calls = []
     kernel = lm.cycle_kernel
 
     def counting(*args, **kwargs):
-        calls.append(len(args[0]))
+        calls.append(len(CycleTrace(*args[0]).t))  # the trace pack: one sample per cycle step
         return kernel(*args, **kwargs)
 
     monkeypatch.setattr(lm, "cycle_kernel", counting)

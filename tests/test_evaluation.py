@@ -28,13 +28,14 @@ def test_one_wltc_run_per_vehicle_and_settings(fleet, monkeypatch):
     """Longitudinal and powertrain providers both need the WLTC: one evaluation runs it once."""
     from evbench.maneuvers.cycles import load_cycle
     from evbench.models import longitudinal as lm
+    from evbench.models.longitudinal_params import CycleTrace
 
     n_wltc = len(load_cycle("wltc_class3b").time_s)
     calls = []
     kernel = lm.cycle_kernel
 
     def counting(*args, **kwargs):
-        calls.append(len(args[0]))
+        calls.append(len(CycleTrace(*args[0]).t))  # the trace pack: one sample per cycle step
         return kernel(*args, **kwargs)
 
     monkeypatch.setattr(lm, "cycle_kernel", counting)
