@@ -1,4 +1,4 @@
-"""Issue 2 targets: drive on WLTC 3b, one vehicle <= 1 ms (warm); 1,000 variants <= 0.3 s (2 cores)."""
+"""Longitudinal targets: drive on WLTC 3b, one vehicle <= 1 ms (warm); 1,000 variants <= 0.3 s (2 cores)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Powertrain benchmarks (issue 3): dq map build, scaled map build, WLTC in ECM vs simple mode, charging."""
+"""Powertrain benchmarks: dq map build, scaled map build, WLTC in ECM vs simple mode, charging."""
 
 from __future__ import annotations
 

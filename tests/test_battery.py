@@ -1,4 +1,4 @@
-"""Battery cell ECM (R0 + 2 RC, seed 001 Fig. 1), shipped OCV curves and the pack."""
+"""Battery cell ECM (R0 + 2 RC, in-wheel motor study, Fig. 1), shipped OCV curves and the pack."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Charging 10-80 %: seed 004 §4.3 eq. 2 and the pack-ECM CC-CV simulation."""
+"""Charging 10-80 %: Rosenberger et al., §4.3 eq. 2 and the pack-ECM CC-CV simulation."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""IPM dq model (seed 001 eqs. 1-4) against closed forms and its limits."""
+"""IPM dq model (in-wheel motor study, eqs. 1-4) against closed forms and its limits."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Scaled reference machines (seed 004 §3.2 eq. 1) and the machine_map_for hook."""
+"""Scaled reference machines (Rosenberger et al., §3.2 eq. 1) and the machine_map_for hook."""
 
 from __future__ import annotations
 
@@ -47,7 +47,7 @@ def test_scaling_laws(motor_type):
 
 @pytest.mark.parametrize("motor_type", ["PMSM", "IM", "EESM"])
 def test_efficiency_map_keeps_its_shape(motor_type):
-    """Seed 004 §3.2: the scaled map equals the reference map at shifted operating points."""
+    """Rosenberger et al., §3.2: the scaled map equals the reference map at shifted operating points."""
     ref = REFERENCES[motor_type]
     a = scale_reference(motor_type, ref.peak_torque_nm)
     b = scale_reference(motor_type, 3.0 * ref.peak_torque_nm)

@@ -36,7 +36,7 @@ def register(app: typer.Typer) -> None:
             print_json(fleet.to_json())
             return
         t = Table(title="DC charging 10 -> 80 % (minutes)")
-        for c in ("vehicle", "seed eq. 2", "ECM CC-CV", "real", "dev seed", "dev ECM", "curve", "P mean kW seed/ECM"):
+        for c in ("vehicle", "eq. 2", "ECM CC-CV", "real", "dev eq. 2", "dev ECM", "curve", "P mean kW eq. 2/ECM"):
             t.add_column(c)
         for r in fleet.rows:
             j = r.to_json()

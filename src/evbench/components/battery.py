@@ -1,6 +1,6 @@
-"""Battery cell equivalent circuit (R0 + two RC pairs, seed 001 Fig. 1) and the series x parallel pack.
+"""Battery cell equivalent circuit (R0 + two RC pairs, in-wheel motor study, Fig. 1) and the series x parallel pack.
 
-Cell model (seed 001 Fig. 1, "double-polarisation" model; discharge current positive):
+Cell model (in-wheel motor study, Fig. 1, "double-polarisation" model; discharge current positive):
 
     v_t = OCV(soc) - R0(soc) i - v1 - v2
     dv_k/dt = -v_k / tau_k + i R_k / tau_k          (k = 1, 2;  tau_k = R_k C_k)
@@ -17,7 +17,7 @@ specific resistance in ohm*Ah (CHEMISTRIES; assumption from typical automotive c
 pouch cell has R0 ~ 0.8 mOhm, a 5 Ah NCA 21700 cell ~ 12 mOhm). R1 and R2 are constant over SOC
 (the kernel contract passes them as scalars); R0 varies with SOC.
 
-Pack = cells_series x cells_parallel identical cells (seed 001 Fig. 1 right), no cell-to-cell spread.
+Pack = cells_series x cells_parallel identical cells (in-wheel motor study, Fig. 1 right), no cell-to-cell spread.
 Net/gross: the usable (displayed) SOC window 0..1 is a gross-SOC window of width net/gross with
 NET_BOTTOM_SHARE of the reserve at the bottom (assumption).
 

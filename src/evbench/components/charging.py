@@ -1,12 +1,12 @@
-"""DC fast charging: the seed's generic-curve method and a CC-CV / power-limited charge on the pack ECM.
+"""DC fast charging: the generic-curve method of Rosenberger et al. and a CC-CV / power-limited charge on the pack ECM.
 
-(a) Seed 004 §4.3 (eq. 2): four generic curves P/P_max over SOC (``data/charging``), each with a
+(a) Rosenberger et al., §4.3 (eq. 2): four generic curves P/P_max over SOC (``data/charging``), each with a
 charging factor = mean power over 10-80 % / max power (0.64, 0.73, 0.79, 0.89). The curve whose factor
 is closest to the vehicle's dc_mean/dc_max is scaled to the vehicle's max power, and
 
     t_10-80 = (0.80 E_net - 0.10 E_net) / (P_charg,mean eta_charg) * 60 min          (eq. 2)
 
-with P_charg,mean the mean of the scaled curve over 10-80 % SOC (arithmetic mean over SOC, as the seed
+with P_charg,mean the mean of the scaled curve over 10-80 % SOC (arithmetic mean over SOC, as the paper
 says "instead of the integral, the average charging power is used") and eta_charg = 0.95. E_net in kWh,
 P in kW gives hours; x 60 -> minutes.
 
@@ -30,7 +30,7 @@ from ..core.errors import InputError
 from ..data.registry import data_path
 from .battery import PackEcm, _interp_soc
 
-SEED_CHARGING_EFFICIENCY = 0.95  # eta_charg of seed 004 eq. 2 (coulombic/charging efficiency)
+PAPER_CHARGING_EFFICIENCY = 0.95  # eta_charg of Rosenberger et al., eq. 2 (coulombic/charging efficiency)
 PROFILES_FILE = "charging/generic_charging_profiles.csv"
 
 
@@ -49,7 +49,7 @@ class GenericCurve:
         return np.interp(soc_pct, self.soc_pct[ok], self.power_frac[ok]) * max_power_w
 
     def mean_fraction(self, soc_from_pct: float = 10.0, soc_to_pct: float = 80.0) -> float:
-        """Arithmetic mean of P/P_max over the SOC interval (seed 004 §4.3), on a 0.1 % grid."""
+        """Arithmetic mean of P/P_max over the SOC interval (Rosenberger et al., §4.3), on a 0.1 % grid."""
         s = np.linspace(soc_from_pct, soc_to_pct, int(round((soc_to_pct - soc_from_pct) * 10)) + 1)
         return float(np.mean(self.power_w(s, 1.0)))
 
@@ -86,9 +86,9 @@ def seed_charge_time_s(
     mean_power_w: float,
     soc_from: float = 0.10,
     soc_to: float = 0.80,
-    efficiency: float = SEED_CHARGING_EFFICIENCY,
+    efficiency: float = PAPER_CHARGING_EFFICIENCY,
 ) -> tuple[float, GenericCurve, float]:
-    """Seed 004 eq. 2: (charging time s, selected curve, simulated mean power W)."""
+    """Rosenberger et al., eq. 2: (charging time s, selected curve, simulated mean power W)."""
     if not 0.0 <= soc_from < soc_to <= 1.0:
         raise InputError(f"SOC window {soc_from}-{soc_to} invalid; accepted 0 <= from < to <= 1", field="soc")
     curve = select_curve(mean_power_w / max_power_w)

@@ -1,4 +1,4 @@
-"""Three-phase voltage-source inverter losses (seed 001: DC/DC + three-phase VSI; here the VSI only).
+"""Three-phase voltage-source inverter losses (the in-wheel motor study: DC/DC + three-phase VSI; here the VSI only).
 
 Conduction losses of a two-level bridge under sinusoidal PWM (average over a fundamental period, per
 switch/diode pair; standard closed forms for a sine-triangle modulated leg with modulation index m and
@@ -13,7 +13,7 @@ with I/pi the mean of a half-wave. Six pairs per inverter. For a SiC MOSFET modu
 the body diode carries only the dead time (approximated with the same diode parameters).
 
 Simple mode: a constant efficiency (DriveUnit.inverter_efficiency; SIMPLE_MODE_EFFICIENCY is the
-documented default, seed 004 Table 1 uses one average power-electronics efficiency).
+documented default, Rosenberger et al. (Table 1) use one average power-electronics efficiency).
 Parameter sets: representative automotive modules (assumption, orders of magnitude of 2020
 datasheets), not a specific product.
 """

@@ -16,7 +16,7 @@ from typing import ClassVar
 import numpy as np
 
 from ..components.battery import battery_pack
-from ..components.charging import DEFAULT_TAPER, SEED_CHARGING_EFFICIENCY, BmsTaper, cccv_charge, seed_charge_time_s
+from ..components.charging import DEFAULT_TAPER, PAPER_CHARGING_EFFICIENCY, BmsTaper, cccv_charge, seed_charge_time_s
 from ..core.result import Result, Status, clean_json, finite_metrics
 from ..core.units import J_PER_KWH
 from ..params.vehicle import Vehicle
@@ -81,7 +81,7 @@ class ChargeResult(Result):
 
 
 def charge_seed(
-    vehicle: Vehicle, soc_from: float = SOC_FROM, soc_to: float = SOC_TO, efficiency: float = SEED_CHARGING_EFFICIENCY
+    vehicle: Vehicle, soc_from: float = SOC_FROM, soc_to: float = SOC_TO, efficiency: float = PAPER_CHARGING_EFFICIENCY
 ) -> ChargeResult:
     """Rosenberger et al., §4.3 eq. 2 charging time (generic curve by charging factor, net energy, eta = 0.95)."""
     c = vehicle.charging

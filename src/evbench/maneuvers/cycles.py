@@ -17,7 +17,7 @@ from ..core.errors import InputError
 from ..core.units import KMH_PER_MPS
 from ..data.registry import data_path, names, provenance_of
 
-# seed 004 §2.2.3 / shared data README: the TUM tool cuts the WLTC at 1723 s and appends a motorway tail
+# Rosenberger et al., §2.2.3 / shared data README: the TUM tool cuts the WLTC at 1723 s and appends a motorway tail
 ECOTEST_WLTC_CUT_S = 1723.0
 MAX_STEP_S = 1.0  # user traces with longer steps are resampled to this step
 

@@ -1,9 +1,9 @@
 """Electric machine models behind one interface: each produces a :class:`MachineMap`.
 
-- ``scaled``: reference machine per type scaled by lambda = (T/T_ref)^(1/3) (seed 004 §3.2 eq. 1),
+- ``scaled``: reference machine per type scaled by lambda = (T/T_ref)^(1/3) (Rosenberger et al., §3.2 eq. 1),
   the default of the simulations;
 - ``generic``: the generic normalised loss models (kept as an option);
-- ``ipm``: interior-PM dq model (seed 001 eqs. 1-4) from electrical parameters (:mod:`.ipm`).
+- ``ipm``: interior-PM dq model (in-wheel motor study, eqs. 1-4) from electrical parameters (:mod:`.ipm`).
 """
 
 from __future__ import annotations
@@ -36,7 +36,7 @@ MACHINE_MODELS = ("scaled", "generic", "ipm")
 def machine_map_for(drive_unit, model: str = "scaled", dc_voltage_v: float | None = None) -> MachineMap:
     """The map the simulations use for a drive unit (axle totals, standard grid).
 
-    ``model="scaled"`` (default): the scaled reference machine of the unit's type (seed 004 eq. 1) with
+    ``model="scaled"`` (default): the scaled reference machine of the unit's type (Rosenberger et al., eq. 1) with
     the unit's peak torque, power and max speed; ``model="generic"``: the generic type map;
     ``model="ipm"``: IPM dq model with parameters derived from the rating at ``dc_voltage_v`` (V, needed),
     envelope capped at the rated power. ``n_machines`` in-wheel machines share the axle torque.

@@ -7,7 +7,7 @@ Losses are normalised on the peak power P and on t = |T|/T_peak, s = omega/omega
                + a_ex t   (EESM rotor excitation)
 
 Coefficients (assumption, chosen so that peak efficiencies are ~96 % PMSM, ~94 % IM, ~95 % EESM,
-typical of 2020 traction machines; seed 004 §2.2.3 uses three such type-specific maps).
+typical of 2020 traction machines; Rosenberger et al. (§2.2.3) use three such type-specific maps).
 """
 
 from __future__ import annotations

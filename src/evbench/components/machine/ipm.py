@@ -1,6 +1,6 @@
-"""Interior permanent-magnet machine (IPM) dq model, seed 001 eqs. 1-4 (steady state).
+"""Interior permanent-magnet machine (IPM) dq model, in-wheel motor study, eqs. 1-4 (steady state).
 
-Equations (reconstructed from the physics; the seed's eqs. 1-4 are not legible in the text):
+Equations (reconstructed from the physics; the paper's eqs. 1-4 are not legible in the text):
 
     omega_e = p omega_m                                                (1)
     v_d = R i_d - omega_e L_q i_q                                      (2)
@@ -461,7 +461,7 @@ def ipm_drive_map(
     n_torque: int = STANDARD_TORQUE_POINTS,
     power_limit_w: float | None = None,
 ) -> MachineMap:
-    """Machine + inverter map (seed 001 Fig. 2: overall efficiency of the electric drive) of one IPM.
+    """Machine + inverter map (in-wheel motor study, Fig. 2: overall efficiency of the electric drive) of one IPM.
 
     The inverter loss (``components.inverter.inverter_loss_w``) is evaluated with the dq point's
     current amplitude, modulation index m = |v| / (V_dc/2) and power factor cos(angle(v) - angle(i)).

@@ -1,13 +1,13 @@
-"""Scaled reference machines (PMSM, IM, EESM) after seed 004 §3.2, eq. 1 (Pries & Hofmann scaling).
+"""Scaled reference machines (PMSM, IM, EESM) after Rosenberger et al., §3.2, eq. 1 (Pries & Hofmann scaling).
 
 A reference machine per type is given by its rating, its active dimensions and masses and a loss model
 with documented coefficients. A machine of peak torque ``T_real`` is obtained by scaling every length of
 the reference by
 
-    lambda = (T_real / T_ref)^(1/3)                                    (seed 004, eq. 1)
+    lambda = (T_real / T_ref)^(1/3)                                    (Rosenberger et al., eq. 1)
 
 Scaling rules (Pries & Hofmann, geometric scaling at constant current density, flux density and
-peripheral speed; seed 004 §3.2 says "the scaling factor is then applied to calculate the rotational
+peripheral speed; Rosenberger et al. (§3.2) say "the scaling factor is then applied to calculate the rotational
 speed and the resulting scaled power"):
 
     torque ~ lambda^3 (air-gap shear stress x rotor volume), speed ~ 1/lambda (constant tip speed),
@@ -32,8 +32,8 @@ Loss model (normalised, per unit of peak power; assumption, physically motivated
 The coefficients below are synthetic, representative of 2020 liquid-cooled traction machines (peak
 efficiency ~97.4 % PMSM, ~94.5 % IM, ~97.0 % EESM, ~95.5 % in-wheel axial flux); they are not the
 data of a specific product.
-The in-wheel reference is an axial-flux PMSM of the EMRAX 228 class that seed 001 uses for its in-wheel
-configuration (its Table I is not legible in the seed text; catalogue-class values, approximate).
+The in-wheel reference is an axial-flux PMSM of the EMRAX 228 class that the in-wheel motor study uses for its in-wheel
+configuration (its Table I is not legible in the paper's text; catalogue-class values, approximate).
 """
 
 from __future__ import annotations
@@ -167,7 +167,7 @@ IN_WHEEL_REFERENCE = ReferenceMachine(
     losses=LossCoefficients(
         a_cu=0.115, k_fw=0.10, a_mag=0.0, a_ex=0.0, a_h=0.0077, a_e=0.0026, a_fr=0.0019, a_wi=0.00008
     ),
-    note="axial-flux PMSM of the EMRAX 228 class (seed 001 in-wheel machine), approximate catalogue values",
+    note="axial-flux PMSM of the EMRAX 228 class (the in-wheel motor study's machine), approximate catalogue values",
 )
 
 
@@ -214,7 +214,7 @@ def normalised_loss(motor_type: str, c: LossCoefficients, t: np.ndarray, s: np.n
 
 @dataclass(frozen=True)
 class ScaledMachine:
-    """One machine scaled from its reference by lambda = (T/T_ref)^(1/3) (seed 004 eq. 1).
+    """One machine scaled from its reference by lambda = (T/T_ref)^(1/3) (Rosenberger et al., eq. 1).
 
     Rating used by the simulations (``peak_*``/``max_speed_radps``) is the drive unit's; the rating the
     pure scaling law gives is kept as ``paper_peak_power_w``/``paper_max_speed_radps`` for comparison.
@@ -291,7 +291,7 @@ def scale_reference(
 ) -> ScaledMachine:
     """Scale the reference machine of ``motor_type`` to ``peak_torque_nm`` (one machine, SI units).
 
-    lambda = (T/T_ref)^(1/3) (seed 004 eq. 1); diameter and length ~ lambda, active mass ~ lambda^3,
+    lambda = (T/T_ref)^(1/3) (Rosenberger et al., eq. 1); diameter and length ~ lambda, active mass ~ lambda^3,
     rotor inertia ~ lambda^5, speed ~ 1/lambda and power ~ lambda^2 (Pries & Hofmann). ``peak_power_w``
     and ``max_speed_radps`` default to the scaling law's values; when given (the real rating) they set
     the envelope, while the geometry still follows from the torque.
@@ -371,7 +371,7 @@ IN_WHEEL_INTEGRATION_MIN_KG = 2.0
 def added_unsprung_mass_kg(drive_unit) -> float:
     """Unsprung mass added per driven wheel by an ``in_wheel`` drive unit, kg (0 for central layouts).
 
-    Machine mass of the scaled in-wheel reference (seed 001: in-wheel machines raise the unsprung
+    Machine mass of the scaled in-wheel reference (the in-wheel motor study: in-wheel machines raise the unsprung
     mass) plus an integration allowance (IN_WHEEL_INTEGRATION_FRAC, assumption).
     """
     if str(drive_unit.layout.value) != "in_wheel":
