@@ -4,6 +4,7 @@ One rule set, used by the longitudinal cycle/acceleration kernels and the handli
 
 - :func:`axle_capacity`: the largest wheel force of an axle at a motor speed (machine envelope scaled by
   the pack voltage, gear ratio, gearbox efficiency, traction limit);
+- :func:`envelope_force_grid`: the drive force envelope of a batch over a speed grid (top speed);
 - :func:`generating_capacity`: the largest regenerative wheel force of all axles (generating envelope);
 - :func:`axle_power`: the DC power an axle draws for a wheel force (gearbox, machine loss map, inverter);
 - :func:`best_split`: the front share of a total wheel force that minimises the DC power (AWD);
@@ -129,6 +130,18 @@ def drive_capacity(front, rear, tmax_tabs, speed_f, speed_r, fz_f, fz_r, mu, v_r
     if rear.present:
         cap += axle_capacity(rear, tmax_tabs, motor_speed(rear, speed_r), fz_r, mu, v_ratio)
     return cap
+
+
+@njit(cache=True, error_model="numpy")
+def envelope_force_grid(ax, tmax_tabs, speeds_mps, out):
+    """Largest total wheel force (N) of every variant of the :class:`AxleArrays` pack ``ax`` at each vehicle
+    speed (m/s) of ``speeds_mps``, at nominal voltage and without a traction limit: ``out[v, j]``."""
+    for v in range(out.shape[0]):
+        front = axle_of(ax, v, FRONT)
+        rear = axle_of(ax, v, REAR)
+        for j in range(speeds_mps.shape[0]):
+            s = speeds_mps[j]
+            out[v, j] = drive_capacity(front, rear, tmax_tabs, s, s, NO_TRACTION_LIMIT_N, NO_TRACTION_LIMIT_N, 1.0, 1.0)
 
 
 @njit(cache=True, inline="always", error_model="numpy")

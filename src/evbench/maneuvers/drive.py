@@ -15,6 +15,7 @@ from typing import ClassVar
 
 import numpy as np
 
+from ..components.drivetrain import envelope_force_grid
 from ..core.errors import InputError
 from ..core.result import Result, Status, clean_json, finite_metrics
 from ..core.units import G_MPS2, J_PER_KWH, KMH_PER_MPS
@@ -375,16 +376,9 @@ def _top_speeds(arr: LongitudinalArrays, settings: lm.LongitudinalSettings) -> t
     v = np.linspace(1.0, 120.0, 2381)  # m/s, 0.05 m/s steps
     f_res = 0.5 * settings.air_density_kgpm3 * veh.cda[:, None] * v**2 + (veh.mass * G_MPS2 * veh.crr)[:, None]
     f_cap = np.zeros((n, v.size))
-    w_cap = np.full(n, np.inf)
-    for ax in range(2):
-        w = v[None, :] / axl.r[:, ax : ax + 1] * axl.gear[:, ax : ax + 1]
-        grid = np.arange(tabs.tmax_tabs.shape[1])
-        tmax = np.stack([np.interp(w[i], grid * axl.w_dx[i, ax], tabs.tmax_tabs[axl.mi[i, ax]]) for i in range(n)])
-        f = tmax * (axl.gear[:, ax] * axl.eta_gb[:, ax] / axl.r[:, ax])[:, None]
-        f[w > axl.w_max[:, ax : ax + 1] * 1.0001] = 0.0
-        f_cap += np.where(axl.has_axle[:, ax : ax + 1], f, 0.0)
-        v_w = np.where(axl.has_axle[:, ax], axl.w_max[:, ax] * axl.r[:, ax] / axl.gear[:, ax], np.inf)
-        w_cap = np.minimum(w_cap, v_w)
+    envelope_force_grid(axl, tabs.tmax_tabs, v, f_cap)  # the kernels' axle envelope, one rule
+    v_w = np.where(axl.has_axle, axl.w_max * axl.r / axl.gear, np.inf)  # speed at each axle's max motor speed
+    w_cap = v_w.min(axis=1)
     ok = f_cap >= f_res
     # highest speed reachable continuously from low speed
     first_bad = np.where((~ok).any(axis=1), (~ok).argmax(axis=1), v.size)
