@@ -10,7 +10,8 @@ chassis adaption, so that they cannot disagree):
   in-wheel machine when there is one), at the wheel centre (height = dynamic tyre radius);
 - sprung axle loads ``m_s,ax = m_ax - 2 m_us,ax``, sprung mass ``m_s = m - 2 (m_us,f + m_us,r)``;
 - sprung CG from the sprung axle loads: ``b_s = L m_s,f / m_s``; height from the moment balance
-  ``h_s = (m h - 2 (m_us,f r_f + m_us,r r_r)) / m_s`` (Angerer et al. 2019, §3.3).
+  ``h_s = (m h - 2 (m_us,f r_f + m_us,r r_r)) / m_s`` (Angerer et al. 2019, §3.3);
+- roll axis through both roll centres; its height under the sprung CG ``h_RA = h_f + (h_r - h_f) a_s / L``.
 """
 
 from __future__ import annotations
@@ -124,6 +125,10 @@ class MassGeometry:
     def sprung_b_m(self) -> float:
         """Sprung-mass CG to the rear axle, m."""
         return self.wheelbase_m * self.sprung_front_kg / self.sprung_mass_kg
+
+    def roll_axis_height_m(self, roll_center_front_m: float, roll_center_rear_m: float) -> float:
+        """Height of the roll axis (the line through both roll centres) under the sprung-mass CG, m."""
+        return roll_center_front_m + (roll_center_rear_m - roll_center_front_m) * self.sprung_a_m / self.wheelbase_m
 
     @property
     def sprung_cg_height_m(self) -> float:

@@ -90,6 +90,9 @@ class DoubleTrackParams(NamedTuple):
     b_m: float  # CG to rear axle
     cg_height_m: float
     sprung_cg_height_m: float
+    sprung_front_kg: float  # sprung load of the front axle
+    sprung_rear_kg: float
+    roll_axis_height_m: float  # roll axis under the sprung CG
     track_f_m: float
     track_r_m: float
     roll_center_f_m: float
@@ -206,8 +209,8 @@ def derivatives_into(x, u, p, tyres, aux, dx):
     ax_lt = x[S_AX_LT]
     ay_lt = x[S_AY_LT]
     L = p.a_m + p.b_m
-    ms_f = p.sprung_mass_kg * p.b_m / L
-    ms_r = p.sprung_mass_kg * p.a_m / L
+    ms_f = p.sprung_front_kg
+    ms_r = p.sprung_rear_kg
     sin_phi, cos_phi = fast_sincos(phi)
     sin_th, cos_th = fast_sincos(th)
     sd_f, cd_f = fast_sincos(u[U_DELTA])
@@ -281,8 +284,7 @@ def derivatives_into(x, u, p, tyres, aux, dx):
     f_drag = 0.5 * p.air_density_kgpm3 * p.cda_m2 * vx * abs(vx)
     ax = (sum_fx - f_drag) / p.mass_kg
     ay = sum_fy / p.mass_kg
-    h_ra = p.roll_center_f_m + (p.roll_center_r_m - p.roll_center_f_m) * p.a_m / L
-    arm = p.sprung_cg_height_m - h_ra
+    arm = p.sprung_cg_height_m - p.roll_axis_height_m
     sin_psi, cos_psi = fast_sincos(psi)
     dx[S_X] = vx * cos_psi - vy * sin_psi
     dx[S_Y] = vx * sin_psi + vy * cos_psi
@@ -416,8 +418,7 @@ def total_energy_j(x: np.ndarray, p: DoubleTrackParams) -> float:
         e += 0.5 * iw * x[S_OMEGA + i] ** 2
         travel = -(x[S_Z] + yi * math.sin(phi) - xi * math.sin(th))
         e += 0.5 * k * travel**2
-    L = p.a_m + p.b_m
-    h_ra = p.roll_center_f_m + (p.roll_center_r_m - p.roll_center_f_m) * p.a_m / L
+    h_ra = p.roll_axis_height_m
     e += 0.5 * (p.arb_f_nm_per_rad + p.arb_r_nm_per_rad) * phi**2
     e += p.sprung_mass_kg * G_MPS2 * (p.sprung_cg_height_m - h_ra) * (math.cos(phi) - 1.0)
     e += p.sprung_mass_kg * G_MPS2 * p.sprung_cg_height_m * (math.cos(th) - 1.0)
@@ -455,6 +456,9 @@ def _from_vehicle(cls, vehicle, tires=None, *, air_density_kgpm3=1.2, rolling_re
         b_m=g.b_m,
         cg_height_m=g.cg_height_m,
         sprung_cg_height_m=g.sprung_cg_height_m,
+        sprung_front_kg=g.sprung_front_kg,
+        sprung_rear_kg=g.sprung_rear_kg,
+        roll_axis_height_m=g.roll_axis_height_m(ch.front.roll_center_height_m, ch.rear.roll_center_height_m),
         track_f_m=g.track_front_m,
         track_r_m=g.track_rear_m,
         roll_center_f_m=ch.front.roll_center_height_m,

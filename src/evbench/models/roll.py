@@ -8,7 +8,8 @@ and the battery-placement study: one rule for all.
   roll-centre (link) share of the load transfer (eq. 18);
 - axle roll stiffness = suspension and tyre in series (eq. 20), total = front + rear;
 - roll gradient from the moment balance with the gravity term (eqs. 21-23):
-  ``grad = m_s (h_s - h_RC) / (c - m_s g (h_s - h_RC))``, with ``h_RC`` the mean roll-centre height.
+  ``grad = m_s (h_s - h_RA) / (c - m_s g (h_s - h_RA))``, with ``h_RA`` the roll-axis height under the sprung
+  CG (:meth:`MassGeometry.roll_axis_height_m`, the rule the double-track model uses too).
 """
 
 from __future__ import annotations
@@ -43,7 +44,7 @@ def roll_stiffness_budget(vehicle, roll_center_height_m: float | None = None) ->
         k_s = susp.spring_roll_stiffness(a.spring_rate_n_per_m, track) + a.anti_roll_bar_nm_per_rad  # eq. 19
         k_t = 0.5 * a.tire_vertical_stiffness_n_per_m * track**2 * arm / h_s  # eq. 18
         out[f"susp_{key}"], out[f"tire_{key}"], out[f"axle_{key}"] = k_s, k_t, series(k_s, k_t)  # eq. 20
-    h_rc = 0.5 * (ch.front.roll_center_height_m + ch.rear.roll_center_height_m)
+    h_rc = g.roll_axis_height_m(ch.front.roll_center_height_m, ch.rear.roll_center_height_m)
     if roll_center_height_m is not None:
         h_rc = roll_center_height_m
     arm = h_s - h_rc
