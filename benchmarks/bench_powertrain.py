@@ -50,6 +50,6 @@ def cases() -> list[Case]:
             repeats=9,
             note=f"target = 5 x simple ({t_simple * 1e3:.2f} ms)",
         ),
-        Case("charge 10-80 % seed eq. 2", lambda: charge_seed(vehicle)),
+        Case("charge 10-80 %, Rosenberger et al. eq. 2", lambda: charge_seed(vehicle)),
         Case("charge 10-80 % pack-ECM CC-CV (1 s steps)", lambda: charge_ecm(vehicle)),
     ]

@@ -18,6 +18,8 @@ from harness import run_case  # noqa: E402
 def _fmt(s: float | None) -> str:
     if s is None:
         return "-"
+    if s < 1e-3:
+        return f"{s * 1e6:.1f} µs"
     return f"{s * 1e3:.2f} ms" if s < 1 else f"{s:.2f} s"
 
 
