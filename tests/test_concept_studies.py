@@ -16,6 +16,7 @@ import evbench
 from evbench.cli import app
 from evbench.concepts import battery_placement, ev_conversion, in_wheel
 from evbench.concepts.parameter_adaption import TOLERANCE_PCT, run_parameter_adaption
+from evbench.core.result import Status
 from evbench.design.chassis_adaption import DesignTargets
 from evbench.models.quasi_static import steady_state_cornering
 
@@ -167,5 +168,5 @@ def test_ev_conversion_study(monkeypatch):
 def test_quasi_static_limit_is_reported_not_nan():
     v = evbench.load_vehicle("peugeot_e208_2020")
     c = steady_state_cornering(v, np.arange(0.5, 20.0, 0.5))
-    assert c.status == "limit reached" and 5.0 < c.max_lateral_accel_mps2 < 12.0
+    assert c.status == Status.LIMITED and "not reachable" in c.message and 5.0 < c.max_lateral_accel_mps2 < 12.0
     assert np.all(np.isfinite(c.steering_wheel_angle_rad))

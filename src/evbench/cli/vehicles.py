@@ -54,14 +54,14 @@ def register(app: typer.Typer) -> None:
         yaml_: Annotated[bool, typer.Option("--yaml", help="print a complete vehicle YAML file")] = False,
     ) -> None:
         """Show all parameters of a vehicle; estimated values are marked with how they were obtained."""
-        import yaml
         from rich.table import Table
 
+        from ..core.yaml_io import dump_yaml
         from ..params import load_vehicle, vehicle_to_dict
 
         v = load_vehicle(vehicle, specs=specs)
         if yaml_:
-            typer.echo(yaml.safe_dump(vehicle_to_dict(v), sort_keys=False))
+            typer.echo(dump_yaml(vehicle_to_dict(v)))
             return
         if json_:
             print_json({"vehicle": v.model_dump(mode="json")})

@@ -221,8 +221,8 @@ def _configuration(name: str, adaptive: bool, vehicle: Vehicle, tires, model: St
             zeros,
             np.zeros((zeros.size, 4)),
             float(ramp.metrics.get("max_lateral_accel_mps2", 0.0)),
-            str(ramp.status) if ramp.ok else ramp.message,
-            "; ".join(ramp.notes),
+            ramp.status,
+            "; ".join(m for m in (ramp.message, *ramp.notes) if m),
         )
         sweep = SineSweep(speed_kmh=SWEEP_SPEED_MPS * KMH_PER_MPS).run(vehicle)
         f = np.asarray(sweep.extra.get("frequency_hz", SWEEP_FREQUENCIES_HZ[:1]))

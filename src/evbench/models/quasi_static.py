@@ -27,6 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..core.result import Status
 from ..core.units import G_MPS2
 from ..params.vehicle import Vehicle
 from .body import MassGeometry
@@ -52,7 +53,7 @@ class SteadyStateCurve:
     slip_angle_rear_rad: np.ndarray
     wheel_load_n: np.ndarray  # (n, 4) FL, FR, RL, RR in a left turn (left = inner)
     max_lateral_accel_mps2: float
-    status: str
+    status: Status  # OK, or LIMITED when the tyres' limit ends the curve early
     message: str
 
     @property
@@ -147,7 +148,7 @@ def steady_state_cornering(
 ) -> SteadyStateCurve:
     """Quasi-static constant-radius cornering (left turn) of ``vehicle`` at each lateral acceleration (m/s^2).
 
-    Beyond the tyres' limit the curve ends (``status`` 'limit reached' with the acceleration); never NaN
+    Beyond the tyres' limit the curve ends (``status`` LIMITED, ``message`` names the acceleration); never NaN
     in the returned channels.
     """
     from ..components.tire import tires_for_vehicle
@@ -171,9 +172,9 @@ def steady_state_cornering(
     n_ok = int(np.argmin(ok)) if not ok.all() else ok.size
     sl = slice(0, n_ok)
     delta = L / radius_m + alpha["front"] - alpha["rear"] - steer_roll["front"] + steer_roll["rear"]
-    status, msg = ("ok", "")
+    status, msg = (Status.OK, "")
     if n_ok < ay.size:
-        status, msg = "limit reached", f"steady state not reachable above a_y = {ay[max(n_ok - 1, 0)]:.2f} m/s^2"
+        status, msg = Status.LIMITED, f"steady state not reachable above a_y = {ay[max(n_ok - 1, 0)]:.2f} m/s^2"
     loads = np.stack([fz["front"][0], fz["front"][1], fz["rear"][0], fz["rear"][1]], axis=1)
     return SteadyStateCurve(
         name=name or vehicle.id,

@@ -14,12 +14,11 @@ from functools import cache
 from pathlib import Path
 from typing import Any
 
-import yaml
 from pydantic import ValidationError
 
 from ..core.errors import InputError
 from ..core.units import J_PER_KWH, KMH_PER_MPS, RADPS_PER_RPM, to_si_key
-from ..core.yaml_io import read_yaml
+from ..core.yaml_io import dump_yaml, read_yaml
 from ..data.registry import data_path, names
 from .base import validation_error_to_input_error
 from .spec_sheet import read_spec_sheet, vehicle_from_spec
@@ -106,7 +105,7 @@ def vehicle_to_dict(vehicle: Vehicle) -> dict[str, Any]:
 
 def write_vehicle_file(vehicle: Vehicle, path: str | Path) -> None:
     """Write a complete ``vehicle:`` YAML file that reads back to the same vehicle."""
-    Path(path).write_text(yaml.safe_dump(vehicle_to_dict(vehicle), sort_keys=False), encoding="utf-8")
+    Path(path).write_text(dump_yaml(vehicle_to_dict(vehicle)), encoding="utf-8")
 
 
 @cache

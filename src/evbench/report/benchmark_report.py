@@ -243,7 +243,7 @@ def _swaps_table(ex) -> str:
         return ""
     rows = "".join(
         f"<tr><td class='l'>{_esc(s.parameter)}</td><td class='l'>{_esc(_kv(s.to_json()['reference']))}</td>"
-        f"<td class='l'>{_esc(_kv(s.to_json()['real']))}</td><td class='l'>{_esc(s.status)}</td></tr>"
+        f"<td class='l'>{_esc(_kv(s.to_json()['real']))}</td><td class='l'>{_esc(s.message or str(s.status))}</td></tr>"
         for s in ex.swaps
     )
     return (

@@ -146,7 +146,3 @@ class DesignReport(Result):
             "targets": self.targets.model_dump(),
         }
         return clean_json(out)
-
-    def to_dict(self) -> dict:
-        """Deprecated alias of :meth:`to_json`."""
-        return self.to_json()

@@ -68,10 +68,6 @@ class MassModelFit(Result):
         columns = zip(names, self.coefficients, self.std_errors, self.t_values, self.p_values, strict=True)
         return [{"term": n, "value": c, "std_error": s, "t": t, "p": p} for n, c, s, t, p in columns]
 
-    def table(self) -> list[dict[str, float | str]]:
-        """Deprecated alias of :meth:`coefficient_rows`."""
-        return self.coefficient_rows()
-
     @property
     def metrics(self) -> dict[str, float]:
         """Fit statistics: R², adjusted R², F and its p value, number of vehicles."""

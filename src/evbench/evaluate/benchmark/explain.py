@@ -149,7 +149,9 @@ def _swapped_metrics(
     try:
         veh = sim.sim_vehicle.with_changes(swap.changes)
     except (EvbenchError, ValueError) as exc:
-        return replace(swap, status=f"swap not valid on its own: {str(exc).splitlines()[0]}"), None
+        return replace(
+            swap, status=Status.FAILED, message=f"swap not valid on its own: {str(exc).splitlines()[0]}"
+        ), None
     context = EvaluationContext.resolve(veh, settings, None)
     values: dict[str, float] = {}
     fails: list[str] = []
@@ -157,7 +159,7 @@ def _swapped_metrics(
         ev = evaluate(veh, settings.for_provider(p), context)
         values |= ev.metrics
         fails += [f"{k}: {m}" for k, m in ev.failures.items()]
-    return replace(swap, status="; ".join(fails) or "ok"), values
+    return replace(swap, status=Status.FAILED if fails else Status.OK, message="; ".join(fails)), values
 
 
 def _criterion_explanation(

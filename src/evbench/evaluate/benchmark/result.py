@@ -83,15 +83,16 @@ class ParameterSwap:
     """One parameter group that differs between the real car and its reference model.
 
     ``changes``: dotted path -> the real car's value (what ``Vehicle.with_changes`` gets); ``reference``
-    and ``real``: the values of both cars for display; ``status``: ``ok``, or why the swapped reference
-    model could not be evaluated.
+    and ``real``: the values of both cars for display; ``status``: ``ok``, or ``failed`` with ``message``
+    saying why the swapped reference model could not be evaluated.
     """
 
     parameter: str
     changes: dict[str, object]
     reference: dict[str, object]
     real: dict[str, object]
-    status: str = "ok"
+    status: Status = Status.OK
+    message: str = ""
 
     def to_json(self) -> dict:
         """JSON object of one swap (values to 6 significant digits)."""
@@ -99,7 +100,8 @@ class ParameterSwap:
             "parameter": self.parameter,
             "reference": {k: _display(v) for k, v in self.reference.items()},
             "real": {k: _display(v) for k, v in self.real.items()},
-            "status": self.status,
+            "status": str(self.status),
+            **({"message": self.message} if self.message else {}),
         }
 
 

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...control.driver import path_from_points
-from ...core.units import KMH_PER_MPS
+from ...core.units import G_MPS2, KMH_PER_MPS
 from .common import run, speed_coast, speed_constant, speed_track, steer_fishhook, steer_path, steer_table
 from .result import HandlingResult
 from .setup import as_setup
@@ -208,7 +208,7 @@ class Fishhook:
         raw = run(setup, 8.5, steer_table(t, [0.0, 0.0, rate * 8.0]), speed_constant(v), v)
         r = HandlingResult.from_kernel("sis", setup, raw)
         ay = r.channels["lateral_accel_mps2"]
-        idx = np.nonzero(ay >= 0.3 * 9.80665)[0]
+        idx = np.nonzero(ay >= 0.3 * G_MPS2)[0]
         if not idx.size:
             return math.nan
         return float(r.steering_wheel_rad[idx[0]])

@@ -121,10 +121,6 @@ class HandlingResult(Result):
             out["notes"] = list(self.notes)
         return clean_json(out)
 
-    def summary(self) -> dict:
-        """Deprecated alias of :meth:`to_json`."""
-        return self.to_json()
-
 
 class SteadyStateResult(HandlingResult):
     """Handling result of ISO 4138 with the quasi-steady curves in ``extra['curves']``."""
