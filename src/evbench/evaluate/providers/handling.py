@@ -43,7 +43,7 @@ def handling_metrics(
     out["fishhook_peak_roll_deg"] = fish.metrics.get("fishhook_peak_roll_deg")
     # 1 = the fishhook ran to its end; 0 = it ended early (spin, divergence): then the peak roll is the
     # peak up to that moment (the manoeuvre's status says why and when)
-    out["fishhook_completed"] = 1.0 if fish.status == "ok" else 0.0
+    out["fishhook_completed"] = 1.0 if fish.ok else 0.0
     return out
 
 

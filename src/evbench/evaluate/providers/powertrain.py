@@ -28,7 +28,7 @@ def powertrain_metrics(
     check_battery_voltage(vehicle.battery, vehicle.id)
     out: dict[str, float] = {"charge_10_80_min": charge_seed(vehicle).minutes}
     ecm = charge_ecm(vehicle)
-    if ecm.status != "ok":
+    if not ecm.ok:
         raise SimulationError(f"{vehicle.id}: ECM charge failed: {ecm.message}")
     out["charge_10_80_min_ecm"] = ecm.minutes
     out["motor_peak_efficiency"] = max(machine_map_for(du).peak_efficiency() for du in vehicle.drive_units)
