@@ -12,12 +12,13 @@ def lazy_attributes(
     namespace: dict[str, Any], names: Mapping[str, str]
 ) -> tuple[Callable[[str], Any], Callable[[], list[str]]]:
     """``(__getattr__, __dir__)`` for the package whose ``globals()`` is ``namespace``; its attribute ``name``
-    lives in the module ``names[name]`` (imported when the attribute is first asked for)."""
+    lives in the module ``names[name]`` (imported when the attribute is first asked for; a name starting with
+    ``.`` is relative to the package)."""
     package = namespace["__name__"]
 
     def __getattr__(name: str) -> Any:
         if name in names:
-            return getattr(import_module(names[name]), name)
+            return getattr(import_module(names[name], package), name)
         raise AttributeError(f"module {package!r} has no attribute {name!r}")
 
     def __dir__() -> list[str]:

@@ -6,8 +6,7 @@ camber_rad=0.0)`` returns Fx, Fy, Mz in the ISO W-axis convention (positive slip
 
 from __future__ import annotations
 
-from importlib import import_module
-from typing import Any
+from ...core.lazy import lazy_attributes
 
 _LAZY = {
     "MFCoefficients": "coefficients",
@@ -36,11 +35,8 @@ _LAZY = {
 }
 
 
-def __getattr__(name: str) -> Any:
-    # names load on first use, so that importing the tyre size parser does not import numba
-    if name in _LAZY:
-        return getattr(import_module(f"{__name__}.{_LAZY[name]}"), name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+# names load on first use, so that importing the tyre size parser does not import numba
+__getattr__, __dir__ = lazy_attributes(globals(), {name: f".{module}" for name, module in _LAZY.items()})
 
 
 __all__ = sorted(_LAZY)

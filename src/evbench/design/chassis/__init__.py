@@ -45,7 +45,7 @@ model), composed by :func:`.design.design_chassis`. Summary of the reconstructio
 
 from __future__ import annotations
 
-from importlib import import_module
+from ...core.lazy import lazy_attributes
 
 _EXPORTS = {
     "DESIGNED_NOTE": "targets",
@@ -77,7 +77,4 @@ _EXPORTS = {
 __all__ = sorted(_EXPORTS)
 
 
-def __getattr__(name: str):
-    if name not in _EXPORTS:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    return getattr(import_module(f".{_EXPORTS[name]}", __name__), name)
+__getattr__, __dir__ = lazy_attributes(globals(), {name: f".{module}" for name, module in _EXPORTS.items()})

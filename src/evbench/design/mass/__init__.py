@@ -4,7 +4,7 @@ the reference vehicle (:mod:`.model`, Rosenberger et al.) and the component roll
 
 from __future__ import annotations
 
-from importlib import import_module
+from ...core.lazy import lazy_attributes
 
 _EXPORTS = {
     "CELL_TO_PACK_MASS_RATIO": "rules",
@@ -31,7 +31,4 @@ _EXPORTS = {
 __all__ = sorted(_EXPORTS)
 
 
-def __getattr__(name: str):
-    if name not in _EXPORTS:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    return getattr(import_module(f".{_EXPORTS[name]}", __name__), name)
+__getattr__, __dir__ = lazy_attributes(globals(), {name: f".{module}" for name, module in _EXPORTS.items()})

@@ -6,7 +6,7 @@ Main entry point: :func:`package` (vehicle -> :class:`Package`). Names are re-ex
 
 from __future__ import annotations
 
-from importlib import import_module
+from ...core.lazy import lazy_attributes
 
 _EXPORTS = {
     "PackageFactorFit": "calibration",
@@ -28,7 +28,4 @@ _EXPORTS = {
 __all__ = sorted(_EXPORTS)
 
 
-def __getattr__(name: str):
-    if name not in _EXPORTS:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    return getattr(import_module(f".{_EXPORTS[name]}", __name__), name)
+__getattr__, __dir__ = lazy_attributes(globals(), {name: f".{module}" for name, module in _EXPORTS.items()})
