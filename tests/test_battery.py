@@ -88,18 +88,7 @@ def test_energy_balance_full_discharge_and_charge():
 
 def test_pack_power_step_delivers_requested_power():
     e = pack_ecm(evbench.load_vehicle("tesla_m3_srp_2021").battery)
-    args = (
-        e.soc_grid,
-        e.ocv_cell_v,
-        e.r0_cell_ohm,
-        e.r1_cell_ohm,
-        e.tau1_s,
-        e.r2_cell_ohm,
-        e.tau2_s,
-        float(e.cells_series),
-        float(e.cells_parallel),
-        e.capacity_cell_c,
-    )
+    args = e.step_args()
     for p in (-80e3, 0.0, 50e3, 200e3):
         cur, v_t, soc, v1, v2, loss, p_del = pack_power_step(p, 0.6, 0.0, 0.0, 1.0, *args)
         assert p_del == pytest.approx(p)

@@ -156,6 +156,22 @@ class PackEcm(NamedTuple):
     i_cell_max_discharge_a: float
     i_cell_max_charge_a: float
 
+    def step_args(self) -> tuple:
+        """The cell and pack arguments of :func:`pack_power_step` after ``dt_s``, in its order (``soc_grid`` ...
+        ``q_c``)."""
+        return (
+            self.soc_grid,
+            self.ocv_cell_v,
+            self.r0_cell_ohm,
+            self.r1_cell_ohm,
+            self.tau1_s,
+            self.r2_cell_ohm,
+            self.tau2_s,
+            float(self.cells_series),
+            float(self.cells_parallel),
+            self.capacity_cell_c,
+        )
+
 
 def cell_ecm(chemistry: str, capacity_ah: float, cells_series: int = 1, cells_parallel: int = 1) -> PackEcm:
     """ECM of a cell of ``chemistry`` and ``capacity_ah`` (Ah) in an n_s x n_p pack."""
@@ -408,25 +424,8 @@ class BatteryPack:
             raise InputError("time_s must be an increasing 1-D array with >= 2 points", field="time_s")
         if not 0.0 <= soc0 <= 1.0:
             raise InputError(f"soc0 = {soc0} outside 0-1", field="soc0")
-        e = self.ecm
         out = np.zeros((len(t), len(PACK_CHANNELS)))
-        _simulate(
-            mode,
-            t,
-            uu,
-            float(soc0),
-            e.soc_grid,
-            e.ocv_cell_v,
-            e.r0_cell_ohm,
-            e.r1_cell_ohm,
-            e.tau1_s,
-            e.r2_cell_ohm,
-            e.tau2_s,
-            float(e.cells_series),
-            float(e.cells_parallel),
-            e.capacity_cell_c,
-            out,
-        )
+        _simulate(mode, t, uu, float(soc0), *self.ecm.step_args(), out)
         return PackResult(t, {name: out[:, i].copy() for i, name in enumerate(PACK_CHANNELS)})
 
     def simulate_current(self, time_s, current_a, soc0: float = 0.9) -> PackResult:

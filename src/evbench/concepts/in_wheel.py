@@ -157,9 +157,7 @@ class InWheelResult(Result):
 
     def handling_status(self) -> dict[str, str]:
         """Status of each double-track run ('ok' or why it ended)."""
-        return {
-            f"{c}/{k}": str(r.status) if r.ok else r.message for c, d in self.handling.items() for k, r in d.items()
-        }
+        return {f"{c}/{k}": r.outcome for c, d in self.handling.items() for k, r in d.items()}
 
     def to_dataframe(self):
         """One row per case."""

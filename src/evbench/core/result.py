@@ -82,6 +82,11 @@ class Result:
         return self.status == Status.OK
 
     @property
+    def outcome(self) -> str:
+        """``"ok"``, or the message (the status when there is none) of a result that is not ok."""
+        return str(self.status) if self.ok else (self.message or str(self.status))
+
+    @property
     def metrics(self) -> dict[str, float]:
         """Scalar results (finite floats)."""
         raise NotImplementedError(f"{type(self).__name__} has no metrics")

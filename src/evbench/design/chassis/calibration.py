@@ -40,7 +40,7 @@ def _measure(v: Vehicle, tires) -> tuple[float, float] | str:
     """(understeer, roll gradient) in rad per m/s^2 from one ramp steer, or the failure status."""
     res = RampSteer().run(v if tires is None else setup_for(v, tires))
     if not res.ok or "understeer_gradient_deg_per_g" not in res.metrics:
-        return res.message or str(res.status)
+        return res.outcome
     ku = math.radians(res.metrics["understeer_gradient_deg_per_g"]) / G_MPS2
     return ku, math.radians(res.metrics["roll_gradient_deg_per_g"]) / G_MPS2
 
