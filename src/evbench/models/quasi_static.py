@@ -23,6 +23,12 @@ radius (ISO 4138 constant-radius variant), it solves the steady state algebraica
 The understeer gradient is the least-squares slope of (delta - l/R) over the linear range
 a_y <= ``LINEAR_RANGE_MPS2`` (Angerer et al. (2019), Fig. 3: curves compared up to 5 m/s^2;
 ISO 4138 linear range).
+
+``speed_kmh`` / ``speed_mps``: the same steady states at the condition of the ISO 4138 constant-speed test
+(the double track's ramp steer, 100 km/h), with exact angles and the second-order terms that the circle
+leaves out (:mod:`evbench.models.quasi_static_speed`: pitch from the sideslip's forward acceleration, the
+steered wheels' forces turned by the steer angle). The default stays the circle: it is the condition of
+the chassis adaption's calibration (Angerer et al. 2019).
 """
 
 from __future__ import annotations
@@ -32,10 +38,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..core.arguments import check_finite
+from ..core.errors import InputError
 from ..core.result import Status
-from ..core.units import G_MPS2
+from ..core.units import G_MPS2, KMH_PER_MPS
 from ..params.vehicle import Vehicle
 from .body import MassGeometry
+from . import quasi_static_speed as qss
 from .roll import roll_stiffness_budget
 
 LINEAR_RANGE_MPS2 = 4.0  # upper end of the linear range used for the gradients
@@ -62,13 +71,15 @@ class SteadyStateCurve:
     max_lateral_accel_mps2: float
     status: Status  # OK, or LIMITED when the tyres' limit ends the curve early
     message: str
+    # constant-speed test: L r / v_x per point (None on a circle, where l/R is constant)
+    kinematic_steer_rad: np.ndarray | None = None
 
     @property
     def understeer_gradient_rad_per_mps2(self) -> float:
         """Slope of the road-wheel angle beyond Ackermann over the linear range, rad/(m/s^2)."""
         ay = self.lateral_accel_mps2
         sel = (ay >= LINEAR_RANGE_START_MPS2 - 1e-9) & (ay <= LINEAR_RANGE_MPS2 + 1e-9)
-        excess = self.road_wheel_angle_rad - 0.0  # l/R is constant on a constant radius: slope unaffected
+        excess = self.road_wheel_angle_rad - (0.0 if self.kinematic_steer_rad is None else self.kinematic_steer_rad)
         return float(np.polyfit(ay[sel], excess[sel], 1)[0])
 
     @property
@@ -179,14 +190,20 @@ def _axle_state(vehicle, g: MassGeometry, budget: dict, axle: str, ay: np.ndarra
 TERMS = ("load_transfer", "camber", "aligning_moments", "rolling_resistance", "roll_steer")
 
 
-def solve_steady_state(vehicle: Vehicle, tyre: dict, ay: np.ndarray, terms=TERMS) -> dict:
+def solve_steady_state(
+    vehicle: Vehicle, tyre: dict, ay: np.ndarray, terms=TERMS, *, speed_mps: float | None = None
+) -> dict:
     """Axle slip angles (rad), roll steer (rad), wheel loads (N) and axle aligning moments (N m) at the
-    lateral accelerations ``ay`` (m/s^2, left turn), with the effects named in ``terms`` (default: all).
+    lateral accelerations ``ay`` (m/s^2, left turn), with the effects named in ``terms`` (default: all of
+    :data:`TERMS`).
 
     Without ``load_transfer`` every wheel keeps its static load; without ``camber`` the wheels stay upright;
     without ``aligning_moments`` or ``rolling_resistance`` their yaw moments are left out of the balance;
-    without ``roll_steer`` the toe gain is ignored. Keys: ``alpha``, ``steer_roll``, ``fz`` ((inner, outer)
-    per axle), ``mz`` (per axle), ``phi`` (roll angle, rad).
+    without ``roll_steer`` the toe gain is ignored. ``speed_mps``: the steady states of the constant-speed
+    test at that speed (m/s) instead of small angles on a circle, adding the keys ``delta`` (road-wheel
+    angle, rad), ``kinematic`` (L r / v_x, rad), ``ax`` (a_x = -r v_y, m/s^2) and ``drive_n``; only then
+    can ``terms`` hold :data:`SECOND_ORDER_TERMS` (see :mod:`~evbench.models.quasi_static_speed`). Keys:
+    ``alpha``, ``steer_roll``, ``fz`` ((inner, outer) per axle), ``mz`` (per axle), ``phi`` (roll, rad).
     """
     g = MassGeometry.from_vehicle(vehicle)
     m, L, m_s = g.mass_kg, g.wheelbase_m, g.sprung_mass_kg
@@ -210,18 +227,31 @@ def solve_steady_state(vehicle: Vehicle, tyre: dict, ay: np.ndarray, terms=TERMS
         f_rr = vehicle.tires.rolling_resistance_coefficient
         for ax in ("front", "rear"):
             m_rr = m_rr + rolling_resistance_yaw_moment_nm(f_rr, g.track_m(ax), 0.5 * (fz[ax][1] - fz[ax][0]))
+    test = None if speed_mps is None else qss.ConstantSpeed(vehicle, g, float(speed_mps), ay, terms)
+    if test is None and set(terms) & set(qss.SECOND_ORDER_TERMS):
+        raise InputError(f"terms {qss.SECOND_ORDER_TERMS} need the test speed", field="speed_mps")
+    n_iter = ALIGNING_ITERATIONS if "aligning_moments" in terms else 1
     mz = np.zeros_like(ay)
-    for _ in range(ALIGNING_ITERATIONS if "aligning_moments" in terms else 1):
-        # yaw balance with the tyres' aligning moments and the rolling resistance:
-        # F_yf a - F_yr b + M_z + M_rr = 0, F_yf + F_yr = m a_y
-        axle_force = {"front": (m * ay * g.b_m - mz - m_rr) / L, "rear": (m * ay * g.a_m + mz + m_rr) / L}
+    for _ in range(n_iter if test is None else qss.ITERATIONS):
+        # yaw balance with the tyres' aligning moments and the rolling resistance (and at the test speed the
+        # second-order terms): F_yf a - F_yr b + M_z + M_rr (+ M_steered) = 0, F_yf + F_yr = m a_y
+        m_2 = 0.0 if test is None else test.yaw_moment_nm
+        axle_force = {"front": (m * ay * g.b_m - mz - m_rr - m_2) / L, "rear": (m * ay * g.a_m + mz + m_rr + m_2) / L}
+        loads = fz if test is None else test.loads(fz)
+        if test is not None:
+            axle_force["front"] = test.front_tyre_force_n(axle_force["front"])
         for axle in ("front", "rear"):
-            fi, fo = fz[axle]
+            fi, fo = loads[axle]
             alpha[axle] = _axle_slip(tyre[axle], fo, fi, axle_force[axle], camber[axle])
-            mz_axle[axle] = _axle_mz(tyre[axle], *fz[axle], alpha[axle], camber[axle])
+            mz_axle[axle] = _axle_mz(tyre[axle], *loads[axle], alpha[axle], camber[axle])
         if "aligning_moments" in terms:
             mz = mz_axle["front"] + mz_axle["rear"]
-    return {"alpha": alpha, "steer_roll": steer_roll, "fz": fz, "mz": mz_axle, "phi": phi}
+        if test is not None:
+            test.update(tyre["front"], loads, alpha, steer_roll, camber["front"])
+    out = {"alpha": alpha, "steer_roll": steer_roll, "fz": fz if test is None else loads, "mz": mz_axle, "phi": phi}
+    if test is not None:
+        out.update(test.channels())
+    return out
 
 
 def steady_state_cornering(
@@ -231,20 +261,32 @@ def steady_state_cornering(
     radius_m: float = DEFAULT_RADIUS_M,
     tires=None,
     name: str | None = None,
+    speed_kmh: float | None = None,
 ) -> SteadyStateCurve:
     """Quasi-static constant-radius cornering (left turn) of ``vehicle`` at each lateral acceleration (m/s^2).
 
-    Beyond the tyres' limit the curve ends (``status`` LIMITED, ``message`` names the acceleration); never NaN
-    in the returned channels.
+    ``speed_kmh``: instead the ISO 4138 constant-speed test at that speed (km/h; the ramp steer's is
+    :data:`~evbench.models.quasi_static_speed.ISO_4138_SPEED_KMH`), with exact angles and the terms of
+    :data:`~evbench.models.quasi_static_speed.SECOND_ORDER_TERMS` (``radius_m`` unused, ``radius_m`` of the
+    curve NaN, ``kinematic_steer_rad`` = L r / v_x subtracted by the gradient). Beyond the tyres' limit the
+    curve ends (``status`` LIMITED, ``message`` names the acceleration); never NaN in the returned channels.
     """
     ay = np.arange(0.25, 12.01, 0.25) if lateral_accel_mps2 is None else np.asarray(lateral_accel_mps2, float)
-    st = solve_steady_state(vehicle, symmetric_tyres(vehicle, tires), ay)
+    speed = None
+    if speed_kmh is not None:
+        check_finite("speed_kmh", speed_kmh, "> 0")
+        speed = speed_kmh / KMH_PER_MPS
+    terms = TERMS if speed is None else (*TERMS, *qss.SECOND_ORDER_TERMS)
+    st = solve_steady_state(vehicle, symmetric_tyres(vehicle, tires), ay, terms, speed_mps=speed)
     alpha, steer_roll, fz, phi = st["alpha"], st["steer_roll"], st["fz"], st["phi"]
     L = vehicle.dimensions.wheelbase_m
     ok = np.isfinite(alpha["front"]) & np.isfinite(alpha["rear"])
     n_ok = int(np.argmin(ok)) if not ok.all() else ok.size
     sl = slice(0, n_ok)
-    delta = L / radius_m + alpha["front"] - alpha["rear"] - steer_roll["front"] + steer_roll["rear"]
+    if speed is None:
+        delta = L / radius_m + alpha["front"] - alpha["rear"] - steer_roll["front"] + steer_roll["rear"]
+    else:
+        delta, radius_m = st["delta"], math.nan
     status, msg = (Status.OK, "")
     if n_ok < ay.size:
         status, msg = Status.LIMITED, f"steady state not reachable above a_y = {ay[max(n_ok - 1, 0)]:.2f} m/s^2"
@@ -262,6 +304,7 @@ def steady_state_cornering(
         max_lateral_accel_mps2=float(ay[n_ok - 1]) if n_ok else 0.0,
         status=status,
         message=msg,
+        kinematic_steer_rad=None if speed is None else st["kinematic"][sl],
     )
 
 

@@ -15,7 +15,16 @@ the same lateral-acceleration grid and with the same least-squares slope (0.5-4 
    wheels drag more);
 6. ``roll_steer``: toe change per suspension travel.
 
-The sum of 1-6 equals the design model's gradient (checked by a test). Terms the models do not contain are
+The sum of 1-6 equals the design model's gradient (checked by a test). With ``speed_kmh`` (the ISO 4138
+constant-speed test, 100 km/h: :data:`evbench.models.quasi_static_speed.ISO_4138_SPEED_KMH`) every term is
+evaluated at that speed instead of on the 100 m circle, with exact angles, and two more follow
+(:mod:`evbench.models.quasi_static_speed`):
+
+7. ``sideslip_pitch``: the load transfer m h a_x / L from the sideslip's forward acceleration a_x = -r v_y;
+8. ``steered_wheel_forces``: the front wheels' side and drive forces turned by the steer angle.
+
+That is the condition the double track's test is run at; the design model's own condition (the chassis
+adaption's, after Angerer et al. 2019) stays the circle. Terms the models do not contain are
 given as closed forms beside them, with the coefficient stated by the caller:
 
 * ``sat_compliance_steer``: each wheel steers by c_at M_z, where M_z is its aligning moment (Bundorf and
@@ -33,11 +42,14 @@ import math
 
 import numpy as np
 
-from ...core.units import G_MPS2
+from ...core.arguments import check_finite
+from ...core.units import G_MPS2, KMH_PER_MPS
 from ...models import quasi_static as qs
+from ...models import quasi_static_speed as qss
 from ...models.body import MassGeometry
 
 TERMS = ("axle_loads_and_tyres", *qs.TERMS)
+TEST_TERMS = (*TERMS, *qss.SECOND_ORDER_TERMS)  # at the test speed
 _AY = np.arange(qs.LINEAR_RANGE_START_MPS2, qs.LINEAR_RANGE_MPS2 + 1e-9, 0.25)
 
 
@@ -46,9 +58,17 @@ def _slope(y: np.ndarray) -> float:
 
 
 def understeer_budget(
-    vehicle, tires=None, *, sat_compliance_rad_per_nm: float = 0.0, target_rad_per_mps2: float | None = None
+    vehicle,
+    tires=None,
+    *,
+    sat_compliance_rad_per_nm: float = 0.0,
+    target_rad_per_mps2: float | None = None,
+    speed_kmh: float | None = None,
 ) -> dict[str, float]:
     """Terms of the linear understeer gradient of ``vehicle`` (rad per m/s^2, see the module doc).
+
+    ``speed_kmh``: evaluated at the constant-speed test's condition (km/h), with the terms of
+    :data:`TEST_TERMS`; None = the design model's circle (:data:`TERMS`).
 
     ``sat_compliance_rad_per_nm``: toe change per aligning moment on one wheel (rad/(N m)) for the closed-form
     SAT compliance term (0 = not evaluated). ``target_rad_per_mps2``: gradient for which the needed front
@@ -58,10 +78,17 @@ def understeer_budget(
     g = MassGeometry.from_vehicle(vehicle)
     out: dict[str, float] = {}
     previous = 0.0
-    for n, term in enumerate(TERMS):
-        st = qs.solve_steady_state(vehicle, tyre, _AY, qs.TERMS[:n])
+    if speed_kmh is not None:
+        check_finite("speed_kmh", speed_kmh, "> 0")
+    speed = None if speed_kmh is None else speed_kmh / KMH_PER_MPS
+    model_terms = qs.TERMS if speed is None else (*qs.TERMS, *qss.SECOND_ORDER_TERMS)
+    for n, term in enumerate(TERMS if speed is None else TEST_TERMS):
+        st = qs.solve_steady_state(vehicle, tyre, _AY, model_terms[:n], speed_mps=speed)
         alpha, steer = st["alpha"], st["steer_roll"]
-        total = _slope(alpha["front"] - alpha["rear"] - steer["front"] + steer["rear"])
+        if speed is None:
+            total = _slope(alpha["front"] - alpha["rear"] - steer["front"] + steer["rear"])
+        else:
+            total = _slope(st["delta"] - st["kinematic"])
         out[term] = total - previous
         previous = total
     out["total_modelled"] = previous
@@ -82,5 +109,5 @@ def understeer_budget(
 def budget_deg_per_g(budget: dict[str, float]) -> dict[str, float]:
     """The gradient terms of :func:`understeer_budget` in deg/g (other keys unchanged)."""
     conv = math.degrees(1.0) * G_MPS2
-    keys = (*TERMS, "total_modelled", "sat_compliance_steer", "front_cornering_compliance", "rear_cornering_compliance")
+    keys = (*TEST_TERMS, "total_modelled", "sat_compliance_steer", "front_cornering_compliance", "rear_cornering_compliance")
     return {k: (v * conv if k in keys else v) for k, v in budget.items()}

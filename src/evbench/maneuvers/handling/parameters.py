@@ -60,12 +60,13 @@ NAMED_RANGES = {
     "n_cones": (2, 100),
     "cones_per_side": (2, 20),
     "run_up_m": (1e-3, 500.0),
+    "step_lateral_accel_mps2": (0.05, 0.5),  # ISO 4138 discrete-steer method: increments of at most 0.5 m/s^2
 }
 # longest slalom course, first to last cone (m): the line through the cones is planned over its whole
 # length before the run (a 10 km course held the command for minutes)
 MAX_COURSE_M = 1000.0
 # the values a text parameter accepts
-CHOICES = {"direction": ("left-right", "right-left")}
+CHOICES = {"direction": ("left-right", "right-left"), "method": ("ramp", "discrete")}
 
 
 def check_parameter(maneuver: str, key: str, value, default, annotation: str = "", built: bool = False) -> None:

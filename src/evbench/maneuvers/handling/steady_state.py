@@ -11,6 +11,10 @@ window as a share of the window's largest a_y (0.5 s averages). Above :data:`QUA
 starting with :data:`NOT_QUASI_STEADY` says so and the gradients stay as measured (a ramp too fast for the car
 to follow: a 0.01 s ramp reads 2.9 instead of 0.46 deg/g on the e-208). No steering-rate rule of ISO 4138 was
 found to cite.
+
+``RampSteer(method="discrete")``: the same test with discrete steering-wheel angles, each held until steady
+(ISO 4138 allows both; :mod:`~evbench.maneuvers.handling.steady_state_discrete`): no ramp transient, the
+linear range only (no maximum lateral acceleration).
 """
 
 from __future__ import annotations
@@ -21,11 +25,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...control.driver import path_from_points
+from ...core.errors import InputError
 from ...core.units import G_MPS2, KMH_PER_MPS
 from .common import linear_fit, moving_average, run, speed_constant, speed_track, steer_path, steer_table
 from .result import HandlingResult, SteadyStateResult
 from .setup import as_setup, check_radius, check_test_speeds
-from .transient import SETTLED_RANGE_SHARE
+from .steady_state_discrete import STEER_RISE_S, STRAIGHT_S, run_discrete
+from .transient import SETTLED_RANGE_SHARE, STEADY_S
 
 LINEAR_RANGE_MPS2 = (0.5, 4.0)
 # largest |r v - a_y| over the fit window, as a share of its largest a_y, of a quasi-steady ramp: the project's
@@ -107,11 +113,15 @@ def _limit_axle(res: HandlingResult, n: int, sel: slice, i_max: int, bound: bool
 
 
 LIMIT_RAMP_S = 6.0  # duration of the ramp's last segment, beyond the linear range
+METHODS = ("ramp", "discrete")  # the constant-speed variants of ISO 4138
 
 
 @dataclass(frozen=True)
 class RampSteer:
-    """ISO 4138 constant-speed method: slow steering ramp at constant speed up to the handling limit."""
+    """ISO 4138 constant-speed method: slow steering ramp at constant speed up to the handling limit
+    (``method="ramp"``), or discrete angles, each held ``hold_s`` (s) until steady, at lateral-acceleration
+    steps of ``step_lateral_accel_mps2`` (m/s^2, ISO 4138: at most 0.5) over the fit window
+    (``method="discrete"``, the linear range only)."""
 
     speed_kmh: float = 100.0
     ramp_duration_s: float = 20.0
@@ -119,20 +129,36 @@ class RampSteer:
     final_lateral_accel_mps2: float = 13.0  # steering end point from the linear model (beyond the limit)
     # plus the front slip angle of a saturated axle (tyres peak at 5-10 deg): the ramp must reach the limit
     peak_slip_allowance_rad: float = 0.15
+    method: str = "ramp"
+    hold_s: float = 15.0
+    step_lateral_accel_mps2: float = 0.25
 
     name = "ramp-steer"
 
     def check(self, setup, speeds: bool = True) -> None:
         """One-line InputError when ``speed_kmh`` is above the car's top speed, before any run (``speeds=False``:
         the caller has checked the test speeds, :func:`~evbench.maneuvers.handling.search.checked_setups`)."""
+        if self.method not in METHODS:
+            raise InputError(f"{self.method!r}; accepted: {', '.join(METHODS)}", source=self.name, field="method")
+        held_min_s = STRAIGHT_S + STEER_RISE_S + STEADY_S
+        if self.method == "discrete" and not self.hold_s >= held_min_s:
+            raise InputError(
+                f"{self.hold_s:g} s leaves no steady state after the {STRAIGHT_S + STEER_RISE_S:g} s of straight "
+                f"driving and steer rise; accepted: >= {held_min_s:g} s",
+                source=self.name,
+                field="hold_s",
+            )
         if speeds:
             check_test_speeds(self, setup)
 
     def run(self, vehicle_or_setup) -> SteadyStateResult:
-        """Run the ramp; metrics: understeer/roll/sideslip gradients, max lateral acceleration."""
+        """Run the ramp (or the discrete angles); metrics: understeer/roll/sideslip gradients, max lateral
+        acceleration (ramp only)."""
         setup = as_setup(vehicle_or_setup)
         self.check(setup)
         v = self.speed_kmh / KMH_PER_MPS
+        if self.method == "discrete":
+            return run_discrete(self.name, setup, v, self.hold_s, self.step_lateral_accel_mps2, LINEAR_RANGE_MPS2)
         lin = setup.linear_model()
         L = setup.wheelbase_m
         sw_lin = setup.steering_ratio * (L / v**2 + abs(lin.understeer_gradient_rad_per_mps2()))
