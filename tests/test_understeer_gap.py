@@ -1,7 +1,8 @@
-"""Where the double track's understeer gradient exceeds the design model's (docs/handling.md, "Where the rest
-comes from"): the 20 s ramp's transient plus the second-order terms of the 100 km/h test (pitch from the
-sideslip's forward acceleration, the steered wheels' force rotation, combined slip) that the quasi-static
-design model leaves out. The held-steer steady state of the double track separates the two."""
+"""The double track and the design model on the linear understeer gradient (docs/handling.md, "Where the rest
+comes from"): compared like with like, the ISO 4138 constant-speed test with discrete held steering-wheel angles
+(no ramp transient) against the design model at the same 100 km/h with its second-order terms (pitch from the
+sideslip's forward acceleration, the steered wheels' forces turned by the steer angle) agree within 5 %; the
+20 s ramp's transient and the circle's missing terms make the old gap."""
 
 from __future__ import annotations
 
@@ -11,50 +12,96 @@ import numpy as np
 import pytest
 
 import evbench
-from evbench.core.units import G_MPS2, KMH_PER_MPS
+from evbench.core.errors import InputError
+from evbench.core.units import G_MPS2
 from evbench.maneuvers.handling import RampSteer, setup_for
-from evbench.maneuvers.handling.common import run, speed_constant, steer_table
-from evbench.maneuvers.handling.result import HandlingResult
+from evbench.maneuvers.handling.steady_state_discrete import NOT_SETTLED
 from evbench.models import quasi_static as qs
+from evbench.models import quasi_static_speed as qss
+from evbench.models.body import MassGeometry
 
 AY_MPS2 = np.arange(0.5, 4.0 + 1e-9, 0.25)  # the linear range of both models
 DEG_PER_G = math.degrees(1.0) * G_MPS2
 
 
-def _held(setup, sw_rad: float, v_mps: float, hold_s: float = 10.0) -> tuple[float, float]:
-    """(a_y m/s^2, road-wheel angle beyond the kinematic L r / v_x, rad) averaged over the last second."""
-    raw = run(
-        setup, hold_s, steer_table([0.0, 1.0, 3.0, hold_s], [0.0, 0.0, sw_rad, sw_rad]), speed_constant(v_mps), v_mps
-    )
-    ch = HandlingResult.from_kernel("held", setup, raw).channels
-    m = ch["time_s"] > hold_s - 1.0
-    kin = setup.wheelbase_m * ch["yaw_rate_radps"][m] / ch["vx_mps"][m]
-    return float(ch["lateral_accel_mps2"][m].mean()), float((ch["road_wheel_rad"][m] - kin).mean())
-
-
-def _held_steer_gradient_deg_per_g(setup, v_mps: float) -> float:
-    """Understeer gradient of the double track's steady states at the accelerations of AY_MPS2 (held steer)."""
-    k = setup.wheelbase_m / v_mps**2 + abs(setup.linear_model().understeer_gradient_rad_per_mps2())
-    ay, excess = [], []
-    for target in AY_MPS2:
-        sw = setup.steering_ratio * k * target
-        for _ in range(2):  # two secant steps onto the target acceleration
-            sw *= target / _held(setup, sw, v_mps)[0]
-        a, e = _held(setup, sw, v_mps)
-        ay.append(a)
-        excess.append(e)
-    return float(np.polyfit(ay, excess, 1)[0]) * DEG_PER_G
-
-
-def test_ramp_transient_and_second_order_terms_make_the_gap():
-    """Model 3 (RWD, the largest relative gap): ramp 0.136, held steer 0.126, design model 0.109 deg/g."""
-    v = evbench.load_vehicle("tesla_m3_srp_2021")
+def _gradients(vehicle_id: str) -> dict[str, float]:
+    v = evbench.load_vehicle(vehicle_id)
     s = setup_for(v)
-    ramp = RampSteer().run(s).metrics["understeer_gradient_deg_per_g"]
-    held = _held_steer_gradient_deg_per_g(s, RampSteer().speed_kmh / KMH_PER_MPS)
-    design = qs.steady_state_cornering(v, AY_MPS2).understeer_gradient_rad_per_mps2 * DEG_PER_G
-    assert ramp - held == pytest.approx(0.0102, abs=0.0015)  # the ramp's transient
-    assert held - design == pytest.approx(0.0166, abs=0.0015)  # terms the design model leaves out
-    # the transient falls with a slower ramp
+    discrete = RampSteer(method="discrete").run(s)
+    assert discrete.ok and not [n for n in discrete.notes if n.startswith(NOT_SETTLED)]
+    assert discrete.metrics["held_points"] == AY_MPS2.size
+    circle = qs.steady_state_cornering(v, AY_MPS2).understeer_gradient_rad_per_mps2
+    test = qs.steady_state_cornering(v, AY_MPS2, speed_kmh=qss.ISO_4138_SPEED_KMH).understeer_gradient_rad_per_mps2
+    return {
+        "ramp": RampSteer().run(s).metrics["understeer_gradient_deg_per_g"],
+        "discrete": discrete.metrics["understeer_gradient_deg_per_g"],
+        "circle": circle * DEG_PER_G,
+        "test": test * DEG_PER_G,
+    }
+
+
+@pytest.mark.parametrize(
+    ("vehicle_id", "ramp_minus_discrete", "discrete_minus_test"),
+    [("tesla_m3_srp_2021", 0.0106, -0.0031), ("peugeot_e208_2020", 0.0020, 0.0023)],
+)
+def test_discrete_steer_and_design_model_at_the_test_speed_agree(vehicle_id, ramp_minus_discrete, discrete_minus_test):
+    """Model 3 (RWD, the largest relative gap before: ramp 24 % above the circle) and e-208 (FWD)."""
+    g = _gradients(vehicle_id)
+    assert g["ramp"] - g["discrete"] == pytest.approx(ramp_minus_discrete, abs=0.001)  # the ramp's transient
+    assert g["discrete"] - g["test"] == pytest.approx(discrete_minus_test, abs=0.001)  # combined slip, not modelled
+    assert abs(g["discrete"] / g["test"] - 1.0) < 0.05  # the consistency target
+    assert g["test"] - g["circle"] > 0.013  # the circle leaves the second-order terms out
+
+
+def test_the_slower_ramp_approaches_the_discrete_steer():
+    """The ramp's transient falls as 1 / duration (Model 3: 20 s +0.0106, 80 s +0.0026 deg/g)."""
+    s = setup_for(evbench.load_vehicle("tesla_m3_srp_2021"))
     slow = RampSteer(ramp_duration_s=80.0).run(s).metrics["understeer_gradient_deg_per_g"]
-    assert slow - held == pytest.approx(0.0023, abs=0.0015)
+    held = RampSteer(method="discrete").run(s).metrics["understeer_gradient_deg_per_g"]
+    assert slow - held == pytest.approx(0.0026, abs=0.001)
+
+
+def test_pitch_transfer_is_m_h_ax_over_l():
+    """Closed form of the sideslip pitch term: the front axle loses m h a_x / L."""
+    v = evbench.load_vehicle("audi_etron55_2019")
+    g = MassGeometry.from_vehicle(v)
+    ax = np.array([0.0, 0.05, -0.2])
+    expected = g.mass_kg * g.cg_height_m * ax / g.wheelbase_m
+    assert qss.pitch_transfer_n(g.mass_kg, g.cg_height_m, g.wheelbase_m, ax) == pytest.approx(expected, rel=1e-12)
+    st = qs.solve_steady_state(v, qs.symmetric_tyres(v), AY_MPS2, (*qs.TERMS, "sideslip_pitch"), speed_mps=27.0)
+    base = qs.solve_steady_state(v, qs.symmetric_tyres(v), AY_MPS2, qs.TERMS, speed_mps=27.0)
+    front_loss = sum(base["fz"]["front"]) - sum(st["fz"]["front"])
+    assert front_loss == pytest.approx(g.mass_kg * g.cg_height_m * st["ax"] / g.wheelbase_m, rel=1e-9)
+    assert st["ax"][-1] == pytest.approx(-AY_MPS2[-1] * math.tan(st["sideslip"][-1]), rel=1e-12)  # a_x = -r v_y
+
+
+def test_steered_wheel_forces_vanish_at_zero_steer_and_oppose_the_turn():
+    """The rotation term: no yaw moment and no change of the front tyres' force at delta = 0; against the
+    turn (negative in a left turn) with the outer wheel's larger side force."""
+    v = evbench.load_vehicle("peugeot_e208_2020")
+    g = MassGeometry.from_vehicle(v)
+    ay = np.array([2.0, 4.0])
+    cs = qss.ConstantSpeed(v, g, 27.0, ay, (*qs.TERMS, "steered_wheel_forces"))
+    tyre = qs.symmetric_tyres(v)["front"]
+    fz = {ax: (np.full(2, 3000.0), np.full(2, 5000.0)) for ax in ("front", "rear")}
+    zero = {"front": np.zeros(2), "rear": np.zeros(2)}
+    a_r = np.array([0.01, 0.02])
+    u = np.tan(-a_r) + cs.c * g.b_m
+    straight = {"front": -np.arctan(u + cs.c * g.a_m), "rear": a_r}  # front slip that makes delta = 0
+    cs.update(tyre, fz, straight, zero, np.zeros(2))
+    assert cs.delta == pytest.approx(0.0, abs=1e-15)
+    assert cs.yaw_moment_nm == pytest.approx(0.0, abs=1e-9)
+    assert cs.front_tyre_force_n(np.array([1000.0, 2000.0])) == pytest.approx([1000.0, 2000.0], abs=1e-9)
+    cs.update(tyre, fz, {"front": np.array([0.02, 0.04]), "rear": a_r}, zero, np.zeros(2))
+    assert (cs.delta > 0).all() and (cs.yaw_moment_nm < 0).all()
+    assert cs.share == pytest.approx(1.0)  # FWD: the whole drive force on the steered axle
+
+
+def test_discrete_method_inputs():
+    s = setup_for(evbench.load_vehicle("peugeot_e208_2020"))
+    with pytest.raises(InputError, match="accepted: ramp, discrete"):
+        RampSteer(method="held").run(s)
+    with pytest.raises(InputError, match="hold_s"):
+        RampSteer(method="discrete", hold_s=3.0).run(s)
+    with pytest.raises(InputError, match="0.05-0.5"):
+        RampSteer(method="discrete", step_lateral_accel_mps2=1.0).run(s)
