@@ -43,8 +43,8 @@ from ..core.errors import InputError
 from ..core.result import Status
 from ..core.units import G_MPS2, KMH_PER_MPS
 from ..params.vehicle import Vehicle
-from .body import MassGeometry
 from . import quasi_static_speed as qss
+from .body import MassGeometry
 from .roll import roll_stiffness_budget
 
 LINEAR_RANGE_MPS2 = 4.0  # upper end of the linear range used for the gradients

@@ -106,7 +106,10 @@ class ConstantSpeed:
         tabs, buf = self.tables, np.zeros(4)
         args = (self.front, self.rear, tabs.tmax_tabs, tabs.loss_tabs)
         return np.array(
-            [drive_split(*args, float(d), w_f, w_r, 1.0, 1.0, SPLIT_POINTS, SPLIT_REFINE, buf, math.inf) for d in drive_n]
+            [
+                drive_split(*args, float(d), w_f, w_r, 1.0, 1.0, SPLIT_POINTS, SPLIT_REFINE, buf, math.inf)
+                for d in drive_n
+            ]
         )
 
     def update(self, tyre_front, loads: dict, alpha: dict, steer_roll: dict, camber_front: np.ndarray) -> None:
@@ -149,4 +152,3 @@ def pitch_transfer_n(mass_kg: float, cg_height_m: float, wheelbase_m: float, ax_
     m h a_x / L (Gillespie 1992, eq. 2-3), from :func:`evbench.models.longitudinal.axle_loads`."""
     f0 = axle_loads.py_func(mass_kg, 0.5, cg_height_m, wheelbase_m, 0.0, 1.0)[0]
     return f0 - axle_loads.py_func(mass_kg, 0.5, cg_height_m, wheelbase_m, np.asarray(ax_mps2, float), 1.0)[0]
-

@@ -109,5 +109,11 @@ def understeer_budget(
 def budget_deg_per_g(budget: dict[str, float]) -> dict[str, float]:
     """The gradient terms of :func:`understeer_budget` in deg/g (other keys unchanged)."""
     conv = math.degrees(1.0) * G_MPS2
-    keys = (*TEST_TERMS, "total_modelled", "sat_compliance_steer", "front_cornering_compliance", "rear_cornering_compliance")
+    keys = (
+        *TEST_TERMS,
+        "total_modelled",
+        "sat_compliance_steer",
+        "front_cornering_compliance",
+        "rear_cornering_compliance",
+    )
     return {k: (v * conv if k in keys else v) for k, v in budget.items()}
