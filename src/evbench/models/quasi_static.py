@@ -27,7 +27,7 @@ ISO 4138 linear range).
 ``speed_kmh`` / ``speed_mps``: the same steady states at the condition of the ISO 4138 constant-speed test
 (the double track's ramp steer, 100 km/h), with exact angles and the second-order terms that the circle
 leaves out (:mod:`evbench.models.quasi_static_speed`: pitch from the sideslip's forward acceleration, the
-steered wheels' forces turned by the steer angle). The default stays the circle: it is the condition of
+steered wheels' forces turned by the steer angle, the combined slip of the drive force). The default stays the circle: it is the condition of
 the chassis adaption's calibration (Angerer et al. 2019).
 """
 
@@ -114,17 +114,19 @@ class SteadyStateCurve:
         )
 
 
-def _axle_slip(tire, fz_outer, fz_inner, force_n, camber_rad=None) -> np.ndarray:
+def _axle_slip(tire, fz_outer, fz_inner, force_n, camber_rad=None, kappa=(0.0, 0.0)) -> np.ndarray:
     """Slip angle (positive, rad) at which the two wheels' side forces sum to ``force_n``; NaN beyond the peak.
 
-    ``camber_rad``: inclination of both wheels (ISO, per acceleration point), default 0."""
+    ``camber_rad``: inclination of both wheels (ISO, per acceleration point), default 0; ``kappa``: slip
+    ratios of the (outer, inner) wheel per point (combined slip), default free rolling."""
     n = force_n.shape[0]
     a = np.broadcast_to(_ALPHA_GRID, (n, _ALPHA_GRID.size))
     fo = np.broadcast_to(fz_outer[:, None], a.shape)
     fi = np.broadcast_to(fz_inner[:, None], a.shape)
     gam = np.broadcast_to((np.zeros(n) if camber_rad is None else camber_rad)[:, None], a.shape).ravel()
-    fy = np.asarray(tire.forces(fo.ravel(), 0.0, -a.ravel(), gam).fy_n).reshape(a.shape)
-    fy_i = np.asarray(tire.forces(np.maximum(fi, 1e-3).ravel(), 0.0, -a.ravel(), gam).fy_n).reshape(a.shape)
+    k_o, k_i = (k if np.isscalar(k) else np.repeat(np.asarray(k, float), _ALPHA_GRID.size) for k in kappa)
+    fy = np.asarray(tire.forces(fo.ravel(), k_o, -a.ravel(), gam).fy_n).reshape(a.shape)
+    fy_i = np.asarray(tire.forces(np.maximum(fi, 1e-3).ravel(), k_i, -a.ravel(), gam).fy_n).reshape(a.shape)
     fy = fy + fy_i * (fi > 1.0)
     out = np.full(n, np.nan)
     for j in range(n):
@@ -141,11 +143,13 @@ def _axle_slip(tire, fz_outer, fz_inner, force_n, camber_rad=None) -> np.ndarray
     return out
 
 
-def _axle_mz(tire, fz_inner, fz_outer, alpha, camber_rad) -> np.ndarray:
-    """Aligning moment of an axle's two wheels at slip angle ``alpha`` (left turn, yaw axis up), N m."""
+def _axle_mz(tire, fz_inner, fz_outer, alpha, camber_rad, kappa=(0.0, 0.0)) -> np.ndarray:
+    """Aligning moment of an axle's two wheels at slip angle ``alpha`` (left turn, yaw axis up), N m;
+    ``kappa``: slip ratios of the (outer, inner) wheel, default free rolling."""
     a = -np.nan_to_num(alpha)
-    mz = np.asarray(tire.forces(np.asarray(fz_outer, float), 0.0, a, camber_rad).mz_nm)
-    return mz + np.asarray(tire.forces(np.maximum(fz_inner, 1e-3), 0.0, a, camber_rad).mz_nm) * (fz_inner > 1.0)
+    mz = np.asarray(tire.forces(np.asarray(fz_outer, float), kappa[0], a, camber_rad).mz_nm)
+    mz_i = np.asarray(tire.forces(np.maximum(fz_inner, 1e-3), kappa[1], a, camber_rad).mz_nm)
+    return mz + mz_i * (fz_inner > 1.0)
 
 
 def _symmetric(tire):
@@ -242,12 +246,13 @@ def solve_steady_state(
             axle_force["front"] = test.front_tyre_force_n(axle_force["front"])
         for axle in ("front", "rear"):
             fi, fo = loads[axle]
-            alpha[axle] = _axle_slip(tyre[axle], fo, fi, axle_force[axle], camber[axle])
-            mz_axle[axle] = _axle_mz(tyre[axle], *loads[axle], alpha[axle], camber[axle])
+            kappa = (0.0, 0.0) if test is None else test.kappa[axle]
+            alpha[axle] = _axle_slip(tyre[axle], fo, fi, axle_force[axle], camber[axle], kappa)
+            mz_axle[axle] = _axle_mz(tyre[axle], *loads[axle], alpha[axle], camber[axle], kappa)
         if "aligning_moments" in terms:
             mz = mz_axle["front"] + mz_axle["rear"]
         if test is not None:
-            test.update(tyre["front"], loads, alpha, steer_roll, camber["front"])
+            test.update(tyre, loads, alpha, steer_roll, camber)
     out = {"alpha": alpha, "steer_roll": steer_roll, "fz": fz if test is None else loads, "mz": mz_axle, "phi": phi}
     if test is not None:
         out.update(test.channels())

@@ -28,12 +28,16 @@ forces in body axes):
   share s (:func:`evbench.components.drivetrain.drive_split`, as in the handling model), follows from the
   body-x balance sum F_x,b = m a_x + F_drag:
   D (s cos(delta) + 1 - s) = m a_x + F_drag + f_R (F_zf cos(delta) + F_zr) + F_yw,f sin(delta),
-  with F_xw = D_i - f_R F_z,i on each wheel (rolling resistance as a wheel torque, as in the double track).
+  with F_xw = D_i - f_R F_z,i on each wheel (rolling resistance as a wheel torque, as in the double track;
+  open differential: equal drive on both wheels of an axle);
+* ``drive_slip``: the combined slip of these longitudinal forces: each wheel runs at the slip ratio at
+  which the tyre, at its slip angle, gives F_xw (:func:`slip_ratio_for`), and its side force and aligning
+  moment are those of combined slip (Pacejka 2012, ch. 4: the side force falls with the slip ratio), so
+  the driven axle needs a larger slip angle (rear drive: oversteer, front drive: understeer).
 
-Not modelled: the combined slip of the drive force (it lowers the side force of the driven axle at a given
-slip angle; about 0.001 deg of steer at 4 m/s^2, the sign of the driven axle, measured on the double
-track), the pitch's gravity term m_s g h_s theta (a few per cent of the pitch transfer) and the track-width
-difference of the two wheels' slip angles (1e-4 of the axle force).
+Not modelled: the pitch's gravity term m_s g h_s theta (the double track's front axle loses 3-4 % more than
+m h a_x / L: about 0.0004 deg/g) and the track-width difference of the two wheels' slip angles (1e-4 of the
+axle force).
 """
 
 from __future__ import annotations
@@ -51,7 +55,7 @@ from .longitudinal_params import axle_arrays
 ISO_4138_SPEED_KMH = 100.0  # the constant-speed test's speed (the ramp steer's default)
 ISO_4138_SPEED_MPS = ISO_4138_SPEED_KMH / KMH_PER_MPS
 # terms of the constant-speed test beyond the circle model (switched like quasi_static.TERMS)
-SECOND_ORDER_TERMS = ("sideslip_pitch", "steered_wheel_forces")
+SECOND_ORDER_TERMS = ("sideslip_pitch", "steered_wheel_forces", "drive_slip")
 ITERATIONS = 6  # fixed-point iterations of the steady state at the test speed (converged to 1e-9 deg/g)
 # the handling model's loss-optimal AWD split: coarse shares and golden-section steps (drivetrain_for)
 SPLIT_POINTS, SPLIT_REFINE = 3, 0
@@ -64,12 +68,31 @@ def _drive_axles(vehicle) -> tuple:
     return front, rear, tables
 
 
-def _wheel_fy(tire, fz_inner, fz_outer, alpha, camber_rad) -> tuple[np.ndarray, np.ndarray]:
-    """Side forces (N) of an axle's inner and outer wheel at slip angle ``alpha`` (left turn, positive)."""
+def _wheel_fy(tire, fz_inner, fz_outer, alpha, camber_rad, kappa=(0.0, 0.0)) -> tuple[np.ndarray, np.ndarray]:
+    """Side forces (N) of an axle's inner and outer wheel at slip angle ``alpha`` (left turn, positive) and
+    slip ratios ``kappa`` (outer, inner)."""
     a = -np.nan_to_num(alpha)
-    fo = np.asarray(tire.forces(np.asarray(fz_outer, float), 0.0, a, camber_rad).fy_n)
-    fi = np.asarray(tire.forces(np.maximum(fz_inner, 1e-3), 0.0, a, camber_rad).fy_n) * (fz_inner > 1.0)
+    fo = np.asarray(tire.forces(np.asarray(fz_outer, float), kappa[0], a, camber_rad).fy_n)
+    fi = np.asarray(tire.forces(np.maximum(fz_inner, 1e-3), kappa[1], a, camber_rad).fy_n) * (fz_inner > 1.0)
     return fi, fo
+
+
+SLIP_STEPS = 3  # Newton steps of the slip ratio (from free rolling; converged to 1e-9 N in the linear range)
+_DK = 1e-5  # slip-ratio step of the Newton slope
+
+
+def slip_ratio_for(tire, fz_n, fx_n, alpha, camber_rad) -> np.ndarray:
+    """Slip ratio (-) at which ``tire`` at load ``fz_n`` (N), slip angle ``alpha`` (rad, positive in a left
+    turn) and camber gives the longitudinal force ``fx_n`` (N, + driving): Newton steps on the tyre's
+    combined-slip F_x; 0 on an unloaded wheel."""
+    fz = np.maximum(np.asarray(fz_n, float), 1e-3)
+    a = -np.nan_to_num(alpha)
+    k = np.zeros_like(fz)
+    for _ in range(SLIP_STEPS):
+        f0 = np.asarray(tire.forces(fz, k, a, camber_rad).fx_n)
+        f1 = np.asarray(tire.forces(fz, k + _DK, a, camber_rad).fx_n)
+        k = k - (f0 - fx_n) * _DK / np.where(np.abs(f1 - f0) > 1e-12, f1 - f0, 1e-12)
+    return np.where(np.asarray(fz_n) > 1.0, k, 0.0)
 
 
 class ConstantSpeed:
@@ -81,6 +104,8 @@ class ConstantSpeed:
         self.c = self.ay / self.v**2  # path curvature r / v_x, 1/m
         self.pitch = "sideslip_pitch" in terms
         self.steered = "steered_wheel_forces" in terms
+        self.slip = "drive_slip" in terms
+        self.kappa = {"front": (0.0, 0.0), "rear": (0.0, 0.0)}  # (outer, inner) slip ratios per axle
         self.rolling = "rolling_resistance" in terms
         self.f_rr = vehicle.tires.rolling_resistance_coefficient
         self.drag_n = float(aero_drag_n(AIR_DENSITY_KGPM3, vehicle.aero.cda_m2, self.v))
@@ -112,9 +137,10 @@ class ConstantSpeed:
             ]
         )
 
-    def update(self, tyre_front, loads: dict, alpha: dict, steer_roll: dict, camber_front: np.ndarray) -> None:
-        """New road-wheel angle, sideslip, a_x, pitch transfer, drive force and the steered wheels' yaw
-        moment from the iteration's slip angles (rad), loads (N) and roll steer (rad)."""
+    def update(self, tyre: dict, loads: dict, alpha: dict, steer_roll: dict, camber: dict) -> None:
+        """New road-wheel angle, sideslip, a_x, pitch transfer, drive force, the steered wheels' yaw moment
+        and the wheels' slip ratios from the iteration's slip angles (rad), loads (N), roll steer and camber
+        (rad) per axle."""
         g = self.g
         a_f, a_r = np.nan_to_num(alpha["front"]), np.nan_to_num(alpha["rear"])
         self.u = np.tan(steer_roll["rear"] - a_r) + self.c * g.b_m
@@ -122,10 +148,10 @@ class ConstantSpeed:
         self.ax = -self.ay * self.u
         if self.pitch:
             self.dfz = pitch_transfer_n(g.mass_kg, g.cg_height_m, g.wheelbase_m, self.ax)
-        if not self.steered:
+        if not (self.steered or self.slip):
             return
-        fi, fo = _wheel_fy(tyre_front, *loads["front"], a_f, camber_front)
-        sd, cd = np.sin(self.delta), np.cos(self.delta)
+        fi, fo = _wheel_fy(tyre["front"], *loads["front"], a_f, camber["front"], self.kappa["front"])
+        sd, cd = (np.sin(self.delta), np.cos(self.delta)) if self.steered else (0.0, 1.0)
         fzf, fzr = sum(loads["front"]), sum(loads["rear"])
         resist = g.mass_kg * self.ax + self.drag_n + self.f_rr * (fzf * cd + fzr) + (fi + fo) * sd
         s = self._split(np.maximum(resist, 0.0))
@@ -134,10 +160,18 @@ class ConstantSpeed:
             s = self._split(self.drive_n)
         self.share = s
         self.fx_front_n = s * self.drive_n - self.f_rr * fzf
-        self.yaw_moment_nm = 0.5 * g.track_m("front") * sd * (fi - fo)
-        if self.rolling:  # the front rolling resistance's moment -f_R t dF_z, turned by delta
+        if self.steered:
+            self.yaw_moment_nm = 0.5 * g.track_m("front") * sd * (fi - fo)
+        if self.steered and self.rolling:  # the front rolling resistance's moment -f_R t dF_z, turned by delta
             dfz_f = 0.5 * (loads["front"][1] - loads["front"][0])
             self.yaw_moment_nm = self.yaw_moment_nm - self.f_rr * g.track_m("front") * dfz_f * (cd - 1.0)
+        if self.slip:
+            for axle, share in (("front", s), ("rear", 1.0 - s)):
+                a_ax = a_f if axle == "front" else a_r
+                self.kappa[axle] = tuple(
+                    slip_ratio_for(tyre[axle], fz, 0.5 * share * self.drive_n - self.f_rr * fz, a_ax, camber[axle])
+                    for fz in (loads[axle][1], loads[axle][0])
+                )
 
     def channels(self) -> dict:
         """The test-condition keys of :func:`~evbench.models.quasi_static.solve_steady_state`'s result."""

@@ -17,11 +17,12 @@ the same lateral-acceleration grid and with the same least-squares slope (0.5-4 
 
 The sum of 1-6 equals the design model's gradient (checked by a test). With ``speed_kmh`` (the ISO 4138
 constant-speed test, 100 km/h: :data:`evbench.models.quasi_static_speed.ISO_4138_SPEED_KMH`) every term is
-evaluated at that speed instead of on the 100 m circle, with exact angles, and two more follow
+evaluated at that speed instead of on the 100 m circle, with exact angles, and three more follow
 (:mod:`evbench.models.quasi_static_speed`):
 
 7. ``sideslip_pitch``: the load transfer m h a_x / L from the sideslip's forward acceleration a_x = -r v_y;
-8. ``steered_wheel_forces``: the front wheels' side and drive forces turned by the steer angle.
+8. ``steered_wheel_forces``: the front wheels' side and drive forces turned by the steer angle;
+9. ``drive_slip``: the combined slip of the wheels' longitudinal forces (drive and rolling resistance).
 
 That is the condition the double track's test is run at; the design model's own condition (the chassis
 adaption's, after Angerer et al. 2019) stays the circle. Terms the models do not contain are
