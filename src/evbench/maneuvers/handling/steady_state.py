@@ -27,6 +27,7 @@ import numpy as np
 from ...control.driver import path_from_points
 from ...core.errors import InputError
 from ...core.units import G_MPS2, KMH_PER_MPS
+from ...models.quasi_static_speed import ISO_4138_SPEED_KMH
 from .common import linear_fit, moving_average, run, speed_constant, speed_track, steer_path, steer_table
 from .result import HandlingResult, SteadyStateResult
 from .setup import as_setup, check_radius, check_test_speeds
@@ -123,7 +124,7 @@ class RampSteer:
     steps of ``step_lateral_accel_mps2`` (m/s^2, ISO 4138: at most 0.5) over the fit window
     (``method="discrete"``, the linear range only)."""
 
-    speed_kmh: float = 100.0
+    speed_kmh: float = ISO_4138_SPEED_KMH
     ramp_duration_s: float = 20.0
     settle_s: float = 1.0
     final_lateral_accel_mps2: float = 13.0  # steering end point from the linear model (beyond the limit)
