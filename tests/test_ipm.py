@@ -139,6 +139,32 @@ def test_bad_machines_are_reported():
         ipm_from_rating(300.0, 150e3, 1500.0, -1.0)
 
 
+@pytest.mark.parametrize(
+    "make, message",
+    [
+        (
+            lambda: IpmParameters(-0.01, 1e-4, 2e-4, 0.05, 4, 300.0, 400.0),
+            "resistance_ohm = -0.01 must be a finite number >= 0",
+        ),
+        (lambda: IpmParameters(0.01, math.nan, 2e-4, 0.05, 4, 300.0, 400.0), "ld_h = nan must be a finite number > 0"),
+        (
+            lambda: IpmParameters(0.01, 1e-4, 2e-4, 0.05, 4, 300.0, math.inf),
+            "dc_voltage_v = inf must be a finite number > 0",
+        ),
+        (lambda: ipm_from_rating(300.0, math.nan, 1500.0, 360.0), "peak_power_w = nan must be a finite number > 0"),
+        (
+            lambda: ipm_map(ipm_from_rating(300.0, 150e3, 1500.0, 360.0), 0.0),
+            "max_speed_radps = 0.0 must be a finite number > 0",
+        ),
+    ],
+)
+def test_a_bad_number_gets_the_common_finite_number_message(make, message):
+    """The IPM parameters are checked by the one finite-number check of core.arguments (its wording, the field)."""
+    with pytest.raises(InputError) as err:
+        make()
+    assert err.value.message == message and err.value.field == message.split(" ")[0]
+
+
 @settings(max_examples=25, deadline=None)
 @given(
     ld=st.floats(2e-5, 5e-4),

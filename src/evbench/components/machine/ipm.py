@@ -29,6 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from ...core.arguments import check_finite
 from ...core.errors import InputError
 from ...core.units import RPM_PER_RADPS
 from .maps import STANDARD_SPEED_POINTS, STANDARD_TORQUE_POINTS, MachineMap
@@ -66,13 +67,9 @@ class IpmParameters:
 
     def __post_init__(self) -> None:
         for name in ("resistance_ohm", "iron_hyst_ws", "iron_eddy_ws2", "friction_nms", "windage_nms3"):
-            v = getattr(self, name)
-            if not (math.isfinite(v) and v >= 0):
-                raise InputError(f"{name} = {v} must be finite and >= 0", field=name)
+            check_finite(name, getattr(self, name), ">= 0")
         for name in ("ld_h", "lq_h", "psi_pm_vs", "current_max_a", "dc_voltage_v"):
-            v = getattr(self, name)
-            if not (math.isfinite(v) and v > 0):
-                raise InputError(f"{name} = {v} must be finite and > 0", field=name)
+            check_finite(name, getattr(self, name), "> 0")
         if not 1 <= int(self.pole_pairs) <= 32:
             raise InputError(f"pole_pairs = {self.pole_pairs} outside 1-32", field="pole_pairs")
         if not 0.5 <= self.modulation <= 1.0:
@@ -363,8 +360,7 @@ def ipm_map(
     ``power_limit_w`` caps the envelope at a rated mechanical power (inverter/battery rating), W.
     Raises :class:`InputError` if the DC voltage is too low to reach ``max_speed_radps`` with any torque.
     """
-    if not (math.isfinite(max_speed_radps) and max_speed_radps > 0):
-        raise InputError(f"max_speed_radps = {max_speed_radps} must be > 0", field="max_speed_radps")
+    check_finite("max_speed_radps", max_speed_radps, "> 0")
     reach = params.max_speed_radps
     if max_speed_radps > reach:
         rpm = RPM_PER_RADPS
@@ -423,8 +419,7 @@ def ipm_from_rating(
         ("max_speed_radps", max_speed_radps),
         ("dc_voltage_v", dc_voltage_v),
     ):
-        if not (math.isfinite(v) and v > 0):
-            raise InputError(f"{name} = {v} must be > 0", field=name)
+        check_finite(name, v, "> 0")
     if saliency < 1.0:
         raise InputError(f"saliency L_q/L_d = {saliency} < 1; accepted >= 1", field="saliency")
     w_base = peak_power_w / peak_torque_nm
