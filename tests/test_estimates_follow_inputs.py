@@ -18,6 +18,7 @@ import pytest
 from evbench.core.errors import InputError
 from evbench.core.units import J_PER_KWH, KMH_PER_MPS, RPM_PER_RADPS
 from evbench.data.registry import data_path
+from evbench.params.derived import note_of
 from evbench.params.estimate import MOTOR_MAX_SPEED_RANGE_RPM
 from evbench.params.facts import with_published_facts
 from evbench.params.io import BUILTIN_SHEET_LABEL, builtin_vehicles
@@ -308,3 +309,44 @@ def test_the_audit_sheets_follow_like_the_import(sheet: Path):
         cases += 1
         failures += [f"{v.id} {name}: {d}" for d in _differences(v.with_changes(changes, rederive=True), want)]
     assert cases > 100 and failures == [], "\n".join(failures[:40])
+
+
+def _in_wheel_rear(v: Vehicle) -> dict[str, object]:
+    """``with_changes`` paths turning the rear unit of ``v`` into two direct-drive in-wheel machines with the
+    same wheel torque and wheel speed."""
+    du = v.drive_unit("rear")
+    return {
+        "drive_units.rear.layout": "in_wheel",
+        "drive_units.rear.gear_ratio": 1.0,
+        "drive_units.rear.peak_torque_nm": du.peak_torque_nm * du.gear_ratio,
+        "drive_units.rear.max_speed_radps": du.max_speed_radps / du.gear_ratio,
+    }
+
+
+@pytest.mark.parametrize("vid", ["tesla_m3_srp_2021", "hyundai_ioniq5_726_awd_2021"])
+def test_an_in_wheel_layout_and_a_sheet_input_in_one_edit(vid: str):
+    """The sheet has no layout column, so the import's chassis is a central car's. An edit making the rear
+    unit in-wheel together with a sheet input took that chassis (M3 + 150 kg: rear unsprung mass 44.1 kg
+    instead of 83.4 kg with the machines); it now equals the two edits one after the other, values and notes
+    (the second edit dropped the chassis.rear notes: its unsprung mass, not the import's, did not follow)."""
+    from evbench.components.machine.scaled import added_unsprung_mass_kg
+
+    v = builtin_vehicles()[vid]
+    hub = v.with_changes(_in_wheel_rear(v), rederive=True)
+    failures, cases = [], 0
+    for name, edit in EDITS:
+        found = edit(v)
+        if found is None or any(p.startswith("drive_units.rear.") for p in found[1]):
+            continue
+        cases += 1
+        one = v.with_changes({**_in_wheel_rear(v), **found[1]}, rederive=True)
+        failures += [f"{name}: {d}" for d in _differences(one, hub.with_changes(found[1], rederive=True))]
+    assert cases > 20 and failures == [], "\n".join(failures[:40])
+    heavier = {"mass.curb_mass_kg": v.mass.curb_mass_kg + 150.0}
+    one = v.with_changes({**_in_wheel_rear(v), **heavier}, rederive=True)
+    central = v.with_changes(heavier, rederive=True)
+    added = added_unsprung_mass_kg(one.drive_unit("rear"))
+    assert added > 10.0
+    assert one.chassis.rear.unsprung_mass_kg == pytest.approx(central.chassis.rear.unsprung_mass_kg + added, rel=1e-12)
+    assert one.chassis.front.unsprung_mass_kg == pytest.approx(central.chassis.front.unsprung_mass_kg, rel=1e-12)
+    assert note_of(hub.with_changes(heavier, rederive=True).estimated, "chassis.rear.unsprung_mass_kg") is not None

@@ -13,7 +13,9 @@ that the edit gives the vehicle the import gives with the new value on the sheet
    rebuild gives it with the same note and value.
 2. The row with the edited values is rebuilt; each spec estimate the edit does not set takes the rebuilt
    value and note. Given values are never overwritten, and a value the rebuild leaves unchanged keeps its
-   bits.
+   bits. The derivation rules then re-derive their values from the result (:func:`derived.rederive
+   <evbench.params.derived.rederive>`): they read what the sheet has no column for, such as the in-wheel
+   machines in the unsprung mass (the import's chassis is a central car's).
 
 The rebuild uses the shipped fleet statistics: an estimate fitted on another fleet has another note, so it
 is not a spec estimate here and stays as it is. The rebuild skips the sheet's plausibility ranges (a study may
@@ -194,6 +196,11 @@ def follow_spec_estimates(original, data: Data, estimated: dict[str, str], chang
         if not _same_value(after[0][path], before[0][path]):
             _set(data, path, after[0][path])
     _follow_notes(estimated, original.estimated, before[1], after, follow)
+    # the derivation rules have the last word on their values: they read what the sheet has no column for
+    # (an in-wheel layout's machines in the unsprung mass), the rebuild gives a central machine's
+    for head in derived.groups_to_edit(changed | follow, skip):
+        _as_dicts(data, head)
+    derived.rederive(data, estimated, changed | follow, skip=skip)
 
 
 def spec_estimates(vehicle) -> set[str]:
@@ -240,8 +247,17 @@ def _follow_notes(estimated, original, before, after, follow: set[str]) -> None:
     leaves, followed = _prefix_counts(after[0]), _prefix_counts(follow)
     notes = {k: n for k, n in after[1].items() if k in leaves and followed.get(k) == leaves[k]}  # all followed
     for key in [k for k in estimated if k in original and original[k] == before.get(k)]:
-        if key in followed and key not in notes:
+        if key not in followed or key in notes:
+            continue
+        if followed[key] == leaves.get(key):
+            del estimated[key]  # all followed: the rebuild's notes replace it
+            continue
+        # partly followed (an in-wheel unit's unsprung mass in chassis.rear is not): the rest keep the note
+        under = [p for p in after[0] if p == key or p.startswith(key + ".")]
+        split = {p: (n[1] if p in follow and (n := derived.note_of(after[1], p)) else estimated[key]) for p in under}
+        if any(n != estimated[key] for n in split.values()):
             del estimated[key]
+            estimated.update(split)
     estimated.update(notes)
 
 
@@ -256,14 +272,18 @@ def _prefix_counts(paths: Iterable[str]) -> dict[str, int]:
     return out
 
 
-def _set(data: Data, path: str, value: Any) -> None:
-    """Set ``path`` in ``data``, turning the validated sub-model it lies in into a dict first."""
-    head = path.split(".", 1)[0]
-    node = data[head]
+def _as_dicts(data: Data, head: str) -> None:
+    """Turn the validated sub-model ``data[head]`` (the drive units: each one) into a dict to be edited."""
+    node = data.get(head)
     if head == "drive_units":
         data[head] = [du.model_dump() if hasattr(du, "model_dump") else du for du in node]
     elif hasattr(node, "model_dump"):
         data[head] = node.model_dump()
+
+
+def _set(data: Data, path: str, value: Any) -> None:
+    """Set ``path`` in ``data``, turning the validated sub-model it lies in into a dict first."""
+    _as_dicts(data, path.split(".", 1)[0])
     derived._set(data, path, value)
 
 
