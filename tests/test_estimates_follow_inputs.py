@@ -350,3 +350,22 @@ def test_an_in_wheel_layout_and_a_sheet_input_in_one_edit(vid: str):
     assert one.chassis.rear.unsprung_mass_kg == pytest.approx(central.chassis.rear.unsprung_mass_kg + added, rel=1e-12)
     assert one.chassis.front.unsprung_mass_kg == pytest.approx(central.chassis.front.unsprung_mass_kg, rel=1e-12)
     assert note_of(hub.with_changes(heavier, rederive=True).estimated, "chassis.rear.unsprung_mass_kg") is not None
+
+
+def test_a_value_set_with_its_section_is_given():
+    """A published value or an estimate changed by passing its whole section (``{"aero": ...}``) is the
+    user's, as when set by its path: its note went only by path (the Mokka-e's c_d 0.35 kept the note naming
+    the source of 0.32). A value the section gives unchanged keeps its note."""
+    m = builtin_vehicles()["opel_mokkae_2021"]
+    for aero in (
+        {**m.aero.model_dump(), "drag_coefficient": 0.35},
+        m.aero.model_copy(update={"drag_coefficient": 0.35}),
+    ):
+        edited = m.with_changes({"aero": aero})
+        assert "aero.drag_coefficient" not in edited.estimated
+        assert edited.estimated["aero.frontal_area_m2"] == m.estimated["aero.frontal_area_m2"]
+        assert edited == m.with_changes({"aero.drag_coefficient": 0.35})
+    v = builtin_vehicles()["tesla_m3_srp_2021"]
+    assert "aero.frontal_area_m2" in v.estimated  # from width and height
+    edited = v.with_changes({"aero": {**v.aero.model_dump(), "frontal_area_m2": 2.3}})
+    assert edited == v.with_changes({"aero.frontal_area_m2": 2.3}) and "aero.frontal_area_m2" not in edited.estimated

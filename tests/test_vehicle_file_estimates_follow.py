@@ -94,8 +94,6 @@ def test_an_edited_file_follows_like_the_import(name, edit):
         if found is None:
             continue
         cells, changes = found
-        if any(not _follows(v, path) and note_of(v.estimated, path) for path in changes):
-            continue  # a noted value that does not follow (a published fact): see test_an_edited_fact_keeps_its_note
         read = _read(_edited_file(vid, changes))
         failures += [f"{vid} import: {d}" for d in _differences(read, _imported(vid, cells))]
         failures += [f"{vid} with_changes: {d}" for d in _differences(read, v.with_changes(changes, rederive=True))]
@@ -199,11 +197,40 @@ def test_a_file_with_an_older_record_follows_the_derived_values_only():
     assert read.mass.wheel_inertia_kgm2 > v.mass.wheel_inertia_kgm2
 
 
-def test_an_edited_fact_keeps_its_note():
-    """Known limit: a published fact (not an estimate, so not in the record) edited in the file keeps its
-    value, but the file cannot tell the edit: its note stays (``with_changes`` drops it)."""
-    v = builtin_vehicles()["opel_mokkae_2021"]
-    assert not _follows(v, "aero.drag_coefficient")
-    read = _read(_edited_file(v.id, {"aero.drag_coefficient": 0.35}))
+@pytest.mark.parametrize(
+    "vid, path, value",
+    [
+        ("opel_mokkae_2021", "aero.drag_coefficient", 0.35),
+        ("opel_mokkae_2021", "aero.frontal_area_m2", 2.4),
+        ("bmw_ix50_2021", "powertrain.system_power_w", 300e3),
+        ("audi_q4_50_2021", "powertrain.system_power_w", 200e3),
+    ],
+)
+def test_an_edited_published_value_is_given(vid, path, value):
+    """A published value (facts file and source in its note) does not follow, so it is recorded apart
+    (``derived.kept``); edited in the file, it counts as given as an edited estimate does: the note goes
+    (it stayed, naming a source of another number), the file reads to ``with_changes`` and to the import
+    with the cell set. Left alone, it stays with its note."""
+    v = builtin_vehicles()[vid]
+    assert not _follows(v, path) and note_of(v.estimated, path)[1].startswith("published")
+    record = _load(_written(vid))["vehicle"]["derived"]["kept"]
+    read = _read(_edited_file(vid, {path: value}))
+    assert note_of(read.estimated, path) is None
+    assert _differences(read, v.with_changes({path: value}, rederive=True)) == []
+    assert note_of(v.with_changes({path: value}).estimated, path) is None
+    if path.startswith("aero."):
+        column = {"aero.drag_coefficient": "drag_coefficient", "aero.frontal_area_m2": "frontal_area_m2"}[path]
+        assert _differences(read, _imported(vid, {column: value})) == []
+        other = next(p for p in ("aero.drag_coefficient", "aero.frontal_area_m2") if p != path)
+        assert read.estimated[other] == v.estimated[other]  # the other published value, left alone, keeps its note
+    assert len(record) == (2 if vid.startswith("opel") else 1)
+
+
+def test_a_file_without_the_kept_record_reads_as_before():
+    """A file written before published values were recorded (no ``derived.kept``): it reads, the edited value
+    is taken and, as the file cannot tell the edit, keeps its note."""
+    data = _load(_edited_file("opel_mokkae_2021", {"aero.drag_coefficient": 0.35}))
+    del data["vehicle"]["derived"]["kept"]
+    read = vehicle_from_dict(data, "old.yaml")
     assert read.aero.drag_coefficient == 0.35
     assert read.estimated["aero.drag_coefficient"].startswith("published value")

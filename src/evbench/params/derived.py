@@ -13,7 +13,8 @@ Re-derivation happens (a) in :meth:`~evbench.params.vehicle.Vehicle.with_changes
 were changed, and (b) when a ``vehicle:`` YAML file is read: its ``derived:`` section records each derived
 value and each spec-sheet estimate as it was written, so a value still equal to that record (and still noted
 in ``estimated:``) is re-derived from the file's inputs (edit the curb mass and the test mass follows, edit
-the tyre size and the maximum motor speed follows), while a value the user edited counts as given. A file
+the tyre size and the maximum motor speed follows), while a value the user edited counts as given; so does an
+edited published or design-step value, recorded apart (:data:`KEPT`) as it does not follow. A file
 whose record holds derived values only (written before the spec-sheet estimates were recorded) re-derives
 those only.
 """
@@ -281,6 +282,43 @@ def mark_given(estimated: dict[str, str], path: str) -> None:
             estimated[leaf] = note
 
 
+def mark_replaced_given(estimated: dict[str, str], path: str, old: Any, new: Any) -> None:
+    """Mark ``path`` given (:func:`mark_given`) and, when its old value ``old`` is a section (a sub-model, a
+    mapping, the drive units) replaced by ``new``, each leaf below it whose value changes: an edited published
+    value or estimate is the user's, set by path or with its section. A leaf set to its own value again
+    keeps its note."""
+    mark_given(estimated, path)
+    if not isinstance(old, Mapping | list | tuple) and not hasattr(old, "model_dump"):
+        return
+    before, after = (dict(_leaves(_nested(path, _dumped(x)))) for x in (old, new))
+    for leaf, value in after.items():
+        was = before.get(leaf, _ABSENT)
+        if getattr(was, "value", was) != getattr(value, "value", value):
+            mark_given(estimated, leaf)
+
+
+_ABSENT = object()
+
+
+def _dumped(value: Any) -> Any:
+    """``value`` with its sub-models as dicts (a mapping, list or model of ``with_changes``)."""
+    if hasattr(value, "model_dump"):
+        return value.model_dump()
+    if isinstance(value, Mapping):
+        return {k: _dumped(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_dumped(v) for v in value]
+    return value
+
+
+def _nested(path: str, value: Any) -> dict[str, Any]:
+    """``{"a": {"b": value}}`` of the dotted ``path`` ``a.b``."""
+    out: Any = value
+    for key in reversed(path.split(".")):
+        out = {key: out}
+    return out
+
+
 def _subtree_leaves(key: str) -> list[str]:
     from .chassis import AxleSuspension, Chassis
 
@@ -391,27 +429,49 @@ def normalise_path(data: Data, path: str) -> str:
     return ".".join(parts)
 
 
+KEPT = "kept"
+"""The key, in a vehicle file's ``derived:`` section, of the record of the noted values that do not follow."""
+
+
 def derived_record(
     estimated: Mapping[str, str], flat_io: Iterable[tuple[str, str, Any]], also: Iterable[str] = ()
 ) -> dict[str, Any]:
     """The ``derived:`` section of a vehicle file: every derived leaf, and every leaf named in ``also`` (SI
     paths: the spec-sheet estimates, :func:`~evbench.params.spec_follow.spec_estimates`), as written (I/O
-    key, I/O value).
+    key, I/O value); under :data:`KEPT`, every other leaf with a note (a published value with its source, a
+    design step's value), which stays as it is but, edited, counts as given.
 
     ``flat_io`` yields ``(SI path, I/O path, I/O value)`` of every leaf of the written vehicle.
     """
     also = set(also)
-    return {
-        io: str(value) if isinstance(value, int | float) and not isinstance(value, bool) else value
-        for si, io, value in flat_io
-        if si in also or rule_for(estimated, si) is not None
-    }  # numbers as quoted text: replacing "key: 1.0" in the whole file edits the value, not its record too
+    record: dict[str, Any] = {}
+    kept: dict[str, Any] = {}
+    for si, io, value in flat_io:
+        if si in also or rule_for(estimated, si) is not None:
+            record[io] = _as_text(value)
+        elif note_of(estimated, si) is not None:
+            kept[io] = _as_text(value)
+    if kept:
+        record[KEPT] = kept
+    return record
+
+
+def _as_text(value: Any) -> Any:
+    """A number as quoted text: replacing ``key: 1.0`` in the whole file edits the value, not its record too."""
+    return str(value) if isinstance(value, int | float) and not isinstance(value, bool) else value
+
+
+def followed_record(record: Mapping[str, Any]) -> dict[str, Any]:
+    """The part of a ``derived:`` record whose values follow the file's other values (all but :data:`KEPT`)."""
+    return {path: value for path, value in record.items() if path != KEPT}
 
 
 def edited(record: Mapping[str, Any], flat_io: Mapping[str, Any]) -> list[str]:
-    """I/O paths of ``record`` whose value in the file differs from the recorded one (the user's edits)."""
-    out = []
-    for path, value in record.items():
+    """I/O paths of ``record`` whose value in the file differs from the recorded one (the user's edits), also
+    those of its :data:`KEPT` record."""
+    kept = record.get(KEPT)
+    out = edited(kept, flat_io) if isinstance(kept, Mapping) else []
+    for path, value in followed_record(record).items():
         now = flat_io.get(path)
         if isinstance(value, str) and isinstance(now, int | float) and not isinstance(now, bool):
             try:

@@ -269,7 +269,8 @@ def _rederive(data: dict[str, Any], body: dict[str, Any], record: dict[str, Any]
     """Re-derive in the SI mapping ``data`` the derived values and spec-sheet estimates the user left as
     recorded in the file's ``derived:`` section (the spec estimates as the import would for the file's
     values, :func:`~evbench.params.spec_follow.follow_file_estimates`); recorded values the user edited count
-    as given (their notes are dropped)."""
+    as given (their notes are dropped), also the noted values recorded to stay (``derived.kept``: a
+    published value with its source, a design step's value)."""
     estimated = data.get("estimated")
     if not isinstance(estimated, dict):
         return
@@ -287,7 +288,7 @@ def _rederive(data: dict[str, Any], body: dict[str, Any], record: dict[str, Any]
     except (KeyError, TypeError, ValueError, StopIteration, InputError):
         return  # an incomplete or malformed file: validation names the bad field
     data["estimated"] = estimated
-    unedited = {io_to_si.get(io, io) for io in record if io not in edits}
+    unedited = {io_to_si.get(io, io) for io in derived.followed_record(record) if io not in edits}
     unedited = {si for si in unedited if derived.note_of(written, si) is not None}  # no note: given
     if any(derived.rule_for(estimated, si) is None for si in unedited):  # the record holds spec estimates
         try:
@@ -308,7 +309,8 @@ def vehicle_to_dict(vehicle: Vehicle) -> dict[str, Any]:
 
     Its ``derived:`` section records every derived value and every spec-sheet estimate as written: on
     reading, a value still equal to its record is re-derived from the file's other values, an edited one
-    counts as given.
+    counts as given. Its ``kept:`` part records the other values with a note (published values, design-step
+    values): they stay as written, an edited one counts as given.
     """
     dump = vehicle.model_dump(mode="json")
     body = _to_io(dump)

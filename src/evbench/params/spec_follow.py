@@ -192,15 +192,15 @@ def follow_spec_estimates(original, data: Data, estimated: dict[str, str], chang
         and _spec_estimate(p, flat, original.estimated, before)
         and derived.note_of(after[1], p) is not None
     }
-    for path in sorted(follow):
-        if not _same_value(after[0][path], before[0][path]):
-            _set(data, path, after[0][path])
+    moved = {path for path in follow if not _same_value(after[0][path], before[0][path])}
+    for path in sorted(moved):
+        _set(data, path, after[0][path])
     _follow_notes(estimated, original.estimated, before[1], after, follow)
     # the derivation rules have the last word on their values: they read what the sheet has no column for
     # (an in-wheel layout's machines in the unsprung mass), the rebuild gives a central machine's
-    for head in derived.groups_to_edit(changed | follow, skip):
+    for head in derived.groups_to_edit(changed | moved, skip):
         _as_dicts(data, head)
-    derived.rederive(data, estimated, changed | follow, skip=skip)
+    derived.rederive(data, estimated, changed | moved, skip=skip)
 
 
 def spec_estimates(vehicle) -> set[str]:

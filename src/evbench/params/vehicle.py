@@ -423,8 +423,8 @@ class Vehicle(Frozen):
     ) -> Vehicle:
         """Copy with dotted-path changes (``{"mass.curb_mass_kg": 1900}``), re-validated.
 
-        Changed paths are removed from ``estimated`` (they are now given) unless ``note`` is given (then
-        recorded with it). By default (``rederive=None``) a change without ``note`` re-derives the values
+        Changed paths are removed from ``estimated`` (they are now given; of a whole section such as
+        ``{"aero": ...}``, each value it changes) unless ``note`` is given (then recorded with it). By default (``rederive=None``) a change without ``note`` re-derives the values
         estimated from it as the spec-sheet import would with the new value on the row (test mass, CG height,
         inertias, regen limit, and the sheet's estimates: max motor speed and gear ratio from tyre radius and
         top speed, tyre size from the masses, cell counts, charging powers, ...; see
@@ -447,12 +447,12 @@ class Vehicle(Frozen):
         changed: set[str] = set()
         for path, value in changes.items():
             node, key = path_parent(data, str(path))
-            node[key] = value
+            old, node[key] = node[key], value
             canonical = derived.normalise_path(data, path)
             changed.add(canonical)
             if note is None:
                 estimated.pop(path, None)
-                derived.mark_given(estimated, canonical)
+                derived.mark_replaced_given(estimated, canonical, old, value)
             else:
                 estimated[canonical if canonical != path else path] = note
         if skip is not None:
