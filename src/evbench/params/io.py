@@ -292,8 +292,8 @@ def _rederive(data: dict[str, Any], body: dict[str, Any], record: dict[str, Any]
     unedited = {si for si in unedited if derived.note_of(written, si) is not None}  # no note: given
     if any(derived.rule_for(estimated, si) is None for si in unedited):  # the record holds spec estimates
         try:
-            follow_file_estimates(data, estimated, unedited, source)
-            derived.rederive(data, estimated, None)  # from the estimates that followed (torque: rotor inertia)
+            if follow_file_estimates(data, estimated, unedited, source):  # the rules ran above: again if moved
+                derived.rederive(data, estimated, None)  # from the estimates that followed (torque: rotor inertia)
         except (KeyError, TypeError, ValueError, AttributeError, StopIteration):
             return  # a malformed file: validation names the bad field; the derived values above stand
 

@@ -214,19 +214,20 @@ def spec_estimates(vehicle) -> set[str]:
     return {p for p in flat if _spec_estimate(p, flat, vehicle.estimated, before)}
 
 
-def follow_file_estimates(data: Data, estimated: dict[str, str], unedited: set[str], source: str) -> None:
+def follow_file_estimates(data: Data, estimated: dict[str, str], unedited: set[str], source: str) -> bool:
     """Set, in the SI mapping ``data`` of a vehicle file and its ``estimated`` (in place), the spec estimates
     the file records and the user left as written (``unedited``, noted in the file) to what the import gives for
     the file's other values: the file's counterpart of :func:`follow_spec_estimates`, whose original is the
     file as it was written. Every other value of the file is an input of the rebuild and stays as it is, and
     so do the values of the derivation rules (:mod:`~evbench.params.derived`), re-derived from the file's
     values before (they read what the sheet has no column for: an in-wheel layout's unsprung mass, the regen
-    limit of a car without DC inlet); a value the rebuild gives unchanged keeps its bits."""
+    limit of a car without DC inlet); a value the rebuild gives unchanged keeps its bits. Returns whether a
+    value or a note changed (if not, the derivation rules have nothing new to re-derive from)."""
     flat = _leaves(data)
     unedited = {p for p in unedited if p in flat}
     after = _rebuilt(flat, {p for p in INPUTS if p in flat and p not in unedited}, source)
     if after is None:
-        return
+        return False
     follow = {
         p
         for p in unedited
@@ -234,11 +235,12 @@ def follow_file_estimates(data: Data, estimated: dict[str, str], unedited: set[s
         and derived.note_of(after[1], p) is not None
         and derived.rule_for(estimated, p) is None  # the derivation rules re-derived those from the file itself
     }
-    for path in sorted(follow):
-        if not _same_value(after[0][path], flat[path]):
-            derived._set(data, path, after[0][path])
+    moved = [path for path in sorted(follow) if not _same_value(after[0][path], flat[path])]
+    for path in moved:
+        derived._set(data, path, after[0][path])
     written = dict(estimated)
     _follow_notes(estimated, written, written, after, follow)
+    return bool(moved) or estimated != written
 
 
 def _follow_notes(estimated, original, before, after, follow: set[str]) -> None:
