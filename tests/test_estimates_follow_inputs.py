@@ -369,3 +369,21 @@ def test_a_value_set_with_its_section_is_given():
     assert "aero.frontal_area_m2" in v.estimated  # from width and height
     edited = v.with_changes({"aero": {**v.aero.model_dump(), "frontal_area_m2": 2.3}})
     assert edited == v.with_changes({"aero.frontal_area_m2": 2.3}) and "aero.frontal_area_m2" not in edited.estimated
+
+
+def test_a_group_note_partly_followed_stays_on_the_rest():
+    """A designed rear spring (its own note) inside the chassis.rear estimate: an edit the rest of the group
+    follows dropped the group's note, so the other rear values silently counted as given from then on."""
+    v = builtin_vehicles()["tesla_m3_srp_2021"]
+    designed = v.with_changes({"chassis.rear.spring_rate_n_per_m": 40000.0}, note="designed: a test")
+    heavier = {"mass.curb_mass_kg": v.mass.curb_mass_kg + 150.0}
+    edited = designed.with_changes(heavier, rederive=True)
+    assert edited.chassis.rear.spring_rate_n_per_m == 40000.0
+    assert edited.estimated["chassis.rear.spring_rate_n_per_m"] == "designed: a test"
+    assert edited.estimated["chassis.rear"] == v.estimated["chassis.rear"]
+    damper = edited.chassis.rear.damper_bump_ns_per_m
+    assert (
+        damper
+        == v.with_changes(heavier, rederive=True).chassis.rear.damper_bump_ns_per_m
+        != v.chassis.rear.damper_bump_ns_per_m
+    )

@@ -255,7 +255,7 @@ def _follow_notes(estimated, original, before, after, follow: set[str]) -> None:
             del estimated[key]  # all followed: the rebuild's notes replace it
             continue
         # partly followed (an in-wheel unit's unsprung mass in chassis.rear is not): the rest keep the note
-        under = [p for p in after[0] if p == key or p.startswith(key + ".")]
+        under = [p for p in after[0] if p.startswith(key + ".") and derived.note_of(estimated, p)[0] == key]
         split = {p: (n[1] if p in follow and (n := derived.note_of(after[1], p)) else estimated[key]) for p in under}
         if any(n != estimated[key] for n in split.values()):
             del estimated[key]
