@@ -326,8 +326,8 @@ def _in_wheel_rear(v: Vehicle) -> dict[str, object]:
 @pytest.mark.parametrize("vid", ["tesla_m3_srp_2021", "hyundai_ioniq5_726_awd_2021"])
 def test_an_in_wheel_layout_and_a_sheet_input_in_one_edit(vid: str):
     """The sheet has no layout column, so the import's chassis is a central car's. An edit making the rear
-    unit in-wheel together with a sheet input took that chassis (M3 + 150 kg: rear unsprung mass 44.1 kg
-    instead of 83.4 kg with the machines); it now equals the two edits one after the other, values and notes
+    unit in-wheel together with a sheet input took that chassis (M3 + 150 kg: rear unsprung mass 44.8 kg
+    instead of 148.9 kg with the machines); it now equals the two edits one after the other, values and notes
     (the second edit dropped the chassis.rear notes: its unsprung mass, not the import's, did not follow)."""
     from evbench.components.machine.scaled import added_unsprung_mass_kg
 
