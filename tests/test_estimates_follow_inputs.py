@@ -18,6 +18,7 @@ import pytest
 from evbench.core.errors import InputError
 from evbench.core.units import J_PER_KWH, KMH_PER_MPS, RPM_PER_RADPS
 from evbench.data.registry import data_path
+from evbench.params.derived import note_of
 from evbench.params.estimate import MOTOR_MAX_SPEED_RANGE_RPM
 from evbench.params.facts import with_published_facts
 from evbench.params.io import BUILTIN_SHEET_LABEL, builtin_vehicles
@@ -308,3 +309,81 @@ def test_the_audit_sheets_follow_like_the_import(sheet: Path):
         cases += 1
         failures += [f"{v.id} {name}: {d}" for d in _differences(v.with_changes(changes, rederive=True), want)]
     assert cases > 100 and failures == [], "\n".join(failures[:40])
+
+
+def _in_wheel_rear(v: Vehicle) -> dict[str, object]:
+    """``with_changes`` paths turning the rear unit of ``v`` into two direct-drive in-wheel machines with the
+    same wheel torque and wheel speed."""
+    du = v.drive_unit("rear")
+    return {
+        "drive_units.rear.layout": "in_wheel",
+        "drive_units.rear.gear_ratio": 1.0,
+        "drive_units.rear.peak_torque_nm": du.peak_torque_nm * du.gear_ratio,
+        "drive_units.rear.max_speed_radps": du.max_speed_radps / du.gear_ratio,
+    }
+
+
+@pytest.mark.parametrize("vid", ["tesla_m3_srp_2021", "hyundai_ioniq5_726_awd_2021"])
+def test_an_in_wheel_layout_and_a_sheet_input_in_one_edit(vid: str):
+    """The sheet has no layout column, so the import's chassis is a central car's. An edit making the rear
+    unit in-wheel together with a sheet input took that chassis (M3 + 150 kg: rear unsprung mass 44.8 kg
+    instead of 148.9 kg with the machines); it now equals the two edits one after the other, values and notes
+    (the second edit dropped the chassis.rear notes: its unsprung mass, not the import's, did not follow)."""
+    from evbench.components.machine.scaled import added_unsprung_mass_kg
+
+    v = builtin_vehicles()[vid]
+    hub = v.with_changes(_in_wheel_rear(v), rederive=True)
+    failures, cases = [], 0
+    for name, edit in EDITS:
+        found = edit(v)
+        if found is None or any(p.startswith("drive_units.rear.") for p in found[1]):
+            continue
+        cases += 1
+        one = v.with_changes({**_in_wheel_rear(v), **found[1]}, rederive=True)
+        failures += [f"{name}: {d}" for d in _differences(one, hub.with_changes(found[1], rederive=True))]
+    assert cases > 20 and failures == [], "\n".join(failures[:40])
+    heavier = {"mass.curb_mass_kg": v.mass.curb_mass_kg + 150.0}
+    one = v.with_changes({**_in_wheel_rear(v), **heavier}, rederive=True)
+    central = v.with_changes(heavier, rederive=True)
+    added = added_unsprung_mass_kg(one.drive_unit("rear"))
+    assert added > 10.0
+    assert one.chassis.rear.unsprung_mass_kg == pytest.approx(central.chassis.rear.unsprung_mass_kg + added, rel=1e-12)
+    assert one.chassis.front.unsprung_mass_kg == pytest.approx(central.chassis.front.unsprung_mass_kg, rel=1e-12)
+    assert note_of(hub.with_changes(heavier, rederive=True).estimated, "chassis.rear.unsprung_mass_kg") is not None
+
+
+def test_a_value_set_with_its_section_is_given():
+    """A published value or an estimate changed by passing its whole section (``{"aero": ...}``) is the
+    user's, as when set by its path: its note went only by path (the Mokka-e's c_d 0.35 kept the note naming
+    the source of 0.32). A value the section gives unchanged keeps its note."""
+    m = builtin_vehicles()["opel_mokkae_2021"]
+    for aero in (
+        {**m.aero.model_dump(), "drag_coefficient": 0.35},
+        m.aero.model_copy(update={"drag_coefficient": 0.35}),
+    ):
+        edited = m.with_changes({"aero": aero})
+        assert "aero.drag_coefficient" not in edited.estimated
+        assert edited.estimated["aero.frontal_area_m2"] == m.estimated["aero.frontal_area_m2"]
+        assert edited == m.with_changes({"aero.drag_coefficient": 0.35})
+    v = builtin_vehicles()["tesla_m3_srp_2021"]
+    assert "aero.frontal_area_m2" in v.estimated  # from width and height
+    edited = v.with_changes({"aero": {**v.aero.model_dump(), "frontal_area_m2": 2.3}})
+    assert edited == v.with_changes({"aero.frontal_area_m2": 2.3}) and "aero.frontal_area_m2" not in edited.estimated
+
+
+def test_a_group_note_partly_followed_stays_on_the_rest():
+    """A designed rear spring (its own note) inside the chassis.rear estimate: an edit the rest of the group
+    follows dropped the group's note, so the other rear values silently counted as given from then on."""
+    v = builtin_vehicles()["tesla_m3_srp_2021"]
+    designed = v.with_changes({"chassis.rear.spring_rate_n_per_m": 40000.0}, note="designed: a test")
+    heavier = {"mass.curb_mass_kg": v.mass.curb_mass_kg + 150.0}
+    edited = designed.with_changes(heavier, rederive=True)
+    assert edited.chassis.rear.spring_rate_n_per_m == 40000.0
+    assert edited.estimated["chassis.rear.spring_rate_n_per_m"] == "designed: a test"
+    assert edited.estimated["chassis.rear"] == v.estimated["chassis.rear"]
+    damper = edited.chassis.rear.damper_bump_ns_per_m
+    assert (
+        damper
+        == v.with_changes(heavier, rederive=True).chassis.rear.damper_bump_ns_per_m
+        != v.chassis.rear.damper_bump_ns_per_m
+    )
