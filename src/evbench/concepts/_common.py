@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+from ..params.derived import note_of, overlaps
 from ..params.vehicle import Vehicle
 
 
@@ -32,8 +33,16 @@ def vary_mass_and_split(base: Vehicle, *, mass_factor: float = 1.0, front_frac: 
     return base.with_changes(changes, note="concept study variant")
 
 
+def _paths(d: dict, prefix: str) -> list[str]:
+    return [p for k, v in d.items() for p in (_paths(v, f"{prefix}{k}.") if isinstance(v, dict) else [prefix + k])]
+
+
+_OWN_CHASSIS = ("yaw_inertia_kgm2", "roll_inertia_kgm2", "pitch_inertia_kgm2", "unsprung_mass_kg")
+
+
 def with_chassis_of(vehicle: Vehicle, donor: Vehicle) -> Vehicle:
-    """``vehicle`` with the suspension/kinematics of ``donor`` (non-adaptive) but its own inertias."""
+    """``vehicle`` with the suspension/kinematics of ``donor`` (non-adaptive) but its own inertias and unsprung
+    masses; each chassis value keeps the note of the car it comes from (so the vehicle's file reads back)."""
     keep = vehicle.chassis
     ch = donor.chassis.model_copy(
         update={
@@ -44,7 +53,12 @@ def with_chassis_of(vehicle: Vehicle, donor: Vehicle) -> Vehicle:
             "rear": donor.chassis.rear.model_copy(update={"unsprung_mass_kg": keep.rear.unsprung_mass_kg}),
         }
     )
-    return vehicle.model_copy(update={"chassis": ch})
+    notes = {k: n for k, n in vehicle.estimated.items() if not overlaps(k, "chassis")}
+    for path in _paths(ch.model_dump(), "chassis."):
+        found = note_of((vehicle if path.endswith(_OWN_CHASSIS) else donor).estimated, path)
+        if found is not None:
+            notes[path] = found[1]
+    return vehicle.model_copy(update={"chassis": ch, "estimated": notes})
 
 
 def default_targets():

@@ -17,6 +17,7 @@ from typing import ClassVar
 from ..core.errors import InputError
 from ..core.yaml_io import read_yaml
 from ..data.registry import data_path
+from ..params.step_notes import with_kept_notes
 
 STUDIES = ("parameter_adaption", "in_wheel", "ev_conversion", "battery_placement")
 REPRODUCED = "reproduced"
@@ -138,6 +139,8 @@ def study_vehicle(name: str):
     if not changes:
         return v
     out = v.with_changes(changes)  # given values are no longer 'estimated'
+    # the base car's chassis stays (the study's assumptions), noted so that the car's file reads back to it
+    out = with_kept_notes(out, changes, spec.get("label", f"the vehicle of study {name}"))
     src = "; ".join(f"{p}: {s}" for p, s in notes.items())
     return out.model_copy(
         update={

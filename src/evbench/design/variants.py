@@ -18,6 +18,22 @@ from .mass.rollup import Component, MassRollup, apply_rollup, mass_rollup
 
 IN_WHEEL_GEARBOX_EFFICIENCY = 0.99  # direct drive: wheel bearings only (assumption)
 TOP_SPEED_MARGIN = 1.02  # the machines reach 2 % above the car's top speed (assumption)
+IN_WHEEL_NOTES = {
+    "gear_ratio": "direct drive (in-wheel machines, design.variants)",
+    "gearbox_efficiency": f"direct drive: wheel bearings only, {IN_WHEEL_GEARBOX_EFFICIENCY} (design.variants)",
+    "rotor_inertia_kgm2": "two scaled in-wheel machines (design.variants)",
+}
+"""Notes of the values :func:`in_wheel_unit` sets by its own rule (not the central unit's)."""
+
+
+def with_in_wheel_notes(estimated: dict[str, str], axles) -> dict[str, str]:
+    """``estimated`` with the notes of the in-wheel units of ``axles`` (:data:`IN_WHEEL_NOTES`) in place of the
+    central units' notes of these values; a central unit's layout note is dropped."""
+    out = dict(estimated)
+    for ax in axles:
+        out.pop(f"drive_units.{ax}.layout", None)
+        out |= {f"drive_units.{ax}.{key}": note for key, note in IN_WHEEL_NOTES.items()}
+    return out
 
 
 def in_wheel_unit(
@@ -94,4 +110,5 @@ def in_wheel_conversion(vehicle: Vehicle) -> Vehicle:
         "name": f"{vehicle.name} (4 in-wheel machines)",
     }
     v = vehicle.with_changes(changes, note="in-wheel conversion (design.variants)")
+    v = v.model_copy(update={"estimated": with_in_wheel_notes(v.estimated, added)})
     return apply_rollup(v, new)

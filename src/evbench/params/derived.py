@@ -155,6 +155,7 @@ RULES: tuple[Rule, ...] = (
 )
 """The derivation rules in dependency order (the chassis reads the test mass and the CG height)."""
 
+MODELS: dict[str, type] = {}  # "vehicle", "drive_unit": registered by params.vehicle (it imports this module)
 ESTIMATE_FOLLOWERS: list[Callable[..., None]] = []
 """Re-estimations :meth:`~evbench.params.vehicle.Vehicle.with_changes` runs after :data:`RULES`, each
 ``f(original, data, estimated, changed, skip)`` editing ``data`` and ``estimated`` in place: the spec-sheet
@@ -269,17 +270,15 @@ def estimated_inputs(estimated: Mapping[str, str], prefixes: tuple[str, ...] = C
 
 
 def mark_given(estimated: dict[str, str], path: str) -> None:
-    """Remove ``path`` from ``estimated``; an ancestor note (``chassis.front``) is split onto the siblings."""
+    """Remove ``path`` from ``estimated``; an ancestor note (``chassis.front``, ``aero``, ``drive_units.rear``)
+    is split onto the rest of its section (the note of the whole ``drive_units`` list is dropped)."""
     estimated.pop(path, None)
     found = note_of(estimated, path)
     if found is None:
         return
     key, note = found
     del estimated[key]
-    # the ancestor covered a subtree: keep its note on every other leaf of that subtree
-    for leaf in _subtree_leaves(key):
-        if leaf != path:
-            estimated[leaf] = note
+    _split(estimated, key, note, path)  # the ancestor covered a section: its note stays on the rest of it
 
 
 def mark_replaced_given(estimated: dict[str, str], path: str, old: Any, new: Any) -> None:
@@ -319,14 +318,26 @@ def _nested(path: str, value: Any) -> dict[str, Any]:
     return out
 
 
-def _subtree_leaves(key: str) -> list[str]:
-    from .chassis import AxleSuspension, Chassis
+def _children(key: str) -> list[str]:
+    """Field paths of the section ``key`` (``chassis.front``, ``aero``, ``drive_units.rear``) of a vehicle; none
+    for ``drive_units`` (its axles are the vehicle's), a leaf or a tyre (its note is its size's, as in the import)."""
+    if key.startswith("tires."):
+        return []
+    unit = key.startswith("drive_units.")
+    model: Any = MODELS.get("drive_unit" if unit else "vehicle")
+    for part in key.split(".")[2 if unit else 0 :]:
+        model = getattr(getattr(model, "model_fields", {}).get(part), "annotation", None)
+    names = getattr(model, "model_fields", {}) if isinstance(model, type) else {}
+    return [f"{key}.{name}" for name in names if not (unit and name == "axle")]
 
-    if key in ("chassis.front", "chassis.rear"):
-        return [f"{key}.{f}" for f in AxleSuspension.model_fields]
-    if key == "chassis":
-        return [f"chassis.{f}" for f in Chassis.model_fields]
-    return []
+
+def _split(estimated: dict[str, str], key: str, note: str, path: str) -> None:
+    """Put ``note`` of section ``key`` on its fields but ``path`` (the branch holding it is split in turn)."""
+    for child in _children(key):
+        if path.startswith(child + "."):
+            _split(estimated, child, note, path)
+        elif child != path:
+            estimated[child] = note
 
 
 def _set(data: Data, path: str, value: Any) -> None:

@@ -29,6 +29,7 @@ from .base import (
 from .change_paths import path_parent
 from .charging_fields import NO_DC_CHARGING, NO_DC_CHARGING_NOTE, Charging  # noqa: F401 - public here
 from .chassis import Chassis
+from .step_notes import note_step_values
 
 #: highest lift-off regeneration deceleration a vehicle file or a manoeuvre override may set, m/s^2
 LIFTOFF_REGEN_MAX_MPS2 = 5.0
@@ -430,7 +431,9 @@ class Vehicle(Frozen):
         top speed, tyre size from the masses, cell counts, charging powers, ...; see
         :mod:`evbench.params.derived` and :mod:`evbench.params.spec_follow`) except the simple chassis
         estimate; ``rederive=True`` also re-derives that (as reading an edited vehicle file does), ``False``
-        nothing. A design step that passes a note sets its dependents itself. Only values still evbench's are
+        nothing. A design step that passes a note sets its dependents itself: a derived value whose rule
+        would now give another value is noted as the step's (:mod:`evbench.params.step_notes`), so that the
+        vehicle's file reads back to it. Only values still evbench's are
         re-derived; a given value is never overwritten. ``variant`` names the copy: its id becomes
         ``<id>.<variant>``, so that two variants of one car get distinct ids in result tables. Only the
         sub-models the paths and their re-derivation touch are validated again; the others are this
@@ -442,6 +445,7 @@ class Vehicle(Frozen):
         # the rules left out of the re-derivation (None: no re-derivation); only the sub-models the changes
         # and that re-derivation touch are dumped and validated again, the others are kept as they are
         skip = ("simple chassis",) if rederive is None and note is None else () if rederive else None
+        step = note is not None and skip is None  # a design step: its rules' values are noted, not re-derived
         data = derived.editable_data(self, derived.groups_to_edit(changes, skip))
         estimated = dict(self.estimated)
         changed: set[str] = set()
@@ -459,6 +463,8 @@ class Vehicle(Frozen):
             derived.rederive(data, estimated, changed, skip=skip)
             for follow in derived.ESTIMATE_FOLLOWERS:  # the spec-sheet estimates (params.spec_follow)
                 follow(self, data, estimated, changed, skip)
+        elif step:
+            note_step_values(data, estimated, changed, note)
         if variant:
             data["id"] = f"{self.id}.{variant}"
         data["estimated"] = estimated
@@ -466,3 +472,6 @@ class Vehicle(Frozen):
             return Vehicle.model_validate(data)
         except ValidationError as exc:
             raise validation_error_to_input_error(exc, f"vehicle {self.id} (changed)") from None
+
+
+derived.MODELS.update(vehicle=Vehicle, drive_unit=DriveUnit)  # the sections a group note is split over

@@ -22,10 +22,11 @@ every concept is parameterised by the same rules and concepts stay comparable. T
    Curb and test mass change by the sum; the front axle load moves with the masses (battery at
    mid-wheelbase, units on their axles).
 5. **Chassis**: re-estimated for the new mass and load split with ``params.chassis.estimate_chassis``
-   plus the in-wheel machines' unsprung mass per wheel; or ``derive.chassis: adaption`` = the
-   chassis adaption (Angerer et al. 2019) of the design layer (``design.chassis_adaption.design_chassis``: springs, dampers,
+   plus the in-wheel machines' unsprung mass per wheel; with ``derive.chassis: adaption`` the chassis
+   adaption (Angerer et al. 2019) of the design layer (``design.chassis_adaption.design_chassis``: springs, dampers,
    anti-roll bars, roll centres, kinematics for the target understeer; ~50 ms per point), or any hook
-   ``"module:function"`` with ``f(vehicle) -> Vehicle``.
+   ``"module:function"`` with ``f(vehicle) -> Vehicle``, then designs that chassis (the unsprung masses and
+   inertias it keeps are the new car's).
 
 Assumptions (stated, not from the papers): the constants below; CG height kept; tyres kept.
 """
@@ -43,7 +44,7 @@ from ..core.csv_hints import closest_name
 from ..core.errors import InputError
 from ..core.units import J_PER_KWH, RADPS_PER_RPM, RPM_PER_RADPS
 from ..design.mass.rules import drive_unit_mass_kg, vehicle_battery_mass_kg
-from ..design.variants import in_wheel_unit
+from ..design.variants import in_wheel_unit, with_in_wheel_notes
 from ..params import estimate as est
 from ..params.base import validation_error_to_input_error
 from ..params.chassis import estimate_chassis
@@ -390,6 +391,14 @@ def _chassis(v: Vehicle, chassis_hook: str) -> Vehicle:
     return _hook(chassis_hook)(v)
 
 
+def _unit_notes(estimated: dict[str, str], topo: str) -> dict[str, str]:
+    """``estimated`` without the notes of the base's drive units the topology ``topo`` removes, and with the
+    in-wheel units' own notes (rotor inertia of the scaled machines, direct drive) in place of the central's."""
+    axles, layout = TOPOLOGIES[topo]
+    out = {k: n for k, n in estimated.items() if not k.startswith("drive_units.") or k.split(".")[1] in axles}
+    return with_in_wheel_notes(out, axles) if layout == "in_wheel" else out
+
+
 def derive_vehicle(base: Vehicle, point: Mapping[str, Any], chassis_hook: str = "simple") -> Vehicle:
     """The vehicle of one design point: variables applied to ``base``, dependent parameters re-derived.
 
@@ -411,13 +420,15 @@ def derive_vehicle(base: Vehicle, point: Mapping[str, Any], chassis_hook: str = 
         raise validation_error_to_input_error(exc, source) from None
     mass_changes = _mass_changes(base, probe, direct, source)
     try:
-        if chassis_hook == "simple":  # masses and chassis in one validation
-            chassis = _simple_chassis(probe, mass_changes)
-            v = probe.with_changes({**mass_changes, "chassis": chassis}, note=MASS_NOTE)
-            notes["chassis"] = CHASSIS_NOTE
-        else:
-            v = _chassis(probe.with_changes(mass_changes, note=MASS_NOTE), chassis_hook)
+        # masses and chassis in one validation; the adaption (or a hook) starts from that chassis: it keeps the
+        # unsprung masses (in-wheel machines) and inertias of the new car, not the base's
+        chassis = _simple_chassis(probe, mass_changes)
+        v = probe.with_changes({**mass_changes, "chassis": chassis}, note=MASS_NOTE)
+        notes["chassis"] = CHASSIS_NOTE
+        if chassis_hook != "simple":
+            v = _chassis(v, chassis_hook)
         est_notes = {**v.estimated, **notes, **{k: "study design variable" for k in direct}}
+        est_notes = _unit_notes(est_notes, topo)
         v = v.model_copy(update={"estimated": est_notes, "id": f"{base.id}.design"})
     except ValidationError as exc:
         raise validation_error_to_input_error(exc, source) from None
