@@ -13,6 +13,7 @@ from evbench.maneuvers.acceleration import GRID_STEP_MPS, TopSpeedLimit, _top_sp
 from evbench.maneuvers.packing import pack_for
 from evbench.models.longitudinal import LongitudinalSettings
 from evbench.params import derived
+from evbench.params.step_notes import note_step_values
 from evbench.params.vehicle import Vehicle
 from evbench.studies import derive
 
@@ -68,6 +69,8 @@ def _with_changes_validating_all(car: Vehicle, changes: dict, note=None, rederiv
         derived.rederive(data, estimated, changed, skip=skip)
         for follow in derived.ESTIMATE_FOLLOWERS:  # the spec-sheet estimates that follow their inputs
             follow(car, data, estimated, changed, skip)
+    elif note is not None:  # a design step: the rules' values it sets or keeps get its note
+        note_step_values(data, estimated, changed, note)
     data["estimated"] = estimated
     return Vehicle.model_validate(data)
 
