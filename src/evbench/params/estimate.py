@@ -111,6 +111,7 @@ TIRE_BY_MASS = ((1500.0, "195/55 R16"), (1900.0, "215/55 R17"), (2300.0, "235/50
 # ble resultatet 453 kilo nyttelast"). The gross-mass estimate of a car without a published one (the loading
 # rule, design.mass.payload, and the tyre-size estimate, params.tire_estimate).
 GROSS_PAYLOAD_DEFAULT_KG = 453.0
+CURB_MASS_INPUTS = ("length x width x height [m3]", "battery_gross_kwh")  # the curb-mass regression's inputs
 
 
 @dataclass(frozen=True)
@@ -222,18 +223,17 @@ def fleet_statistics(rows: Sequence[Row]) -> FleetStatistics:
     overall = _ratio("torque/power [Nm/kW]", allt, 2.2)
     torque = {k: (v if v is not None else overall) for k, v in torque.items()}
 
-    # curb mass ~ footprint and gross battery energy
+    # curb mass ~ outer volume (length x width x height) and gross battery energy: on the shipped sheet it
+    # beats length x width both leave-one-out and on the hold-out, unseen and edge sheets (docs/longitudinal.md,
+    # "Curb mass estimate"; benchmarks/curb_mass_estimate.py)
     xs, ys = [], []
+    keys = ("curb_mass_kg", "length_mm", "width_mm", "height_mm", "battery_gross_kwh")
     for r in rows:
-        m, length, w, e = (_num(r, k) for k in ("curb_mass_kg", "length_mm", "width_mm", "battery_gross_kwh"))
-        if None not in (m, length, w, e):
-            xs.append((length * w * 1e-6, e))
+        m, length, w, h, e = (_num(r, k) for k in keys)
+        if None not in (m, length, w, h, e):
+            xs.append((length * w * h * 1e-9, e))
             ys.append(m)
-    curb = (
-        fit("curb_mass_kg", ("length x width [m2]", "battery_gross_kwh"), np.array(xs), np.array(ys))
-        if len(ys) >= 4
-        else None
-    )
+    curb = fit("curb_mass_kg", CURB_MASS_INPUTS, np.array(xs), np.array(ys)) if len(ys) >= 4 else None
     xs, ys = [], []
     for r in rows:
         v = _num(r, "top_speed_kmh")

@@ -159,7 +159,7 @@ def _masses(b: _Build, drive: str, dims: Mapping[str, float], gross_kwh: float) 
             raise InputError(
                 "curb_mass_kg missing and no fleet regression available", source=b.source, field="curb_mass_kg"
             )
-        return reg(dims["length_m"] * dims["width_m"], gross_kwh), reg.note
+        return reg(dims["length_m"] * dims["width_m"] * dims["height_m"], gross_kwh), reg.note
 
     curb = b.get("curb_mass_kg", "mass.curb_mass_kg", curb_rule)
     test = b.get("test_mass_kg", "mass.test_mass_kg", lambda: est.wltp_test_mass(curb))
