@@ -54,7 +54,7 @@ def test_defaults_a_row_cannot_set_are_shown_as_estimated(fleet):
     assert _kind(i3, "tires.front.size") == ("given", "")  # the sizes themselves are the sheet's
     # an estimated size keeps the size estimate's note for the whole tyre (family included)
     kind, note = _kind(fleet["mazda_mx30_2020"], "tires.front.family")
-    assert kind == "estimated" and note.startswith("default 195/55 R16 for test mass")
+    assert kind == "estimated" and note.startswith("default 215/55 R17 for test mass")
 
 
 def test_handling_results_name_an_estimated_tyre_size_among_their_estimated_inputs(fleet):
