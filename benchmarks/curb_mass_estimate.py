@@ -153,7 +153,7 @@ def measure() -> dict:
             if _given(r, "curb_mass_kg") is None
         }
         out[name] = {"loo": _errors(loo), "blind": _errors(bl), "coef": coef, "p": pv, "missing": missing}
-        out["cars"][name] = [(r["id"], p, m) for (_, r, _), (p, m) in zip(blind_v, bl, strict=True)]
+        out["cars"][name] = [(s, r["id"], p, m) for (s, r, _), (p, m) in zip(blind_v, bl, strict=True)]
     out["n"] = (len(fit_all), len(loo_cars), len(blind))
     return out
 
@@ -168,6 +168,13 @@ def main() -> None:
     for name in SETS:
         (la, lm, lw), (ba, bm, bw) = res[name]["loo"], res[name]["blind"]
         print(f"{name:30s} {la:8.1f} {lm:+6.1f} {lw:+6.1f} {ba:10.1f} {bm:+6.1f} {bw:+6.1f}")
+    print("blind MAPE per sheet (distinct cars with a given curb mass):")
+    for sheet in BLIND_SHEETS:
+        cells = []
+        for name in SETS:
+            e = [abs(p / m - 1.0) * 100.0 for s, _, p, m in res["cars"][name] if s == sheet]
+            cells.append(f"{np.mean(e):5.1f}")
+        print(f"  {sheet:36s} n={len(e):2d}  " + " ".join(cells))
     for name, feats in SETS.items():
         c, p = res[name]["coef"], res[name]["p"]
         terms = ", ".join(f"{f} {ci:+.4g} (p={pi:.3f})" for f, ci, pi in zip(feats, c[1:], p[1:], strict=True))
