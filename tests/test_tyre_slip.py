@@ -161,9 +161,10 @@ def _accel_dev_pct(cars: list, settings: LongitudinalSettings | None = None) -> 
 
 @pytest.mark.slow
 def test_0_100_validation_figures_with_and_without_slip(fleet):
-    """The published 0-100 km/h figures: shipped mean / MAPE -6.6 / 9.3 % with the slip, -7.6 / 10.0 % without
-    it (the model before); hold-out (the first 14 cars, on which the slip was measured) -6.6 / 6.9 % and
-    -7.6 / 7.8 %; the whole hold-out sheet (20 cars) -5.2 / 6.3 % and -6.2 / 6.9 %."""
+    """The published 0-100 km/h figures (with the curb-mass estimate on outer volume): shipped mean / MAPE
+    -6.7 / 9.1 % with the slip, -7.6 / 9.8 % without it (the model before); hold-out (the first 14 cars, on
+    which the slip was measured) -6.5 / 6.8 % and -7.5 / 7.7 %; the whole hold-out sheet (20 cars) -5.1 / 6.3 %
+    and -6.1 / 7.0 %."""
     from pathlib import Path
 
     from evbench.params.spec_sheet import read_spec_sheet
@@ -176,9 +177,9 @@ def test_0_100_validation_figures_with_and_without_slip(fleet):
         "hold-out": held,
     }
     expected = {
-        "shipped": ((-6.6, 9.3), (-7.6, 10.0)),
-        "hold-out 14": ((-6.6, 6.9), (-7.6, 7.8)),
-        "hold-out": ((-5.2, 6.3), (-6.2, 6.9)),
+        "shipped": ((-6.7, 9.1), (-7.6, 9.8)),
+        "hold-out 14": ((-6.5, 6.8), (-7.5, 7.7)),
+        "hold-out": ((-5.1, 6.3), (-6.1, 7.0)),
     }
     for name, cars in sheets.items():
         for settings, (mean, mape) in zip((None, NO_SLIP), expected[name], strict=True):
