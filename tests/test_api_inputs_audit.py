@@ -375,7 +375,8 @@ def test_parameter_numbers_are_checked_by_one_helper():
         (0.0, "> 0", "x: x = 0.0 must be a finite number > 0"),
         (-1, ">= 0", "x: x = -1 must be a finite number >= 0"),
         (math.nan, "", "x: x = nan must be a finite number"),
-        ("2", "", "x: x = 2 must be a finite number"),
+        ("2", "", "x: x = '2' must be a finite number"),
+        (True, "> 0", "x: x = True must be a finite number > 0"),
     ):
         with pytest.raises(InputError) as exc:
             check_finite("x", value, bound)

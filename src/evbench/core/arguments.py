@@ -15,10 +15,12 @@ _BOUNDS = {"": lambda v: True, "> 0": lambda v: v > 0, ">= 0": lambda v: v >= 0}
 
 def check_finite(name: str, value: object, bound: str = "", field: str | None = None) -> None:
     """One-line InputError ``{name} = {value} must be a finite number[ {bound}]`` naming ``field`` (default
-    ``name``) unless ``value`` is a finite int or float within ``bound`` (``""``: any, ``"> 0"``, ``">= 0"``)."""
-    if not (isinstance(value, float | int) and math.isfinite(value) and _BOUNDS[bound](value)):
+    ``name``) unless ``value`` is a finite int or float (not a bool) within ``bound`` (``""``: any, ``"> 0"``, ``">= 0"``)."""
+    number = isinstance(value, float | int) and not isinstance(value, bool)
+    if not (number and math.isfinite(value) and _BOUNDS[bound](value)):
         must = f"must be a finite number {bound}" if bound else "must be a finite number"
-        raise InputError(f"{name} = {value} {must}", field=name if field is None else field)
+        shown = repr(value) if isinstance(value, str | bool) else value  # '100' is text, True a switch
+        raise InputError(f"{name} = {shown} {must}", field=name if field is None else field)
 
 
 def flat_floats(value: object, field: str, noun: str, unit: str, most: int, per_noun: bool = True) -> np.ndarray:

@@ -38,7 +38,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core.arguments import check_finite
+from ..core.arguments import flat_floats
 from ..core.errors import InputError
 from ..core.result import Status
 from ..core.units import G_MPS2, KMH_PER_MPS
@@ -259,6 +259,32 @@ def solve_steady_state(
     return out
 
 
+MOST_POINTS = 10_000  # lateral accelerations of one curve
+
+
+def _lateral_accels(value: object) -> np.ndarray:
+    """``value`` (m/s^2, a number or flat list) as a float array; one-line InputError naming
+    ``lateral_accel_mps2`` unless 1 to :data:`MOST_POINTS` finite numbers from 0 (left turn) to
+    :data:`~evbench.models.quasi_static_speed.MOST_ACCEL_MPS2`; between the car's limit and that, the curve
+    ends (LIMITED)."""
+    ay = flat_floats(value, "lateral_accel_mps2", "lateral accelerations", "m/s^2", MOST_POINTS)
+    bad = ay[~(np.isfinite(ay) & (ay >= 0.0) & (ay <= qss.MOST_ACCEL_MPS2))]
+    if bad.size:
+        raise InputError(
+            f"{bad[0]:g} m/s^2; accepted: lateral accelerations 0-{qss.MOST_ACCEL_MPS2:.1f} m/s^2 (a left turn, "
+            "up to 2 g)",
+            field="lateral_accel_mps2",
+        )
+    return ay
+
+
+def check_speed(vehicle: Vehicle, speed_kmh: object, ay_mps2: float) -> None:
+    """One-line InputError naming ``speed_kmh`` (km/h) unless the constant-speed test of ``vehicle`` is
+    possible at it up to ``ay_mps2`` (m/s^2): :func:`~evbench.models.quasi_static_speed.check_test_speed`."""
+    g = MassGeometry.from_vehicle(vehicle)
+    qss.check_test_speed(speed_kmh, g.wheelbase_m, g.b_m, ay_mps2, vehicle.id)
+
+
 def steady_state_cornering(
     vehicle: Vehicle,
     lateral_accel_mps2: np.ndarray | None = None,
@@ -276,10 +302,10 @@ def steady_state_cornering(
     curve NaN, ``kinematic_steer_rad`` = L r / v_x subtracted by the gradient). Beyond the tyres' limit the
     curve ends (``status`` LIMITED, ``message`` names the acceleration); never NaN in the returned channels.
     """
-    ay = np.arange(0.25, 12.01, 0.25) if lateral_accel_mps2 is None else np.asarray(lateral_accel_mps2, float)
+    ay = np.arange(0.25, 12.01, 0.25) if lateral_accel_mps2 is None else _lateral_accels(lateral_accel_mps2)
     speed = None
     if speed_kmh is not None:
-        check_finite("speed_kmh", speed_kmh, "> 0")
+        check_speed(vehicle, speed_kmh, float(np.max(ay)))
         speed = speed_kmh / KMH_PER_MPS
     terms = TERMS if speed is None else (*TERMS, *qss.SECOND_ORDER_TERMS)
     st = solve_steady_state(vehicle, symmetric_tyres(vehicle, tires), ay, terms, speed_mps=speed)
@@ -295,6 +321,8 @@ def steady_state_cornering(
     status, msg = (Status.OK, "")
     if n_ok < ay.size:
         status, msg = Status.LIMITED, f"steady state not reachable above a_y = {ay[max(n_ok - 1, 0)]:.2f} m/s^2"
+        if n_ok == 0:
+            msg = f"steady state not reachable at a_y = {ay[0]:.2f} m/s^2 (the first asked)"
     loads = np.stack([fz["front"][0], fz["front"][1], fz["rear"][0], fz["rear"][1]], axis=1)
     return SteadyStateCurve(
         name=name or vehicle.id,

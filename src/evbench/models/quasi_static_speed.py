@@ -48,12 +48,19 @@ import numpy as np
 
 from ..components.drivetrain import Axle, axle_of, drive_split
 from ..components.road_load import aero_drag_n
-from ..core.units import AIR_DENSITY_KGPM3, KMH_PER_MPS
+from ..core.arguments import check_finite
+from ..core.errors import InputError
+from ..core.units import AIR_DENSITY_KGPM3, G_MPS2, KMH_PER_MPS
 from .longitudinal import axle_loads
 from .longitudinal_params import axle_arrays
 
 ISO_4138_SPEED_KMH = 100.0  # the constant-speed test's speed (the ramp steer's default)
 ISO_4138_SPEED_MPS = ISO_4138_SPEED_KMH / KMH_PER_MPS
+TEST_SPEED_RANGE_KMH = (5.0, 250.0)  # the accepted test speeds of the handling manoeuvres and models (km/h)
+MOST_ACCEL_MPS2 = 2.0 * G_MPS2  # the largest accepted acceleration: 2 g, beyond the grip of any road tyre
+# road-wheel angle at the rack's end stop (the vehicle has no field for it): 35 deg, a typical
+# passenger-car lock (assumption, no source cited); the handling models steer no further
+ROAD_WHEEL_LOCK_RAD = math.radians(35.0)
 # terms of the constant-speed test beyond the circle model (switched like quasi_static.TERMS)
 SECOND_ORDER_TERMS = ("sideslip_pitch", "steered_wheel_forces", "drive_slip")
 ITERATIONS = 6  # fixed-point iterations of the steady state at the test speed (converged to 1e-9 deg/g)
@@ -75,6 +82,45 @@ def _wheel_fy(tire, fz_inner, fz_outer, alpha, camber_rad, kappa=(0.0, 0.0)) -> 
     fo = np.asarray(tire.forces(np.asarray(fz_outer, float), kappa[0], a, camber_rad).fy_n)
     fi = np.asarray(tire.forces(np.maximum(fz_inner, 1e-3), kappa[1], a, camber_rad).fy_n) * (fz_inner > 1.0)
     return fi, fo
+
+
+def smallest_radius_m(wheelbase_m: float, b_m: float) -> float:
+    """Radius (m) of the centre of gravity's circle at the road-wheel lock :data:`ROAD_WHEEL_LOCK_RAD`, rolling
+    without tyre slip (the kinematic single track: sqrt(b^2 + (L / tan(lock))^2); ``b_m``: CG to rear axle, m):
+    no circle of the car is tighter."""
+    return math.hypot(b_m, wheelbase_m / math.tan(ROAD_WHEEL_LOCK_RAD))
+
+
+def check_test_speed(
+    speed_kmh: object,
+    wheelbase_m: float,
+    b_m: float,
+    ay_mps2: float,
+    car: str,
+    source: str | None = None,
+    top_kmh: float = math.inf,
+) -> None:
+    """One-line InputError naming ``speed_kmh`` unless it is a finite number in :data:`TEST_SPEED_RANGE_KMH`
+    (km/h) at which a lateral acceleration of ``ay_mps2`` (m/s^2), a circle of v^2 / a_y, is no tighter than
+    the car ``car`` can steer (:func:`smallest_radius_m`): below that speed the test has no steady state.
+    ``top_kmh``: the car's top speed (km/h), the upper end of the range the message states."""
+    lo, hi = TEST_SPEED_RANGE_KMH
+    check_finite("speed_kmh", speed_kmh)
+    r_min = smallest_radius_m(wheelbase_m, b_m)
+    lowest = max(lo, math.ceil(math.sqrt(ay_mps2 * r_min) * KMH_PER_MPS * 10.0) / 10.0)
+    if not lo <= speed_kmh <= hi:
+        raise InputError(
+            f"{speed_kmh:g} km/h outside the accepted range {lo:g}-{hi:g}", source=source, field="speed_kmh"
+        )
+    radius_m = (speed_kmh / KMH_PER_MPS) ** 2 / ay_mps2
+    if radius_m < r_min:
+        raise InputError(
+            f"{speed_kmh:g} km/h: a_y = {ay_mps2:g} m/s^2 is a circle of {radius_m:.2f} m, tighter than {car} can "
+            f"steer ({r_min:.2f} m at the {math.degrees(ROAD_WHEEL_LOCK_RAD):.0f} deg road-wheel lock); "
+            f"accepted: {lowest:g} to {min(hi, top_kmh):g} km/h",
+            source=source,
+            field="speed_kmh",
+        )
 
 
 SLIP_STEPS = 3  # Newton steps of the slip ratio (from free rolling; converged to 1e-9 N in the linear range)

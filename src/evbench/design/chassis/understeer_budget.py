@@ -43,7 +43,6 @@ import math
 
 import numpy as np
 
-from ...core.arguments import check_finite
 from ...core.units import G_MPS2, KMH_PER_MPS
 from ...models import quasi_static as qs
 from ...models import quasi_static_speed as qss
@@ -80,7 +79,7 @@ def understeer_budget(
     out: dict[str, float] = {}
     previous = 0.0
     if speed_kmh is not None:
-        check_finite("speed_kmh", speed_kmh, "> 0")
+        qs.check_speed(vehicle, speed_kmh, float(_AY[-1]))
     speed = None if speed_kmh is None else speed_kmh / KMH_PER_MPS
     model_terms = qs.TERMS if speed is None else (*qs.TERMS, *qss.SECOND_ORDER_TERMS)
     for n, term in enumerate(TERMS if speed is None else TEST_TERMS):

@@ -9,13 +9,13 @@ import numbers
 from dataclasses import MISSING, fields
 
 from ...core.errors import InputError
-from ...core.units import G_MPS2
+from ...models.quasi_static_speed import MOST_ACCEL_MPS2, TEST_SPEED_RANGE_KMH
 from ...params.vehicle import LIFTOFF_REGEN_MAX_MPS2
 
 # longest simulated run (s): the manoeuvres' own durations are seconds to a few minutes (a 5 km/h lane
 # change about 140 s); a course of kilometres at walking pace would hold the command for many minutes
 MAX_RUN_S = 600.0
-MIN_TEST_SPEED_KMH = 5.0  # the lowest test speed of a manoeuvre (km/h)
+MIN_TEST_SPEED_KMH = TEST_SPEED_RANGE_KMH[0]  # the lowest test speed of a manoeuvre (km/h)
 
 # parameter pairs whose first value must be below the second (a sweep upwards, an acceleration)
 ORDERED = (("f_start_hz", "f_end_hz"), ("start_speed_kmh", "end_speed_kmh"))
@@ -45,11 +45,11 @@ def check_order(maneuver: str, values: dict) -> None:
 # acceleration up to 2 g, beyond the grip of any road tyre; steering frequencies up to 20 Hz, ten steering
 # samples a period and far above a car's yaw and roll modes)
 PARAMETER_RANGES = {
-    "_kmh": (MIN_TEST_SPEED_KMH, 250.0),
+    "_kmh": TEST_SPEED_RANGE_KMH,
     "_deg_s": (1e-3, 3600.0),  # a rate, before the duration rule that its suffix also matches
     "_s": (1e-3, MAX_RUN_S),
     "_m": (1e-3, 10_000.0),
-    "_mps2": (1e-3, 2.0 * G_MPS2),
+    "_mps2": (1e-3, MOST_ACCEL_MPS2),
     "_hz": (1e-2, 20.0),
 }
 # inclusive ranges of single parameters, checked instead of the suffix rule: a slalom needs two cones to

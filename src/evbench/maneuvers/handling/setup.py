@@ -15,15 +15,14 @@ from ...core.errors import InputError
 from ...core.units import G_MPS2
 from ...models.double_track import DoubleTrackParams
 from ...models.longitudinal_params import axle_arrays
+from ...models.quasi_static_speed import ROAD_WHEEL_LOCK_RAD
+from ...models.quasi_static_speed import smallest_radius_m as _smallest_radius_m
 from ...params.derived import estimated_inputs
 from ..top_speed import at_default, check_top_speed_kmh
 from .parameters import MIN_TEST_SPEED_KMH, check_fields
 from .simulate import Limits
 
 BRAKE_FRONT_SHARE = 0.7  # friction brake balance (assumption: typical passenger car)
-# road-wheel angle at the rack's end stop (the vehicle has no field for it): 35 deg, a typical
-# passenger-car lock (assumption, no source cited)
-ROAD_WHEEL_LOCK_RAD = math.radians(35.0)
 SATURATING_DRIVER_MODEL = True
 # the manoeuvres' speed parameters (km/h), none above the car's top speed, and the lowest test speed (km/h)
 SPEED_FIELDS = ("speed_kmh", "start_speed_kmh", "end_speed_kmh")
@@ -146,7 +145,7 @@ def smallest_radius_m(setup: HandlingSetup) -> float:
     """Radius of the centre of gravity's circle at the road-wheel lock :data:`ROAD_WHEEL_LOCK_RAD`, rolling
     without tyre slip (the kinematic single track: sqrt(b^2 + (L / tan(lock))^2)), m: no circle of the
     car is tighter."""
-    return math.hypot(setup.params.b_m, setup.wheelbase_m / math.tan(ROAD_WHEEL_LOCK_RAD))
+    return _smallest_radius_m(setup.wheelbase_m, setup.params.b_m)
 
 
 def check_radius(setup: HandlingSetup, radius_m: float, maneuver: str) -> None:

@@ -27,7 +27,7 @@ import numpy as np
 from ...control.driver import path_from_points
 from ...core.errors import InputError
 from ...core.units import G_MPS2, KMH_PER_MPS
-from ...models.quasi_static_speed import ISO_4138_SPEED_KMH
+from ...models.quasi_static_speed import ISO_4138_SPEED_KMH, check_test_speed
 from .common import linear_fit, moving_average, run, speed_constant, speed_track, steer_path, steer_table
 from .result import HandlingResult, SteadyStateResult
 from .setup import as_setup, check_radius, check_test_speeds
@@ -137,8 +137,9 @@ class RampSteer:
     name = "ramp-steer"
 
     def check(self, setup, speeds: bool = True) -> None:
-        """One-line InputError when ``speed_kmh`` is above the car's top speed, before any run (``speeds=False``:
-        the caller has checked the test speeds, :func:`~evbench.maneuvers.handling.search.checked_setups`)."""
+        """One-line InputError when ``speed_kmh`` is above the car's top speed (``speeds=False``: the caller has
+        checked the test speeds, :func:`~evbench.maneuvers.handling.search.checked_setups`) or so low that the
+        fit window's largest lateral acceleration is a circle tighter than the car can steer, before any run."""
         if self.method not in METHODS:
             raise InputError(f"{self.method!r}; accepted: {', '.join(METHODS)}", source=self.name, field="method")
         held_min_s = STRAIGHT_S + STEER_RISE_S + STEADY_S
@@ -151,6 +152,13 @@ class RampSteer:
             )
         if speeds:
             check_test_speeds(self, setup)
+        params = getattr(setup, "params", None)
+        if params is not None:
+            vehicle = getattr(setup, "vehicle", None)
+            top_mps = getattr(vehicle, "max_speed_mps", None)
+            top = top_mps * KMH_PER_MPS if isinstance(top_mps, int | float) else math.inf
+            car = getattr(vehicle, "id", "the car")
+            check_test_speed(self.speed_kmh, setup.wheelbase_m, params.b_m, LINEAR_RANGE_MPS2[1], car, self.name, top)
 
     def run(self, vehicle_or_setup) -> SteadyStateResult:
         """Run the ramp (or the discrete angles); metrics: understeer/roll/sideslip gradients, max lateral

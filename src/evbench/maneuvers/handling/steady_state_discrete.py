@@ -75,27 +75,43 @@ def _angle_for(setup, target_mps2: float, v_mps: float, hold_s: float) -> float:
 def run_discrete(name: str, setup, v_mps: float, hold_s: float, step_mps2: float, range_mps2) -> SteadyStateResult:
     """The discrete-angle constant-speed test (module doc) over ``range_mps2`` (m/s^2) at ``step_mps2``
     increments; the result carries the last (largest) held run's channels and the points in
-    ``extra['curves']`` (a_y, road-wheel angle and the part beyond the kinematic steer, roll, sideslip)."""
+    ``extra['curves']`` (a_y, road-wheel angle and the part beyond the kinematic steer, roll, sideslip). The
+    angles stop at the first target the car does not hold (spun, or steady more than
+    :data:`~evbench.maneuvers.handling.transient.SETTLED_RANGE_SHARE` below it: the car's limit), which a
+    note names; the gradients are those of the points held before it."""
     targets = np.arange(range_mps2[0], range_mps2[1] + 1e-9, step_mps2)
-    points, res, unsettled = [], None, []
+    points, res, last_held, unsettled, stopped = [], None, None, [], ""
     for target in targets:
         sw = _angle_for(setup, float(target), v_mps, hold_s)
         res, values = held_point(setup, sw, v_mps, hold_s, name)
         if not res.ok:
+            stopped = f"the angle for {target:.2f} m/s^2: {res.message} at {res.failed_at_s:.2f} s"
+            break
+        if values[0] < (1.0 - SETTLED_RANGE_SHARE) * target:
+            stopped = f"{target:.2f} m/s^2 not reached: {values[0]:.2f} m/s^2 held (the car's limit)"
             break
         points.append(values[:5])
+        last_held = res
         if values[5] > SETTLED_RANGE_SHARE:
             unsettled.append(f"{values[0]:.2f} m/s^2 ({100 * values[5]:.1f} %)")
-    res = res.as_kind(SteadyStateResult)
-    if not res.ok or len(points) < 3:
-        res.fail(f"held steer did not reach the linear range {tuple(range_mps2)} m/s^2 (spun or diverged)", hold_s)
+    held = f"discrete steer: {len(points)} of {targets.size} angles held"
+    if stopped:
+        stopped = f"{held}; stopped at {stopped}"
+    if len(points) < 3:
+        res = res.as_kind(SteadyStateResult)
+        res.set_metric("held_points", float(len(points)))
+        res.clear_failure()  # the test's failure, the run that stopped it named in the message
+        res.fail(f"{stopped or held}: fewer than 3 points in the linear range {tuple(range_mps2)} m/s^2", hold_s)
         return res
+    res = last_held.as_kind(SteadyStateResult)
+    res.set_metric("held_points", float(len(points)))
+    if stopped:
+        res.notes.append(stopped)
     ay, excess, delta, roll, beta = (np.array(c) for c in zip(*points, strict=True))
     conv = math.degrees(1.0) * G_MPS2
     res.set_metric("understeer_gradient_deg_per_g", float(np.polyfit(ay, excess, 1)[0]) * conv)
     res.set_metric("roll_gradient_deg_per_g", float(np.polyfit(ay, roll, 1)[0]) * conv)
     res.set_metric("sideslip_gradient_deg_per_g", float(np.polyfit(ay, beta, 1)[0]) * conv)
-    res.set_metric("held_points", float(ay.size))
     res.extra["curves"] = {
         "ay_mps2": ay, "road_wheel_rad": delta, "road_wheel_beyond_kinematic_rad": excess, "roll_rad": roll,
         "sideslip_rad": beta,
