@@ -63,4 +63,36 @@ def test_model_validate_keeps_pydantic_errors_for_the_file_readers():
     body["vehicle"]["drive_units"][0]["peak_power_kw"] = -1
     with pytest.raises(InputError) as file_exc:
         vehicle_from_dict(body, "car.yaml")
-    assert str(file_exc.value).startswith("car.yaml: drive_units.0.peak_power_w: Input should be greater than 0")
+    assert str(file_exc.value).startswith(
+        "car.yaml: drive_units.0.peak_power_kw: Input should be greater than 0 (got -1)"
+    )
+
+
+@pytest.mark.parametrize(
+    ("vehicle_id", "section", "key", "value", "expected"),
+    [
+        (
+            "bmw_ix50_2021",
+            "powertrain",
+            "system_power_kw",
+            -5,
+            "powertrain.system_power_kw: Input should be greater than 0 (got -5)",
+        ),
+        (
+            M3,
+            "drive_units",
+            "max_speed_rpm",
+            -100.0,
+            "drive_units.0.max_speed_rpm: Input should be greater than 0 (got -100)",
+        ),
+    ],
+)
+def test_a_file_error_names_the_field_and_value_as_the_file_writes_them(vehicle_id, section, key, value, expected):
+    """A kW / rpm field of a vehicle file is reported as the file spells it, with the file's number (not
+    powertrain.system_power_w and -5000 W)."""
+    body = copy.deepcopy(vehicle_to_dict(evbench.load_vehicle(vehicle_id)))
+    target = body["vehicle"][section]
+    (target[0] if isinstance(target, list) else target)[key] = value
+    with pytest.raises(InputError) as exc:
+        vehicle_from_dict(body, "car.yaml")
+    assert str(exc.value).startswith(f"car.yaml: {expected}")

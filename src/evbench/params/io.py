@@ -181,8 +181,9 @@ def vehicle_from_dict(data: dict[str, Any], source: str) -> Vehicle:
     try:
         vehicle = Vehicle.model_validate(data)
     except ValidationError as exc:
-        raise _missing_fields(exc, source) or _with_range(
-            validation_error_to_input_error(exc, source, Vehicle, _io_name, _UNIT_NOTE), exc.errors()[0].get("input")
+        value = exc.errors()[0].get("input")
+        raise _missing_fields(exc, source) or _in_file_units(
+            _with_range(validation_error_to_input_error(exc, source, Vehicle, _io_name, _UNIT_NOTE), value), value
         ) from None
     try:
         return check_vehicle_ranges(vehicle, source)  # the same ranges as a spec-sheet row
@@ -208,6 +209,22 @@ def _with_range(err: InputError, value: object = None, si_path: str | None = Non
         accepted = f"one number in {lo:g}-{hi:g} ({_io_name(key)})"
     hint = multi_gear_hint("gear_ratio_front", value) if isinstance(value, list | tuple | str) else ""
     return InputError(f"{err.message}; accepted: {accepted}{alt}{hint}", source=err.source, field=err.field)
+
+
+def _in_file_units(err: InputError, value: object) -> InputError:
+    """``err`` with its field as the file spells it (``peak_power_kw``, not ``peak_power_w``) and the rejected
+    ``value`` (SI) shown in the file's unit: the file said -5 kW, not -5000 W. The converted fields' own bounds
+    are 0 (> 0, >= 0), the same in every unit; their ranges are already given in file units."""
+    field = err.field or ""
+    io_field = ".".join(map(_io_name, field.split(".")))
+    if io_field == field:
+        return err
+    key = field.rsplit(".", 1)[-1]
+    message = err.message
+    factor = next((f for si, (_, f) in _OUT_SUFFIX.items() if key.endswith(si) and key not in _KEEP), 1.0)
+    if isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value):
+        message = message.replace(f"(got {value!r})", f"(got {value * factor:.6g})")
+    return InputError(message, source=err.source, field=io_field)
 
 
 def _io_name(key: str) -> str:
