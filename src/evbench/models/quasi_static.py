@@ -146,10 +146,8 @@ def _axle_slip(tire, fz_outer, fz_inner, force_n, camber_rad=None, kappa=(0.0, 0
 def _axle_mz(tire, fz_inner, fz_outer, alpha, camber_rad, kappa=(0.0, 0.0)) -> np.ndarray:
     """Aligning moment of an axle's two wheels at slip angle ``alpha`` (left turn, yaw axis up), N m;
     ``kappa``: slip ratios of the (outer, inner) wheel, default free rolling."""
-    a = -np.nan_to_num(alpha)
-    mz = np.asarray(tire.forces(np.asarray(fz_outer, float), kappa[0], a, camber_rad).mz_nm)
-    mz_i = np.asarray(tire.forces(np.maximum(fz_inner, 1e-3), kappa[1], a, camber_rad).mz_nm)
-    return mz + mz_i * (fz_inner > 1.0)
+    mz_i, mz = qss.wheel_pair(tire, fz_inner, fz_outer, alpha, camber_rad, kappa, "mz_nm")
+    return mz + mz_i
 
 
 def _symmetric(tire):

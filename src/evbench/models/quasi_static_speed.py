@@ -75,13 +75,16 @@ def _drive_axles(vehicle) -> tuple:
     return front, rear, tables
 
 
-def _wheel_fy(tire, fz_inner, fz_outer, alpha, camber_rad, kappa=(0.0, 0.0)) -> tuple[np.ndarray, np.ndarray]:
-    """Side forces (N) of an axle's inner and outer wheel at slip angle ``alpha`` (left turn, positive) and
-    slip ratios ``kappa`` (outer, inner)."""
+def wheel_pair(
+    tire, fz_inner, fz_outer, alpha, camber_rad, kappa=(0.0, 0.0), channel: str = "fy_n"
+) -> tuple[np.ndarray, np.ndarray]:
+    """(inner, outer) ``channel`` of the tyre forces (``fy_n`` N, ``mz_nm`` N m) of an axle's two wheels at
+    loads ``fz_inner``/``fz_outer`` (N), slip angle ``alpha`` (rad, left turn, positive), camber (rad) and
+    slip ratios ``kappa`` (outer, inner); a lifted inner wheel (1 N or less) gives 0."""
     a = -np.nan_to_num(alpha)
-    fo = np.asarray(tire.forces(np.asarray(fz_outer, float), kappa[0], a, camber_rad).fy_n)
-    fi = np.asarray(tire.forces(np.maximum(fz_inner, 1e-3), kappa[1], a, camber_rad).fy_n) * (fz_inner > 1.0)
-    return fi, fo
+    outer = np.asarray(getattr(tire.forces(np.asarray(fz_outer, float), kappa[0], a, camber_rad), channel))
+    inner = np.asarray(getattr(tire.forces(np.maximum(fz_inner, 1e-3), kappa[1], a, camber_rad), channel))
+    return inner * (fz_inner > 1.0), outer
 
 
 def smallest_radius_m(wheelbase_m: float, b_m: float) -> float:
@@ -196,7 +199,7 @@ class ConstantSpeed:
             self.dfz = pitch_transfer_n(g.mass_kg, g.cg_height_m, g.wheelbase_m, self.ax)
         if not (self.steered or self.slip):
             return
-        fi, fo = _wheel_fy(tyre["front"], *loads["front"], a_f, camber["front"], self.kappa["front"])
+        fi, fo = wheel_pair(tyre["front"], *loads["front"], a_f, camber["front"], self.kappa["front"])
         sd, cd = (np.sin(self.delta), np.cos(self.delta)) if self.steered else (0.0, 1.0)
         fzf, fzr = sum(loads["front"]), sum(loads["rear"])
         resist = g.mass_kg * self.ax + self.drag_n + self.f_rr * (fzf * cd + fzr) + (fi + fo) * sd

@@ -31,7 +31,7 @@ from ...models.quasi_static_speed import ISO_4138_SPEED_KMH, check_test_speed
 from .common import linear_fit, moving_average, run, speed_constant, speed_track, steer_path, steer_table
 from .result import HandlingResult, SteadyStateResult
 from .setup import as_setup, check_radius, check_test_speeds
-from .steady_state_discrete import STEER_RISE_S, STRAIGHT_S, run_discrete
+from .steady_state_discrete import STEER_RISE_S, STRAIGHT_S, linear_steer_rad_per_mps2, run_discrete
 from .transient import SETTLED_RANGE_SHARE, STEADY_S
 
 LINEAR_RANGE_MPS2 = (0.5, 4.0)
@@ -168,10 +168,8 @@ class RampSteer:
         v = self.speed_kmh / KMH_PER_MPS
         if self.method == "discrete":
             return run_discrete(self.name, setup, v, self.hold_s, self.step_lateral_accel_mps2, LINEAR_RANGE_MPS2)
-        lin = setup.linear_model()
         L = setup.wheelbase_m
-        sw_lin = setup.steering_ratio * (L / v**2 + abs(lin.understeer_gradient_rad_per_mps2()))
-        sw_end = sw_lin * self.final_lateral_accel_mps2
+        sw_end = linear_steer_rad_per_mps2(setup, v) * self.final_lateral_accel_mps2
         # the slow ramp up to sw_end (linear range and beyond), then in LIMIT_RAMP_S on by the allowance
         t_ramp = self.settle_s + self.ramp_duration_s
         t = [0.0, self.settle_s, t_ramp, t_ramp + LIMIT_RAMP_S]

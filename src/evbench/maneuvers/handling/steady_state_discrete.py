@@ -59,11 +59,19 @@ def held_point(setup, sw_rad: float, v_mps: float, hold_s: float, name: str = "h
     return res, values
 
 
+def linear_steer_rad_per_mps2(setup, v_mps: float) -> float:
+    """Steering-wheel angle per lateral acceleration (rad per m/s^2) of the linear single-track model at
+    ``v_mps`` (m/s), i_s (L / v^2 + |K|): the constant-speed test's first guess (the ramp's end point, the
+    discrete angles' start); |K| keeps it above the kinematic steer on a linearly oversteering car."""
+    return setup.steering_ratio * (
+        setup.wheelbase_m / v_mps**2 + abs(setup.linear_model().understeer_gradient_rad_per_mps2())
+    )
+
+
 def _angle_for(setup, target_mps2: float, v_mps: float, hold_s: float) -> float:
     """Steering-wheel angle (rad) whose held steady state reaches ``target_mps2``: linear single-track
     estimate, then :data:`SECANT_STEPS` proportional corrections."""
-    k = setup.wheelbase_m / v_mps**2 + abs(setup.linear_model().understeer_gradient_rad_per_mps2())
-    sw = setup.steering_ratio * k * target_mps2
+    sw = linear_steer_rad_per_mps2(setup, v_mps) * target_mps2
     for _ in range(SECANT_STEPS):
         ay = held_point(setup, sw, v_mps, hold_s)[1][0]
         if not ay > 0.0:  # spun or diverged: keep the estimate, the held run reports it
