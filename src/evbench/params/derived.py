@@ -340,15 +340,18 @@ def _split(estimated: dict[str, str], key: str, note: str, path: str) -> None:
             estimated[child] = note
 
 
+def _node(data: Data, keys: list[str]) -> Any:
+    """The value at the path ``keys`` of the vehicle dicts ``data`` (units by axle; KeyError etc. if none)."""
+    node: Any = data
+    for k in keys:
+        is_units = isinstance(node, list)
+        node = next(du for du in node if str(getattr(du["axle"], "value", du["axle"])) == k) if is_units else node[k]
+    return node
+
+
 def _set(data: Data, path: str, value: Any) -> None:
     keys = path.split(".")
-    node: Any = data
-    for k in keys[:-1]:
-        if isinstance(node, list):
-            node = next(du for du in node if str(getattr(du["axle"], "value", du["axle"])) == k)
-        else:
-            node = node[k]
-    node[keys[-1]] = value
+    _node(data, keys[:-1])[keys[-1]] = value
 
 
 def overlaps(path: str, other: str) -> bool:

@@ -13,7 +13,7 @@ left as it was (the springs of a car whose mass the step changed) takes the step
 from __future__ import annotations
 
 from collections.abc import Iterable
-from typing import Any, TypeVar
+from typing import TypeVar
 
 from pydantic import BaseModel
 
@@ -25,25 +25,6 @@ KEPT_SUFFIX = ": kept as it was before this step (not re-derived)"
 """Added to a design step's note on a derived value the step left unchanged while it changed its inputs."""
 
 
-def _dicts(value: Any) -> Any:
-    """``value`` (a validated sub-model, the drive units or their dicts) as dicts."""
-    if hasattr(value, "model_dump"):
-        return value.model_dump()
-    if isinstance(value, list | tuple):
-        return [_dicts(v) for v in value]
-    return value
-
-
-def _get(data: derived.Data, path: str) -> Any:
-    node: Any = data
-    for k in path.split("."):
-        if isinstance(node, list):
-            node = next(du for du in node if str(getattr(du["axle"], "value", du["axle"])) == k)
-        else:
-            node = node[k]
-    return node
-
-
 def note_step_values(data: derived.Data, estimated: dict[str, str], changed: Iterable[str], note: str) -> None:
     """Re-note, in ``estimated`` (in place), each value of ``data`` (a vehicle as dicts, after a design step's
     ``changed`` paths were set) that still has its derivation rule's note while the rule, for these inputs,
@@ -52,7 +33,9 @@ def note_step_values(data: derived.Data, estimated: dict[str, str], changed: Ite
     changed = set(changed)
     rules = [r for r in derived.RULES if any(derived.overlaps(c, i) for c in changed for i in r.inputs)]
     heads = {p.split(".", 1)[0] for r in rules for p in (*r.inputs, *r.targets, "drive_units")}
-    view = {h: _dicts(data[h]) for h in heads & data.keys()}  # the rules read dicts; nothing is validated again
+    view = {
+        h: derived._dumped(data[h]) for h in heads & data.keys()
+    }  # the rules read dicts; nothing is validated again
     for rule in rules:
         try:
             values = rule.compute(view)
@@ -60,7 +43,7 @@ def note_step_values(data: derived.Data, estimated: dict[str, str], changed: Ite
             continue  # an invalid input: the validation of the vehicle names it
         for path, value in values.items():
             try:
-                now = _get(view, path)
+                now = derived._node(view, path.split("."))
             except (KeyError, TypeError, StopIteration):
                 continue
             if now == value or derived.rule_for(estimated, path) is not rule:
