@@ -204,7 +204,7 @@ def _with_range(err: InputError, value: object = None, si_path: str | None = Non
     accepted = "a number"
     if entry is not None:
         column, factor = entry
-        io_factor = next((f for si, (_, f) in _OUT_SUFFIX.items() if key.endswith(si) and key not in _KEEP), 1.0)
+        io_factor = _io_factor(key)
         lo, hi = (b / factor * io_factor for b in RANGES[column])
         accepted = f"one number in {lo:g}-{hi:g} ({_io_name(key)})"
     hint = multi_gear_hint("gear_ratio_front", value) if isinstance(value, list | tuple | str) else ""
@@ -221,10 +221,15 @@ def _in_file_units(err: InputError, value: object) -> InputError:
         return err
     key = field.rsplit(".", 1)[-1]
     message = err.message
-    factor = next((f for si, (_, f) in _OUT_SUFFIX.items() if key.endswith(si) and key not in _KEEP), 1.0)
+    factor = _io_factor(key)
     if isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value):
         message = message.replace(f"(got {value!r})", f"(got {value * factor:.6g})")
     return InputError(message, source=err.source, field=io_field)
+
+
+def _io_factor(key: str) -> float:
+    """Factor from the SI value of the field ``key`` to its value in the file's unit (1 for a field in SI)."""
+    return next((f for si, (_, f) in _OUT_SUFFIX.items() if key.endswith(si) and key not in _KEEP), 1.0)
 
 
 def _io_name(key: str) -> str:
