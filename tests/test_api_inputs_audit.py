@@ -371,12 +371,15 @@ def test_parameter_numbers_are_checked_by_one_helper():
 
     check_finite("x", -1.0)
     check_finite("x", 0, ">= 0")
+    for number in (np.float32(0.5), np.int64(3)):  # numpy numbers, as from arrays (the IPM checks took them)
+        check_finite("x", number, "> 0")
     for value, bound, line in (
         (0.0, "> 0", "x: x = 0.0 must be a finite number > 0"),
         (-1, ">= 0", "x: x = -1 must be a finite number >= 0"),
         (math.nan, "", "x: x = nan must be a finite number"),
         ("2", "", "x: x = '2' must be a finite number"),
         (True, "> 0", "x: x = True must be a finite number > 0"),
+        (np.float32(math.nan), "", "x: x = nan must be a finite number"),
     ):
         with pytest.raises(InputError) as exc:
             check_finite("x", value, bound)

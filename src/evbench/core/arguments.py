@@ -4,6 +4,7 @@ numbers (a number, list or array)."""
 from __future__ import annotations
 
 import math
+import numbers
 
 import numpy as np
 
@@ -15,8 +16,8 @@ _BOUNDS = {"": lambda v: True, "> 0": lambda v: v > 0, ">= 0": lambda v: v >= 0}
 
 def check_finite(name: str, value: object, bound: str = "", field: str | None = None) -> None:
     """One-line InputError ``{name} = {value} must be a finite number[ {bound}]`` naming ``field`` (default
-    ``name``) unless ``value`` is a finite int or float (not a bool) within ``bound`` (``""``: any, ``"> 0"``, ``">= 0"``)."""
-    number = isinstance(value, float | int) and not isinstance(value, bool)
+    ``name``) unless ``value`` is a finite real number (Python's or numpy's, not a bool) within ``bound`` (``""``: any, ``"> 0"``, ``">= 0"``)."""
+    number = isinstance(value, numbers.Real) and not isinstance(value, bool | np.bool_)  # numpy's too
     if not (number and math.isfinite(value) and _BOUNDS[bound](value)):
         must = f"must be a finite number {bound}" if bound else "must be a finite number"
         shown = repr(value) if isinstance(value, str | bool) else value  # '100' is text, True a switch
