@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 from scipy import stats as sps
 
+from evbench.core.units import J_PER_KWH
 from evbench.data.registry import data_path
 from evbench.params.estimate import fleet_statistics
 from evbench.params.spec_rows import read_rows
@@ -47,7 +48,7 @@ def _volume(v: Vehicle) -> float:
 
 
 def _gross_kwh(v: Vehicle) -> float:
-    return v.battery.gross_energy_j / 3.6e6
+    return v.battery.gross_energy_j / J_PER_KWH
 
 
 def _power_kw(v: Vehicle) -> float:
