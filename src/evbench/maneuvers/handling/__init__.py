@@ -29,7 +29,7 @@ MANEUVERS = {
     "slalom": Slalom,
 }
 DESCRIPTIONS = {
-    "ramp-steer": "ISO 4138 steady-state circular, constant speed + slow steering ramp: gradients, max a_y",
+    "ramp-steer": "ISO 4138 steady-state circular, constant speed + slow steering ramp: gradients, max a_y (method=discrete: held angles, no ramp transient)",
     "constant-radius": "ISO 4138 steady-state circular on a fixed radius, slowly increasing speed",
     "step-steer": "ISO 7401 step steer: response times, overshoot",
     "sine-sweep": "ISO 7401 sine sweep: yaw-rate / a_y frequency response (Bode)",
